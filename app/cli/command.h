@@ -1,0 +1,33 @@
+// A subcommand of the ctab tool: its options are registered on the CLI11 parser;
+// run() is called after a successful parse when the user chose this command.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <iostream>
+#include <string>
+
+namespace ctab::cli {
+
+/// Exit codes are part of the CLI contract.
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 2;  ///< bad usage or bad input
+
+struct Command {
+  CLI::App* parser = nullptr;
+  std::function<int()> run;
+};
+
+Command addInfoCommand(CLI::App& app);
+Command addConvertCommand(CLI::App& app);
+
+/// One line on stderr: "ctab: <message>". Returns kExitFailure for `return fail(...)`.
+inline int fail(const std::string& message) {
+  std::cerr << "ctab: " << message << "\n";
+  return kExitFailure;
+}
+inline void warn(const std::string& message) {
+  std::cerr << "ctab: warning: " << message << "\n";
+}
+
+}  // namespace ctab::cli

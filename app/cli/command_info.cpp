@@ -1,0 +1,87 @@
+// ctab info FILE [--json]: what a table holds, for people and for scripts.
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "ctab/table_io.h"
+
+#include "command.h"
+
+namespace ctab::cli {
+namespace {
+
+struct InfoOptions {
+  std::string file;
+  std::string classes;
+  bool json = false;
+};
+
+nlohmann::json toJson(const std::string& path, TableFormat format, const TableDocument& doc,
+                      const TableStats& stats) {
+  nlohmann::json classes = nlohmann::json::array();
+  for (int c = 0; c < doc.classes.size(); ++c)
+    classes.push_back({{"bit", c},
+                       {"name", doc.classes.at(c).name},
+                       {"color", toHex(doc.classes.at(c).color)},
+                       {"cells", stats.exact[c]},
+                       {"in_ambiguous", stats.inAmbiguous[c]}});
+  nlohmann::json sets = nlohmann::json::array();
+  for (const auto& [bits, cells] : stats.ambiguousSets)
+    sets.push_back({{"set", doc.classes.describe(bits)}, {"bits", bits}, {"cells", cells}});
+  return {{"file", path},
+          {"format", formatName(format)},
+          {"classes", classes},
+          {"none", stats.none},
+          {"ambiguous", stats.ambiguous},
+          {"ambiguous_sets", sets},
+          {"metadata", doc.metadata}};
+}
+
+void printText(const std::string& path, TableFormat format, const TableDocument& doc,
+               const TableStats& stats) {
+  std::printf("%s: %s\n", path.c_str(), formatName(format));
+  std::printf("classes: %d\n", doc.classes.size());
+  std::printf("  %-3s  %-12s %-8s %8s %13s\n", "bit", "name", "colour", "cells", "in ambiguous");
+  for (int c = 0; c < doc.classes.size(); ++c)
+    std::printf("  %-3d  %-12s %-8s %8u %13u\n", c, doc.classes.at(c).name.c_str(),
+                toHex(doc.classes.at(c).color).c_str(), stats.exact[c], stats.inAmbiguous[c]);
+  std::printf("none: %u\n", stats.none);
+  std::printf("ambiguous: %u\n", stats.ambiguous);
+  for (const auto& [bits, cells] : stats.ambiguousSets)
+    std::printf("  %-24s %8u\n", doc.classes.describe(bits).c_str(), cells);
+  std::printf("metadata:%s\n", doc.metadata.empty() ? " none" : "");
+  for (const auto& [key, value] : doc.metadata)
+    std::printf("  %s: %s\n", key.c_str(), value.c_str());
+}
+
+}  // namespace
+
+Command addInfoCommand(CLI::App& app) {
+  auto options = std::make_shared<InfoOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "info", "Print a table's classes, cells per class, ambiguous cells and metadata.");
+  sub->add_option("FILE", options->file, "Table: .ctab, .c64, .raw or .cdt")->required();
+  sub->add_option("--classes", options->classes,
+                  "Class names, comma-separated, lowest bit first (for .raw; replaces others')");
+  sub->add_flag("--json", options->json, "Print JSON instead of text");
+  return {sub, [options]() {
+            LoadOptions load;
+            if (!options->classes.empty()) {
+              auto classes = ClassSet::fromList(options->classes);
+              if (!classes) return fail("--classes: " + classes.error().message);
+              load.classes = classes.value();
+            }
+            auto doc = loadTable(options->file, load);
+            if (!doc) return fail(doc.error().message);
+            const TableStats stats = computeStats(doc->table);
+            const TableFormat format = *formatFromPath(options->file);
+            if (options->json)
+              std::printf("%s\n",
+                          toJson(options->file, format, doc.value(), stats).dump(2).c_str());
+            else
+              printText(options->file, format, doc.value(), stats);
+            return kExitOk;
+          }};
+}
+
+}  // namespace ctab::cli

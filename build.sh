@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# Colortable Studio: install what is missing, build, then run the tool or the tests.
+#
+#   bash build.sh run    build and open the editor on sample_images/ (a demo for now)
+#   bash build.sh test   build and run every test
+#   bash build.sh build  only install and build
+#
+# On Debian 12 as root it apt-gets every package it needs; as another user it uses
+# sudo when present. The build lands in build/ (binaries in build/bin/).
+set -euo pipefail
+cd "$(dirname "$0")"
+
+# Everything a fresh Debian 12 machine lacks to build, test and run the project.
+PACKAGES=(
+  g++ make cmake pkg-config git ca-certificates
+  zlib1g-dev nlohmann-json3-dev libcli11-dev
+  libgtest-dev libbenchmark-dev
+  qtbase5-dev libqt5test5
+  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
+  libeigen3-dev
+)
+JOBS=2
+BUILD_DIR=build
+
+log() { echo "[build.sh] $*" >&2; }
+
+install_missing() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  log "installing: ${missing[*]}"
+  local sudo=()
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { log "not root and no sudo: install ${missing[*]} first"; exit 1; }
+    sudo=(sudo)
+  fi
+  "${sudo[@]}" apt-get update -q
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+build() {
+  cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release
+  cmake --build "$BUILD_DIR" -j"$JOBS"
+}
+
+run_tests() {
+  # ctest's closing line ("100% tests passed, 0 tests failed out of N") is the verdict.
+  (cd "$BUILD_DIR" && ctest --output-on-failure -j"$JOBS" --timeout 600)
+}
+
+run_demo() {
+  local ctab="$BUILD_DIR/bin/ctab" out="$BUILD_DIR/demo"
+  mkdir -p "$out"
+  echo "== The starting table (resources/default.cdt), converted to .ctab"
+  "$ctab" convert resources/default.cdt "$out/default.ctab"
+  "$ctab" info "$out/default.ctab"
+  local bhuman=../shared/data/bhuman2009-nao/coltable.c64
+  if [ -f "$bhuman" ]; then
+    echo
+    echo "== B-Human's 2009 table from ../shared, imported and saved as .ctab"
+    "$ctab" convert "$bhuman" "$out/bhuman2009.ctab"
+    "$ctab" info "$out/bhuman2009.ctab"
+    ls -l "$bhuman" "$out/bhuman2009.ctab"
+  fi
+  echo
+  echo "Tables written to $out/. See '$ctab --help' for more."
+}
+
+main() {
+  local what="${1:-run}"
+  case "$what" in
+    run) install_missing; build; run_demo ;;
+    test) install_missing; build; run_tests ;;
+    build) install_missing; build ;;
+    *) echo "usage: bash build.sh [run|test|build]" >&2; exit 2 ;;
+  esac
+}
+
+main "$@"

@@ -1,0 +1,88 @@
+#include "ctab/file_io.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace ctab {
+namespace {
+
+std::string reason(int err) {
+  return std::strerror(err);
+}
+
+}  // namespace
+
+Result<Bytes> readFileBytes(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    if (errno == ENOENT) return fileError(path, "no such file");
+    return fileError(path, "cannot open: " + reason(errno));
+  }
+  if (S_ISDIR(st.st_mode)) return fileError(path, "is a directory, not a file");
+  // Pipes and devices could block or never end: tables are regular files.
+  if (!S_ISREG(st.st_mode)) return fileError(path, "is not a regular file");
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return fileError(path, "cannot open: " + reason(errno));
+  Bytes bytes;
+  bytes.reserve(static_cast<std::size_t>(st.st_size));
+  std::uint8_t buffer[1 << 16];
+  while (true) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int err = errno;
+      ::close(fd);
+      return fileError(path, "cannot read: " + reason(err));
+    }
+    if (n == 0) break;
+    bytes.insert(bytes.end(), buffer, buffer + n);
+  }
+  ::close(fd);
+  return bytes;
+}
+
+Status writeFileAtomically(const std::string& path, const Bytes& bytes) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    return fileError(path, "is a directory; cannot save a file there");
+  // The temporary file sits beside the target so that rename() stays within one
+  // file system and is atomic.
+  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) return fileError(path, "cannot save: " + reason(errno));
+  std::size_t written = 0;
+  while (written < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int err = errno;
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      return fileError(path, "cannot save: " + reason(err));
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0 && errno != EINVAL) {
+    const int err = errno;
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    return fileError(path, "cannot save: " + reason(err));
+  }
+  if (::close(fd) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    return fileError(path, "cannot save: " + reason(err));
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    return fileError(path, "cannot save: " + reason(err));
+  }
+  return {};
+}
+
+}  // namespace ctab

@@ -1,0 +1,28 @@
+include(GoogleTest)
+
+# Tests mirror the source tree: core/ tests the library, cli/ runs the ctab binary
+# as a user's script would.
+add_executable(ctab_core_tests
+  core/test_class_set.cpp
+  core/test_color_table.cpp
+  core/test_color_detection_table.cpp
+  core/test_cdt_format.cpp
+  core/test_ctab_format.cpp
+  core/test_c64_format.cpp
+  core/test_raw_format.cpp
+  core/test_table_io.cpp
+)
+target_include_directories(ctab_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ctab_core_tests PRIVATE ctab_core GTest::gtest_main)
+target_compile_definitions(ctab_core_tests PRIVATE CTAB_SHARED_DIR="${CTAB_SHARED_DIR}")
+gtest_discover_tests(ctab_core_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(ctab_cli_tests cli/test_cli.cpp)
+target_include_directories(ctab_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ctab_cli_tests PRIVATE ctab_core GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(ctab_cli_tests PRIVATE
+  CTAB_SHARED_DIR="${CTAB_SHARED_DIR}"
+  CTAB_BINARY="$<TARGET_FILE:ctab>"
+  CTAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(ctab_cli_tests ctab)
+gtest_discover_tests(ctab_cli_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,202 @@
+// The ctab command line as scripts use it: exit codes, one-line errors, files.
+#include <fstream>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <sys/wait.h>
+
+#include "ctab/formats/ctab_format.h"
+#include "ctab/table_io.h"
+
+#include "test_support.h"
+
+namespace ctab {
+namespace {
+
+using test::ScratchDir;
+
+struct CliRun {
+  int exitCode = -1;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s)
+    q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+CliRun ctab(const ScratchDir& dir, const std::vector<std::string>& args) {
+  std::string cmd = quote(CTAB_BINARY);
+  for (const auto& a : args)
+    cmd += " " + quote(a);
+  cmd +=
+      " >" + quote(dir.file("stdout.txt")) + " 2>" + quote(dir.file("stderr.txt")) + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  CliRun r;
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(dir.file("stdout.txt"));
+  r.err = slurp(dir.file("stderr.txt"));
+  std::filesystem::remove(dir.file("stdout.txt"));
+  std::filesystem::remove(dir.file("stderr.txt"));
+  return r;
+}
+
+int lineCount(const std::string& s) {
+  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+}
+
+std::string bhumanTable() {
+  return (test::sharedDir() / "data/bhuman2009-nao/coltable.c64").string();
+}
+
+TEST(Cli, InfoOnBhumansTablePrintsItsRealCounts) {
+  CTAB_REQUIRE_SHARED("data/bhuman2009-nao/coltable.c64");
+  ScratchDir dir;
+  const CliRun r = ctab(dir, {"info", bhumanTable()});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("B-Human .c64"), std::string::npos);
+  EXPECT_NE(r.out.find("none: 257518"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ambiguous: 0"), std::string::npos);
+  EXPECT_NE(r.out.find("orange       #ff8000      1051"), std::string::npos) << r.out;
+
+  const CliRun json = ctab(dir, {"info", "--json", bhumanTable()});
+  ASSERT_EQ(json.exitCode, 0) << json.err;
+  const auto j = nlohmann::json::parse(json.out);
+  std::map<std::string, int> cells;
+  for (const auto& c : j["classes"])
+    cells[c["name"]] = c["cells"];
+  EXPECT_EQ(cells["orange"], 1051);
+  EXPECT_EQ(cells["yellow"], 683);
+  EXPECT_EQ(cells["blue"], 707);
+  EXPECT_EQ(cells["white"], 1126);
+  EXPECT_EQ(cells["green"], 1059);
+  EXPECT_EQ(j["none"], 257518);
+}
+
+TEST(Cli, ConvertRoundTripsThroughEveryFormat) {
+  ScratchDir dir;
+  std::mt19937 rng(4);
+  TableDocument doc;
+  doc.table = test::randomTable(rng, 7, true);
+  doc.metadata = {{"venue", "hall 3"}};
+  ASSERT_TRUE(saveTable(dir.file("start.ctab"), doc).ok());
+  const std::string names = "orange,yellow,skyblue,red,blue,green,white";
+  ASSERT_EQ(ctab(dir, {"convert", dir.file("start.ctab"), dir.file("a.c64")}).exitCode, 0);
+  ASSERT_EQ(ctab(dir, {"convert", dir.file("a.c64"), dir.file("b.raw")}).exitCode, 0);
+  const CliRun last =
+      ctab(dir, {"convert", dir.file("b.raw"), dir.file("c.ctab"), "--classes", names});
+  ASSERT_EQ(last.exitCode, 0) << last.err;
+  auto back = loadTable(dir.file("c.ctab"));
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(back->table, doc.table);
+  EXPECT_EQ(back->classes, doc.classes);
+  EXPECT_TRUE(back->metadata.count("created"));  // stamped on conversion
+
+  const CliRun info = ctab(dir, {"info", dir.file("c.ctab")});
+  EXPECT_EQ(info.exitCode, 0);
+  EXPECT_NE(info.out.find("created: 20"), std::string::npos) << info.out;
+}
+
+TEST(Cli, ConvertWarnsAboutWhatTheTargetFormatCannotKeep) {
+  ScratchDir dir;
+  TableDocument doc;
+  doc.table.paint(Ycbcr{100, 100, 100}, 2, PaintOp::Add, 1);
+  doc.table.paint(Ycbcr{140, 100, 100}, 0, PaintOp::Add, 1);  // not a rectangle at its level
+  doc.table.paint(Ycbcr{102, 120, 100}, 0, PaintOp::Add, 1);
+  ASSERT_TRUE(saveTable(dir.file("t.ctab"), doc).ok());
+  const CliRun r = ctab(dir, {"convert", dir.file("t.ctab"), dir.file("t.cdt")});
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_NE(r.err.find("warning"), std::string::npos);
+  EXPECT_NE(r.err.find("cells differ"), std::string::npos);
+}
+
+TEST(Cli, HelpOnEveryCommandExitsZero) {
+  ScratchDir dir;
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"--help"}, {"info", "--help"}, {"convert", "--help"}}) {
+    const CliRun r = ctab(dir, args);
+    EXPECT_EQ(r.exitCode, 0) << args[0];
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
+  }
+  EXPECT_NE(ctab(dir, {"convert", "--help"}).out.find("--classes"), std::string::npos);
+}
+
+TEST(Cli, BadUsageExitsTwoWithOneLine) {
+  ScratchDir dir;
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{},
+        {"frobnicate"},
+        {"info"},
+        {"convert", "a.ctab"},
+        {"info", "a.ctab", "--bogus"},
+        {"convert", "a.c64", "b.ctab", "--classes", "a,a"}}) {
+    const CliRun r = ctab(dir, args);
+    EXPECT_EQ(r.exitCode, 2) << (args.empty() ? "(none)" : args[0]);
+    EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  }
+}
+
+struct BadFile {
+  const char* name;
+  Bytes bytes;
+  const char* expected;
+};
+
+TEST(Cli, BadInputExitsTwoNamesTheFileAndLeavesNoOutput) {
+  ScratchDir dir;
+  const Bytes good = [] {
+    TableDocument doc;
+    doc.table.setCell(3, 1);
+    return encodeCtab(doc);
+  }();
+  Bytes damaged = good;
+  damaged[30] ^= 1;
+  Bytes newer = good;
+  newer[8] = 9;
+  std::vector<BadFile> files = {
+      {"empty.ctab", {}, "file is empty"},
+      {"magic.ctab", Bytes{'h', 'e', 'l', 'l', 'o', '\n'}, "wrong magic number"},
+      {"short.ctab", Bytes(good.begin(), good.begin() + 40), "truncated"},
+      {"crc.ctab", damaged, "CRC-32 mismatch"},
+      {"newer.ctab", newer, "is newer than this program reads"},
+      {"short.c64", Bytes{1, 0, 0}, "truncated"},
+      {"over.c64", Bytes{1, 0, 5, 0, 1, 0, 0, 0, 0}, "overflows the table"},
+      {"short.raw", Bytes(100, 0), "exactly 262144"},
+      {"bad.cdt", Bytes{'x', '\n'}, "not a colour detection table"},
+  };
+  for (const BadFile& f : files) {
+    test::writeBytes(dir.file(f.name), f.bytes);
+    for (const char* command : {"info", "convert"}) {
+      std::vector<std::string> args = {command, dir.file(f.name)};
+      if (std::string(command) == "convert") args.push_back(dir.file("out.ctab"));
+      const CliRun r = ctab(dir, args);
+      EXPECT_EQ(r.exitCode, 2) << f.name;
+      EXPECT_EQ(lineCount(r.err), 1) << r.err;
+      EXPECT_NE(r.err.find(dir.file(f.name) + ":"), std::string::npos) << r.err;
+      EXPECT_NE(r.err.find(f.expected), std::string::npos) << f.name << ": " << r.err;
+      EXPECT_FALSE(std::filesystem::exists(dir.file("out.ctab"))) << f.name;
+    }
+  }
+  std::filesystem::create_directory(dir.file("folder.ctab"));
+  for (const char* path : {"missing.ctab", "folder.ctab"}) {
+    const CliRun r = ctab(dir, {"convert", dir.file(path), dir.file("out.ctab")});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find(dir.file(path)), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("out.ctab")));
+  }
+  const CliRun unknownOut = ctab(dir, {"convert", dir.file("missing.ctab"), dir.file("out.txt")});
+  EXPECT_EQ(unknownOut.exitCode, 2);
+  EXPECT_NE(unknownOut.err.find("out.txt: unknown table format"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ctab
