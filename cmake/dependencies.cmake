@@ -3,6 +3,25 @@
 find_package(ZLIB REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+# OpenCV: only core, imgproc and imgcodecs. Debian's per-module -dev packages carry no
+# CMake config (that comes with the full libopencv-dev and its hundreds of packages),
+# so look for the headers and libraries directly when find_package fails.
+find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs)
+if(OpenCV_FOUND)
+  add_library(ctab_opencv INTERFACE)
+  target_include_directories(ctab_opencv INTERFACE ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(ctab_opencv INTERFACE ${OpenCV_LIBS})
+else()
+  find_path(CTAB_OPENCV_INCLUDE opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
+  add_library(ctab_opencv INTERFACE)
+  target_include_directories(ctab_opencv INTERFACE ${CTAB_OPENCV_INCLUDE})
+  foreach(module core imgproc imgcodecs)
+    find_library(CTAB_OPENCV_${module} opencv_${module} REQUIRED)
+    target_link_libraries(ctab_opencv INTERFACE ${CTAB_OPENCV_${module}})
+  endforeach()
+endif()
 
 if(CTAB_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -3,15 +3,21 @@ add_library(ctab_core STATIC
   src/color_table.cpp
   src/color_detection_table.cpp
   src/file_io.cpp
+  src/image.cpp
+  src/image_io.cpp
   src/table_document.cpp
   src/table_io.cpp
   src/formats/c64_format.cpp
   src/formats/cdt_format.cpp
   src/formats/ctab_format.cpp
   src/formats/raw_format.cpp
+  src/segmentation/row_kernels_c.cpp
+  src/segmentation/row_kernels_dispatch.cpp
+  src/segmentation/row_kernels_x86.cpp
+  src/segmentation/segmenter.cpp
 )
 target_include_directories(ctab_core PUBLIC include PRIVATE src)
 target_link_libraries(ctab_core
   PUBLIC ctab_warnings
-  PRIVATE ZLIB::ZLIB nlohmann_json::nlohmann_json)
+  PRIVATE ZLIB::ZLIB nlohmann_json::nlohmann_json ctab_opencv)
 set_target_properties(ctab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -11,8 +11,14 @@ add_executable(ctab_core_tests
   core/test_c64_format.cpp
   core/test_raw_format.cpp
   core/test_table_io.cpp
+  core/test_image.cpp
+  core/test_row_kernels.cpp
+  core/test_segmentation.cpp
+  core/segmentation_reference.cpp
 )
-target_include_directories(ctab_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The row kernels are internal to the core; their tests reach into core/src.
+target_include_directories(ctab_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_SOURCE_DIR}/core/src)
 target_link_libraries(ctab_core_tests PRIVATE ctab_core GTest::gtest_main)
 target_compile_definitions(ctab_core_tests PRIVATE CTAB_SHARED_DIR="${CTAB_SHARED_DIR}")
 gtest_discover_tests(ctab_core_tests DISCOVERY_TIMEOUT 60)

@@ -1,6 +1,7 @@
 #include "ctab/color_table.h"
 
 #include <algorithm>
+#include <atomic>
 #include <stdexcept>
 
 namespace ctab {
@@ -18,6 +19,13 @@ ClassBits applyOp(ClassBits cell, PaintOp op, ClassBits classes) {
       return 0;
   }
   return cell;
+}
+
+// Revisions come from one counter for all tables, so that two tables with the same
+// revision hold the same cells (one is a copy of the other, unchanged since).
+std::uint64_t freshRevision() {
+  static std::atomic<std::uint64_t> counter{1};
+  return counter.fetch_add(1, std::memory_order_relaxed);
 }
 
 int clampCell(int v) {
@@ -59,9 +67,10 @@ std::vector<bool> anyNeighbour(const ColorTable& table, Pred&& pred, bool outsid
 
 }  // namespace
 
-ColorTable::ColorTable() : cells_(kTableCells, 0) {}
+ColorTable::ColorTable() : cells_(kTableCells, 0), revision_(freshRevision()) {}
 
-ColorTable::ColorTable(std::vector<ClassBits> cells) : cells_(std::move(cells)) {
+ColorTable::ColorTable(std::vector<ClassBits> cells)
+    : cells_(std::move(cells)), revision_(freshRevision()) {
   if (cells_.size() != static_cast<std::size_t>(kTableCells))
     throw std::invalid_argument("ColorTable needs exactly 262144 cells");
 }
@@ -71,7 +80,7 @@ ChangeList ColorTable::setCell(std::uint32_t index, ClassBits value) {
   if (cells_[index] != value) {
     changes.push_back({index, cells_[index], value});
     cells_[index] = value;
-    ++revision_;
+    revision_ = freshRevision();
   }
   return changes;
 }
@@ -99,7 +108,7 @@ ChangeList ColorTable::paint(const std::vector<Ycbcr>& colours, int radius, Pain
   }
   std::sort(changes.begin(), changes.end(),
             [](const CellChange& a, const CellChange& b) { return a.index < b.index; });
-  if (!changes.empty()) ++revision_;
+  if (!changes.empty()) revision_ = freshRevision();
   return changes;
 }
 
@@ -112,7 +121,7 @@ ChangeList ColorTable::clearEverywhere(ClassBits classes) {
       cells_[i] = after;
     }
   }
-  if (!changes.empty()) ++revision_;
+  if (!changes.empty()) revision_ = freshRevision();
   return changes;
 }
 
@@ -128,7 +137,7 @@ ChangeList ColorTable::grow(int classIndex) {
       cells_[i] = after;
     }
   }
-  if (!changes.empty()) ++revision_;
+  if (!changes.empty()) revision_ = freshRevision();
   return changes;
 }
 
@@ -144,20 +153,20 @@ ChangeList ColorTable::shrink(int classIndex) {
       cells_[i] = after;
     }
   }
-  if (!changes.empty()) ++revision_;
+  if (!changes.empty()) revision_ = freshRevision();
   return changes;
 }
 
 void ColorTable::apply(const ChangeList& changes) {
   for (const CellChange& c : changes)
     cells_[c.index] = c.after;
-  if (!changes.empty()) ++revision_;
+  if (!changes.empty()) revision_ = freshRevision();
 }
 
 void ColorTable::revert(const ChangeList& changes) {
   for (auto it = changes.rbegin(); it != changes.rend(); ++it)
     cells_[it->index] = it->before;
-  if (!changes.empty()) ++revision_;
+  if (!changes.empty()) revision_ = freshRevision();
 }
 
 TableStats computeStats(const ColorTable& table) {

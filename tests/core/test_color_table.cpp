@@ -220,6 +220,12 @@ TEST(ColorTable, RevisionGrowsWithEveryChangeOnly) {
   EXPECT_GT(r1, r0);
   table.paint(Ycbcr{1, 2, 3}, 0, PaintOp::Add, kOrange);  // no change
   EXPECT_EQ(table.revision(), r1);
+  ColorTable copy = table;
+  EXPECT_EQ(copy.revision(), table.revision());
+  copy.paint(Ycbcr{9, 9, 9}, 0, PaintOp::Add, kOrange);
+  table.paint(Ycbcr{200, 9, 9}, 0, PaintOp::Add, kOrange);
+  EXPECT_NE(copy.revision(), table.revision());  // both changed, differently
+  EXPECT_NE(ColorTable().revision(), ColorTable().revision());
 }
 
 }  // namespace

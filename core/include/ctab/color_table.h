@@ -102,8 +102,9 @@ class ColorTable {
   void apply(const ChangeList& changes);
   void revert(const ChangeList& changes);
 
-  /// @brief Increases with every change of content, so a view can tell when to
-  /// recompute. Copies carry the counter along.
+  /// @brief Changes with every change of content, so a view can tell when to
+  /// recompute. Drawn from one counter for all tables: equal revisions mean equal
+  /// cells (a copy keeps its original's revision until either changes).
   std::uint64_t revision() const { return revision_; }
 
   bool operator==(const ColorTable& o) const { return cells_ == o.cells_; }

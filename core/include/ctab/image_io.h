@@ -1,0 +1,36 @@
+// Camera frames from files, and class images to files.
+#pragma once
+
+#include <string>
+
+#include "ctab/class_set.h"
+#include "ctab/file_io.h"
+#include "ctab/image.h"
+
+namespace ctab {
+
+/// @brief A frame read from a file: its bytes and a view onto them.
+struct LoadedImage {
+  Bytes bytes;
+  ImageView view;
+};
+
+/// @brief Reads a PNG, JPEG or BMP file (decoded by OpenCV) and converts it to YCbCr
+/// 4:4:4 with the spec's full-range BT.601 equations.
+Result<LoadedImage> loadImageFile(const std::string& path);
+
+/// @brief Reads a headerless camera frame of the given format and size; the file
+/// must hold exactly one frame.
+Result<LoadedImage> loadRawImage(const std::string& path, PixelFormat format, int width,
+                                 int height);
+
+/// @brief Converts a view to RGB bytes (the inverse BT.601 equations), for display.
+std::vector<std::uint8_t> toRgb(const ImageView& view);
+
+/// @brief Binary PGM (P5, maxval 255), one byte per pixel, written atomically.
+Status writePgm(const std::string& path, const ClassImage& image);
+
+/// @brief A PNG of the class image in the classes' display colours, written atomically.
+Status writeClassPng(const std::string& path, const ClassImage& image, const ClassSet& classes);
+
+}  // namespace ctab

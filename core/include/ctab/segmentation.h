@@ -1,0 +1,174 @@
+// Region-based segmentation with ambiguous colour classes (Röfer, RoboCup 2007), with
+// the semantics of shared/spec/segmentation.md, and the two baselines that share
+// them: plain CMVision-style regions and a 3x3 mode filter.
+//
+// The pipeline works on runs, as the paper's passes do:
+//  1. classify pixels and run-length encode each row (runs of class none are not
+//     kept: they take part in nothing later);
+//  2. group runs of equal ambiguous class into regions (union-find with path
+//     compression; a region's first run is its root);
+//  3. perimeter votes: per ambiguous region, the unambiguous member-class pixels that
+//     touch it from above, below, left and right;
+//  4. resolve each region to its best-voted member, or delete it;
+//  5. merge: successive equal runs of a row are joined, then runs of equal class are
+//     grouped into final regions;
+//  6. collect blobs: class, area, bounding box, centroid, run count.
+#pragma once
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ctab/color_table.h"
+#include "ctab/image.h"
+
+namespace ctab {
+
+enum class SegmentationMode {
+  Ambiguous,   ///< Röfer's resolution of ambiguous regions by perimeter votes
+  Plain,       ///< CMVision: no resolution; ambiguous sets are classes of their own
+  ModeFilter,  ///< each ambiguous pixel takes its 3x3 neighbourhood's most frequent member
+};
+const char* modeName(SegmentationMode mode);
+
+/// @brief Which row kernels run: the best this CPU supports, or the portable C ones.
+enum class KernelChoice { Best, Portable };
+
+struct SegmenterOptions {
+  SegmentationMode mode = SegmentationMode::Ambiguous;
+  /// A region resolves to its best member c* only when votes(c*) > threshold.
+  int threshold = 2;
+  /// Blob connectivity, 4 or 8. Ambiguous regions are always 4-connected.
+  int connectivity = 4;
+  /// Blobs smaller than this (in pixels) are not reported.
+  int minArea = 1;
+  KernelChoice kernels = KernelChoice::Best;
+};
+
+/// @brief Checks the options once; the pipeline trusts them.
+Status validate(const SegmenterOptions& options);
+
+/// @brief A horizontal run of equal class: pixels x0 .. x1-1 of row y. (Trivially
+/// constructible on purpose: run buffers are sized without being cleared.)
+struct Run {
+  std::uint16_t x0;
+  std::uint16_t x1;  ///< one past the last pixel
+  std::uint16_t y;
+  ClassBits cls;
+  std::uint8_t unused;
+  int length() const { return x1 - x0; }
+};
+
+/// @brief A std::allocator whose resize() leaves new trivial elements uninitialised:
+/// buffers that the next pass overwrites anyway need no clearing every frame.
+template <typename T>
+struct UninitializedAllocator : std::allocator<T> {
+  template <typename U>
+  struct rebind {
+    using other = UninitializedAllocator<U>;
+  };
+  UninitializedAllocator() = default;
+  template <typename U>
+  UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
+  template <typename U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
+/// @brief Runs of an image, row by row: rowStart[y] .. rowStart[y+1]-1 index row y's
+/// runs, in ascending x. Runs of class none are left out.
+struct RunList {
+  std::vector<Run, UninitializedAllocator<Run>> runs;
+  std::vector<std::uint32_t> rowStart;  ///< height + 1 entries
+
+  std::size_t rowBegin(int y) const { return rowStart[static_cast<std::size_t>(y)]; }
+  std::size_t rowEnd(int y) const { return rowStart[static_cast<std::size_t>(y) + 1]; }
+};
+
+struct Blob {
+  ClassBits cls = 0;
+  std::uint32_t area = 0;              ///< pixels
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  ///< bounding box, inclusive
+  double cx = 0, cy = 0;               ///< centroid: mean x and y of the pixel centres
+  std::uint32_t runs = 0;              ///< runs (maximal row segments) the blob consists of
+};
+
+/// @brief Milliseconds per stage of the last segment() call, as in the paper's Fig. 3.
+struct StageTimings {
+  double classify = 0;  ///< classification and run-length encoding
+  double group = 0;     ///< union-find of ambiguous runs
+  double vote = 0;      ///< perimeter votes
+  double resolve = 0;   ///< resolution (or the mode filter)
+  double merge = 0;     ///< joining runs and grouping final regions
+  double blobs = 0;     ///< blob collection
+  double total() const { return classify + group + vote + resolve + merge + blobs; }
+  static constexpr int kStages = 6;
+  static const std::array<const char*, kStages>& names();
+  std::array<double, kStages> values() const {
+    return {classify, group, vote, resolve, merge, blobs};
+  }
+};
+
+/// @brief The result of one frame. Reuse one object across frames: its buffers are
+/// kept, so a warmed-up pipeline allocates nothing.
+struct Segmentation {
+  int width = 0, height = 0;
+  ClassImage rawClasses;    ///< the table's class of every pixel
+  RunList rawRuns;          ///< runs of rawClasses
+  RunList runs;             ///< runs of the resolved class image, successive equal runs joined
+  std::vector<Blob> blobs;  ///< in raster order of each blob's first pixel
+  StageTimings timings;
+};
+
+/// @brief Draws runs into a class image (pixels outside runs are none).
+void renderRuns(const RunList& runs, int width, int height, ClassImage& out);
+
+/// @brief The classify-only baseline: the table's class of every pixel, nothing else.
+/// The view must be valid (see validate()).
+void classifyImage(const ImageView& image, const ColorTable& table, ClassImage& out,
+                   KernelChoice kernels = KernelChoice::Best);
+
+/// @brief Names of the row kernels segment() uses with a choice, e.g. "AVX2+BMI2".
+std::string kernelName(KernelChoice kernels);
+
+class Segmenter {
+ public:
+  explicit Segmenter(SegmenterOptions options = {});
+
+  const SegmenterOptions& options() const { return options_; }
+  /// @brief Invalid options are refused and the old ones kept.
+  Status setOptions(const SegmenterOptions& options);
+
+  /// @brief Segments one frame with the table. Fails only on an invalid view.
+  Status segment(const ImageView& image, const ColorTable& table, Segmentation& out);
+
+ private:
+  void groupAmbiguousRuns(const Segmentation& seg);
+  void collectVotes(const Segmentation& seg);
+  void resolveRegions();
+  void mergeResolvedRuns(Segmentation& seg);
+  void applyModeFilter(Segmentation& seg);
+  void collectBlobs(Segmentation& seg, std::chrono::steady_clock::time_point& t);
+
+  SegmenterOptions options_;
+  // Scratch kept between frames.
+  std::vector<std::uint32_t> parent_;    // union-find over runs
+  std::vector<std::uint32_t> regionOf_;  // ambiguous raw run -> its region
+  std::vector<ClassBits> regionClass_;   // per ambiguous region: its raw class
+  std::vector<std::array<std::uint32_t, kMaxClasses>> votes_;  // per region and member
+  std::vector<ClassBits> resolved_;                            // per region: resolved class or none
+  std::vector<std::uint32_t> blobOf_;                          // final run -> blob index
+  std::vector<std::int64_t> blobSums_;                         // per blob: sum of x, sum of y
+  std::vector<std::uint16_t> encodeScratch_;
+  ClassImage filtered_;  // mode filter output
+};
+
+}  // namespace ctab
