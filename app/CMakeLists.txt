@@ -2,9 +2,13 @@
 add_library(ctab_cli STATIC
   cli/command_convert.cpp
   cli/command_info.cpp
+  cli/command_segment.cpp
+  cli/command_bench.cpp
+  cli/frame_input.cpp
+  cli/segment_options.cpp
 )
 target_include_directories(ctab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ctab_cli PUBLIC ctab_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(ctab_cli PUBLIC ctab_core CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 
 add_executable(ctab ctab_main.cpp)
 target_link_libraries(ctab PRIVATE ctab_cli)

@@ -1,3 +1,14 @@
 add_executable(ctab_bench_table_io bench_table_io.cpp)
 target_link_libraries(ctab_bench_table_io PRIVATE ctab_core benchmark::benchmark)
 target_compile_definitions(ctab_bench_table_io PRIVATE CTAB_SHARED_DIR="${CTAB_SHARED_DIR}")
+
+# The synthetic scene is shared with the CLI's and the tests' benchmarks of speed.
+add_library(ctab_bench_scenes STATIC synthetic_scene.cpp cmvision_baseline.cpp)
+target_include_directories(ctab_bench_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ctab_bench_scenes PUBLIC ctab_core)
+
+add_executable(ctab_bench_segmentation bench_segmentation.cpp)
+target_link_libraries(ctab_bench_segmentation PRIVATE ctab_bench_scenes ctab_opencv benchmark::benchmark)
+target_compile_definitions(ctab_bench_segmentation PRIVATE CTAB_SHARED_DIR="${CTAB_SHARED_DIR}")
+# It compares the internal row kernels one by one.
+target_include_directories(ctab_bench_segmentation PRIVATE ${CMAKE_SOURCE_DIR}/core/src)

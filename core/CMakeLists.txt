@@ -5,6 +5,7 @@ add_library(ctab_core STATIC
   src/file_io.cpp
   src/image.cpp
   src/image_io.cpp
+  src/segmentation_io.cpp
   src/table_document.cpp
   src/table_io.cpp
   src/formats/c64_format.cpp

@@ -23,7 +23,7 @@ target_link_libraries(ctab_core_tests PRIVATE ctab_core GTest::gtest_main)
 target_compile_definitions(ctab_core_tests PRIVATE CTAB_SHARED_DIR="${CTAB_SHARED_DIR}")
 gtest_discover_tests(ctab_core_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(ctab_cli_tests cli/test_cli.cpp)
+add_executable(ctab_cli_tests cli/test_cli.cpp cli/test_cli_segment.cpp)
 target_include_directories(ctab_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ctab_cli_tests PRIVATE ctab_core GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(ctab_cli_tests PRIVATE

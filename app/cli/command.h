@@ -20,6 +20,8 @@ struct Command {
 
 Command addInfoCommand(CLI::App& app);
 Command addConvertCommand(CLI::App& app);
+Command addSegmentCommand(CLI::App& app);
+Command addBenchCommand(CLI::App& app);
 
 /// One line on stderr: "ctab: <message>". Returns kExitFailure for `return fail(...)`.
 inline int fail(const std::string& message) {

@@ -3,51 +3,21 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <sys/wait.h>
 
 #include "ctab/formats/ctab_format.h"
 #include "ctab/table_io.h"
 
-#include "test_support.h"
+#include "cli_runner.h"
 
 namespace ctab {
 namespace {
 
 using test::ScratchDir;
 
-struct CliRun {
-  int exitCode = -1;
-  std::string out, err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s)
-    q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+using test::CliRun;
 
 CliRun ctab(const ScratchDir& dir, const std::vector<std::string>& args) {
-  std::string cmd = quote(CTAB_BINARY);
-  for (const auto& a : args)
-    cmd += " " + quote(a);
-  cmd +=
-      " >" + quote(dir.file("stdout.txt")) + " 2>" + quote(dir.file("stderr.txt")) + " </dev/null";
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(dir.file("stdout.txt"));
-  r.err = slurp(dir.file("stderr.txt"));
-  std::filesystem::remove(dir.file("stdout.txt"));
-  std::filesystem::remove(dir.file("stderr.txt"));
-  return r;
+  return test::runCtab(dir, args);
 }
 
 int lineCount(const std::string& s) {

@@ -16,7 +16,6 @@
 #pragma once
 
 #include <array>
-#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -151,24 +150,28 @@ class Segmenter {
   Status segment(const ImageView& image, const ColorTable& table, Segmentation& out);
 
  private:
+  void encodeRows(const ImageView& image, const ColorTable& table, Segmentation& seg);
   void groupAmbiguousRuns(const Segmentation& seg);
   void collectVotes(const Segmentation& seg);
   void resolveRegions();
   void mergeResolvedRuns(Segmentation& seg);
   void applyModeFilter(Segmentation& seg);
-  void collectBlobs(Segmentation& seg, std::chrono::steady_clock::time_point& t);
+  void groupFinalRegions(const Segmentation& seg);
+  void collectBlobs(Segmentation& seg);
 
   SegmenterOptions options_;
-  // Scratch kept between frames.
-  std::vector<std::uint32_t> parent_;    // union-find over runs
-  std::vector<std::uint32_t> regionOf_;  // ambiguous raw run -> its region
-  std::vector<ClassBits> regionClass_;   // per ambiguous region: its raw class
+  // Scratch kept between frames, so that a warmed-up segmenter allocates nothing.
+  std::vector<std::uint16_t> encodeScratch_;
+  std::vector<std::uint32_t> ambiguousRuns_;                   // raw run indices of ambiguous runs
+  std::vector<std::uint32_t> ambiguousRowStart_;               // per row, into ambiguousRuns_
+  std::vector<std::uint32_t> parent_;                          // union-find forest
+  std::vector<std::uint32_t> regionOf_;                        // ambiguous run -> its region
+  std::vector<ClassBits> regionClass_;                         // per region: its raw class
   std::vector<std::array<std::uint32_t, kMaxClasses>> votes_;  // per region and member
   std::vector<ClassBits> resolved_;                            // per region: resolved class or none
-  std::vector<std::uint32_t> blobOf_;                          // final run -> blob index
-  std::vector<std::int64_t> blobSums_;                         // per blob: sum of x, sum of y
-  std::vector<std::uint16_t> encodeScratch_;
-  ClassImage filtered_;  // mode filter output
+  std::vector<std::uint32_t> blobOf_;                          // final run -> blob
+  std::vector<std::int64_t> blobSums_;  // per blob: twice the sum of x, sum of y
+  ClassImage filtered_;                 // mode filter output
 };
 
 }  // namespace ctab

@@ -25,6 +25,8 @@ __attribute__((target("bmi2"))) void ClassifyRow_YCbCr444_BMI2(const std::uint8_
                                                                ClassBits* dst, int width) {
   int x = 0;
   // A 4-byte load at the last pixel would read past the row: that pixel goes the C way.
+  // Unrolled: the loop's own instructions were a third of the work per pixel.
+#pragma GCC unroll 8
   for (; x + 1 < width; ++x, src += 3)
     dst[x] = table[_pext_u32(__builtin_bswap32(load32(src)), 0xFCFCFC00u)];
   if (x < width) dst[x] = table[cellIndex(src[0], src[1], src[2])];

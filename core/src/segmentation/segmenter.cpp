@@ -18,7 +18,7 @@ double lap(Clock::time_point& t) {
   return ms;
 }
 
-// kSingleBit[v] = i when v is exactly {class i}, else -1.
+// kSingleBit.index[v] = i when v is exactly {class i}, else -1.
 struct SingleBitTable {
   std::int8_t index[256];
   constexpr SingleBitTable() : index() {
@@ -30,7 +30,7 @@ struct SingleBitTable {
 };
 constexpr SingleBitTable kSingleBit;
 
-std::uint32_t findRoot(std::vector<std::uint32_t>& parent, std::uint32_t x) {
+std::uint32_t findRoot(std::uint32_t* parent, std::uint32_t x) {
   std::uint32_t root = x;
   while (parent[root] != root)
     root = parent[root];
@@ -43,7 +43,7 @@ std::uint32_t findRoot(std::vector<std::uint32_t>& parent, std::uint32_t x) {
 }
 
 // The smaller index becomes the root, so a region's root is its first run.
-void unite(std::vector<std::uint32_t>& parent, std::uint32_t a, std::uint32_t b) {
+void unite(std::uint32_t* parent, std::uint32_t a, std::uint32_t b) {
   const std::uint32_t ra = findRoot(parent, a), rb = findRoot(parent, b);
   if (ra < rb)
     parent[rb] = ra;
@@ -51,41 +51,26 @@ void unite(std::vector<std::uint32_t>& parent, std::uint32_t a, std::uint32_t b)
     parent[ra] = rb;
 }
 
-// Calls f(i, j) for every run i of the row above and run j of the row below that
-// touch: share a column (reach 0) or a corner too (reach 1, 8-connectivity).
-template <typename F>
-void forEachTouchingPair(const Run* runs, std::size_t aBegin, std::size_t aEnd, std::size_t bBegin,
-                         std::size_t bEnd, int reach, F&& f) {
+// Calls f(i, j) for every element i of the row above [aBegin, aEnd) and j of the row
+// below [bBegin, bEnd) whose runs touch: share a column (reach 0) or also a corner
+// (reach 1, 8-connectivity). runAt maps an element to its run; both rows ascend in x.
+template <typename RunAt, typename F>
+void forEachTouchingPair(std::size_t aBegin, std::size_t aEnd, std::size_t bBegin, std::size_t bEnd,
+                         int reach, RunAt&& runAt, F&& f) {
   std::size_t i = aBegin;
-  for (std::size_t j = bBegin; j < bEnd; ++j) {
-    const Run& b = runs[j];
+  for (std::size_t j = bBegin; j < bEnd && i < aEnd; ++j) {
+    const Run& b = runAt(j);
     // Runs above that end left of b end left of every later b too.
-    while (i < aEnd && runs[i].x1 + reach <= b.x0)
+    while (i < aEnd && runAt(i).x1 + reach <= b.x0)
       ++i;
-    for (std::size_t k = i; k < aEnd && runs[k].x0 < b.x1 + reach; ++k)
+    for (std::size_t k = i; k < aEnd && runAt(k).x0 < b.x1 + reach; ++k)
       f(k, j);
   }
 }
 
-template <typename T>
-void growTo(std::vector<T>& v, std::size_t n) {
+template <typename T, typename A>
+void growTo(std::vector<T, A>& v, std::size_t n) {
   if (v.size() < n) v.resize(n);
-}
-
-void encodeImageRuns(const ClassImage& classes, const detail::RowKernels& kernels,
-                     std::vector<std::uint16_t>& scratch, RunList& out) {
-  const int w = classes.width, h = classes.height;
-  out.runs.resize(static_cast<std::size_t>(w) * h);
-  out.rowStart.resize(static_cast<std::size_t>(h) + 1);
-  growTo(scratch, detail::encodeScratchSize(w));
-  std::uint32_t n = 0;
-  for (int y = 0; y < h; ++y) {
-    out.rowStart[static_cast<std::size_t>(y)] = n;
-    n += kernels.encodeRuns(&classes.pixels[static_cast<std::size_t>(y) * w], w,
-                            static_cast<std::uint16_t>(y), out.runs.data() + n, scratch.data());
-  }
-  out.rowStart[static_cast<std::size_t>(h)] = n;
-  out.runs.resize(n);
 }
 
 }  // namespace
@@ -152,34 +137,11 @@ Status Segmenter::setOptions(const SegmenterOptions& options) {
 Status Segmenter::segment(const ImageView& image, const ColorTable& table, Segmentation& seg) {
   if (Status valid = validate(image); !valid) return valid;
   auto t = Clock::now();
-  const detail::RowKernels& kernels = detail::kernelsFor(options_.kernels);
-  const int w = image.width, h = image.height;
-  seg.width = w;
-  seg.height = h;
+  seg.width = image.width;
+  seg.height = image.height;
   seg.timings = StageTimings{};
-
-  // Pass 1: classify each row, then run-length encode it while it is in the cache.
-  const auto classify = kernels.classifyFor(image.format);
-  ClassImage& raw = seg.rawClasses;
-  raw.width = w;
-  raw.height = h;
-  raw.pixels.resize(static_cast<std::size_t>(w) * h);
-  RunList& rawRuns = seg.rawRuns;
-  rawRuns.runs.resize(static_cast<std::size_t>(w) * h);
-  rawRuns.rowStart.resize(static_cast<std::size_t>(h) + 1);
-  growTo(encodeScratch_, detail::encodeScratchSize(w));
-  std::uint32_t n = 0;
-  for (int y = 0; y < h; ++y) {
-    ClassBits* row = &raw.pixels[static_cast<std::size_t>(y) * w];
-    classify(image.row(y), table.data(), row, w);
-    rawRuns.rowStart[static_cast<std::size_t>(y)] = n;
-    n += kernels.encodeRuns(row, w, static_cast<std::uint16_t>(y), rawRuns.runs.data() + n,
-                            encodeScratch_.data());
-  }
-  rawRuns.rowStart[static_cast<std::size_t>(h)] = n;
-  rawRuns.runs.resize(n);
+  encodeRows(image, table, seg);
   seg.timings.classify = lap(t);
-
   switch (options_.mode) {
     case SegmentationMode::Ambiguous:
       groupAmbiguousRuns(seg);
@@ -198,68 +160,124 @@ Status Segmenter::segment(const ImageView& image, const ColorTable& table, Segme
       seg.timings.resolve = lap(t);
       break;
   }
-  collectBlobs(seg, t);
+  groupFinalRegions(seg);
+  seg.timings.merge = lap(t);
+  collectBlobs(seg);
+  seg.timings.blobs = lap(t);
   return {};
 }
 
-// Pass 2: runs of equal ambiguous class that share a column form a region.
+// Pass 1: classify each row, run-length encode it while it is in the cache, and note
+// which runs are ambiguous (the only ones passes 2 to 4 look at).
+void Segmenter::encodeRows(const ImageView& image, const ColorTable& table, Segmentation& seg) {
+  const detail::RowKernels& kernels = detail::kernelsFor(options_.kernels);
+  const auto classify = kernels.classifyFor(image.format);
+  const int w = image.width, h = image.height;
+  const std::size_t pixels = static_cast<std::size_t>(w) * h;
+  ClassImage& raw = seg.rawClasses;
+  raw.width = w;
+  raw.height = h;
+  raw.pixels.resize(pixels);
+  RunList& rr = seg.rawRuns;
+  rr.runs.resize(pixels);  // at most one run per pixel; left uninitialised
+  rr.rowStart.resize(static_cast<std::size_t>(h) + 1);
+  growTo(encodeScratch_, detail::encodeScratchSize(w));
+  growTo(ambiguousRuns_, pixels);
+  ambiguousRowStart_.resize(static_cast<std::size_t>(h) + 1);
+  std::uint32_t n = 0, m = 0;
+  Run* runs = rr.runs.data();
+  std::uint32_t* ambiguous = ambiguousRuns_.data();
+  for (int y = 0; y < h; ++y) {
+    ClassBits* row = &raw.pixels[static_cast<std::size_t>(y) * w];
+    classify(image.row(y), table.data(), row, w);
+    rr.rowStart[static_cast<std::size_t>(y)] = n;
+    ambiguousRowStart_[static_cast<std::size_t>(y)] = m;
+    const std::uint32_t end = n + kernels.encodeRuns(row, w, static_cast<std::uint16_t>(y),
+                                                     runs + n, encodeScratch_.data());
+    for (; n < end; ++n) {  // branch-free append
+      ambiguous[m] = n;
+      m += isAmbiguous(runs[n].cls);
+    }
+  }
+  rr.rowStart[static_cast<std::size_t>(h)] = n;
+  ambiguousRowStart_[static_cast<std::size_t>(h)] = m;
+  rr.runs.resize(n);
+}
+
+// Pass 2: ambiguous runs of equal class that share a column form a region. The forest
+// is over positions in ambiguousRuns_, which keep the runs' order.
 void Segmenter::groupAmbiguousRuns(const Segmentation& seg) {
-  const RunList& rr = seg.rawRuns;
-  const Run* runs = rr.runs.data();
-  const std::size_t n = rr.runs.size();
-  growTo(parent_, n);
-  for (std::uint32_t i = 0; i < n; ++i)
-    parent_[i] = i;
-  for (int y = 1; y < seg.height; ++y)
-    forEachTouchingPair(runs, rr.rowBegin(y - 1), rr.rowEnd(y - 1), rr.rowBegin(y), rr.rowEnd(y), 0,
-                        [&](std::size_t a, std::size_t b) {
-                          if (runs[a].cls == runs[b].cls && isAmbiguous(runs[a].cls))
-                            unite(parent_, static_cast<std::uint32_t>(a),
-                                  static_cast<std::uint32_t>(b));
-                        });
+  const Run* runs = seg.rawRuns.runs.data();
+  const std::uint32_t* ambiguous = ambiguousRuns_.data();
+  const std::size_t m = ambiguousRowStart_[static_cast<std::size_t>(seg.height)];
+  growTo(parent_, m);
+  std::uint32_t* parent = parent_.data();
+  for (std::uint32_t k = 0; k < m; ++k)
+    parent[k] = k;
+  auto runAt = [&](std::size_t k) -> const Run& { return runs[ambiguous[k]]; };
+  for (int y = 1; y < seg.height; ++y) {
+    const std::size_t a0 = ambiguousRowStart_[static_cast<std::size_t>(y - 1)];
+    const std::size_t b0 = ambiguousRowStart_[static_cast<std::size_t>(y)];
+    const std::size_t b1 = ambiguousRowStart_[static_cast<std::size_t>(y + 1)];
+    forEachTouchingPair(a0, b0, b0, b1, 0, runAt, [&](std::size_t a, std::size_t b) {
+      if (runAt(a).cls == runAt(b).cls)
+        unite(parent, static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b));
+    });
+  }
   // Number the regions in the order of their roots (their first runs).
-  growTo(regionOf_, n);
+  growTo(regionOf_, m);
   regionClass_.clear();
-  for (std::uint32_t i = 0; i < n; ++i) {
-    if (!isAmbiguous(runs[i].cls)) continue;
-    const std::uint32_t root = findRoot(parent_, i);
-    if (root == i) {
-      regionOf_[i] = static_cast<std::uint32_t>(regionClass_.size());
-      regionClass_.push_back(runs[i].cls);
+  for (std::uint32_t k = 0; k < m; ++k) {
+    const std::uint32_t root = findRoot(parent, k);
+    if (root == k) {
+      regionOf_[k] = static_cast<std::uint32_t>(regionClass_.size());
+      regionClass_.push_back(runAt(k).cls);
     } else {
-      regionOf_[i] = regionOf_[root];
+      regionOf_[k] = regionOf_[root];
     }
   }
 }
 
 // Pass 3: every 4-neighbour pair (pixel of a region, pixel of exactly one member
-// class) is one vote, counted per edge.
+// class) is one vote, counted per edge: the runs beside, above and below each
+// ambiguous run, by how many columns they share with it.
 void Segmenter::collectVotes(const Segmentation& seg) {
   const RunList& rr = seg.rawRuns;
   const Run* runs = rr.runs.data();
   votes_.assign(regionClass_.size(), {});
-  auto vote = [&](std::size_t region, ClassBits regionClass, ClassBits neighbour, int count) {
+  auto vote = [&](std::uint32_t region, ClassBits regionClass, ClassBits neighbour,
+                  std::uint32_t count) {
     const int bit = kSingleBit.index[neighbour];
     if (bit >= 0 && (regionClass & neighbour))
-      votes_[region][static_cast<std::size_t>(bit)] += static_cast<std::uint32_t>(count);
+      votes_[region][static_cast<std::size_t>(bit)] += count;
+  };
+  // Adds the votes of row `other`'s runs that share columns with r; `from` only moves
+  // right, as the ambiguous runs of a row do.
+  auto voteFromRow = [&](const Run& r, std::uint32_t region, std::size_t& from, std::size_t end) {
+    while (from < end && runs[from].x1 <= r.x0)
+      ++from;
+    for (std::size_t q = from; q < end && runs[q].x0 < r.x1; ++q) {
+      const int overlap = std::min(r.x1, runs[q].x1) - std::max(r.x0, runs[q].x0);
+      vote(region, r.cls, runs[q].cls, static_cast<std::uint32_t>(overlap));
+    }
   };
   for (int y = 0; y < seg.height; ++y) {
+    const std::size_t k0 = ambiguousRowStart_[static_cast<std::size_t>(y)];
+    const std::size_t k1 = ambiguousRowStart_[static_cast<std::size_t>(y + 1)];
+    if (k0 == k1) continue;
     const std::size_t begin = rr.rowBegin(y), end = rr.rowEnd(y);
-    for (std::size_t i = begin; i < end; ++i) {  // left and right in the same row
+    std::size_t above = y > 0 ? rr.rowBegin(y - 1) : 0, aboveEnd = y > 0 ? begin : 0;
+    std::size_t below = y + 1 < seg.height ? end : 0;
+    const std::size_t belowEnd = y + 1 < seg.height ? rr.rowEnd(y + 1) : 0;
+    for (std::size_t k = k0; k < k1; ++k) {
+      const std::size_t i = ambiguousRuns_[k];
       const Run& r = runs[i];
-      if (!isAmbiguous(r.cls)) continue;
-      if (i > begin && runs[i - 1].x1 == r.x0) vote(regionOf_[i], r.cls, runs[i - 1].cls, 1);
-      if (i + 1 < end && runs[i + 1].x0 == r.x1) vote(regionOf_[i], r.cls, runs[i + 1].cls, 1);
+      const std::uint32_t region = regionOf_[k];
+      if (i > begin && runs[i - 1].x1 == r.x0) vote(region, r.cls, runs[i - 1].cls, 1);
+      if (i + 1 < end && runs[i + 1].x0 == r.x1) vote(region, r.cls, runs[i + 1].cls, 1);
+      voteFromRow(r, region, above, aboveEnd);
+      voteFromRow(r, region, below, belowEnd);
     }
-    if (y == 0) continue;
-    forEachTouchingPair(runs, rr.rowBegin(y - 1), rr.rowEnd(y - 1), begin, end, 0,
-                        [&](std::size_t a, std::size_t b) {  // above and below
-                          const Run &ra = runs[a], &rb = runs[b];
-                          if (ra.cls == rb.cls) return;
-                          const int overlap = std::min(ra.x1, rb.x1) - std::max(ra.x0, rb.x0);
-                          if (isAmbiguous(rb.cls)) vote(regionOf_[b], rb.cls, ra.cls, overlap);
-                          if (isAmbiguous(ra.cls)) vote(regionOf_[a], ra.cls, rb.cls, overlap);
-                        });
   }
 }
 
@@ -288,18 +306,19 @@ void Segmenter::mergeResolvedRuns(Segmentation& seg) {
   RunList& out = seg.runs;
   out.runs.resize(rr.runs.size());
   out.rowStart.resize(static_cast<std::size_t>(seg.height) + 1);
-  std::size_t n = 0;
+  Run* dst = out.runs.data();
+  std::size_t n = 0, k = 0;  // k walks the ambiguous runs, which come in the same order
   for (int y = 0; y < seg.height; ++y) {
     const std::size_t rowBegin = n;
     out.rowStart[static_cast<std::size_t>(y)] = static_cast<std::uint32_t>(n);
     for (std::size_t i = rr.rowBegin(y); i < rr.rowEnd(y); ++i) {
       Run r = rr.runs[i];
-      if (isAmbiguous(r.cls)) r.cls = resolved_[regionOf_[i]];
+      if (isAmbiguous(r.cls)) r.cls = resolved_[regionOf_[k++]];
       if (r.cls == 0) continue;
-      if (n > rowBegin && out.runs[n - 1].x1 == r.x0 && out.runs[n - 1].cls == r.cls)
-        out.runs[n - 1].x1 = r.x1;
+      if (n > rowBegin && dst[n - 1].x1 == r.x0 && dst[n - 1].cls == r.cls)
+        dst[n - 1].x1 = r.x1;
       else
-        out.runs[n++] = r;
+        dst[n++] = r;
     }
   }
   out.rowStart[static_cast<std::size_t>(seg.height)] = static_cast<std::uint32_t>(n);
@@ -311,90 +330,107 @@ void Segmenter::mergeResolvedRuns(Segmentation& seg) {
 // tie), else none; raw pixels only, in one round.
 void Segmenter::applyModeFilter(Segmentation& seg) {
   const ClassImage& raw = seg.rawClasses;
-  filtered_ = raw;
+  filtered_.width = raw.width;
+  filtered_.height = raw.height;
+  filtered_.pixels = raw.pixels;
   const int w = seg.width, h = seg.height;
-  for (const Run& r : seg.rawRuns.runs) {
-    if (!isAmbiguous(r.cls)) continue;
+  for (std::size_t k = 0; k < ambiguousRowStart_[static_cast<std::size_t>(h)]; ++k) {
+    const Run& r = seg.rawRuns.runs[ambiguousRuns_[k]];
     for (int x = r.x0; x < r.x1; ++x) {
       std::uint32_t counts[kMaxClasses] = {};
-      for (int dy = -1; dy <= 1; ++dy) {
-        const int yy = r.y + dy;
-        if (yy < 0 || yy >= h) continue;
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int xx = x + dx;
-          if (xx < 0 || xx >= w) continue;
+      for (int yy = std::max(0, r.y - 1); yy <= std::min(h - 1, r.y + 1); ++yy)
+        for (int xx = std::max(0, x - 1); xx <= std::min(w - 1, x + 1); ++xx) {
           const ClassBits q = raw.at(xx, yy);
           const int bit = kSingleBit.index[q];
           if (bit >= 0 && (q & r.cls)) ++counts[bit];
         }
-      }
       int best = 0;
       for (int c = 1; c < kMaxClasses; ++c)
         if (counts[c] > counts[best]) best = c;
       filtered_.at(x, r.y) = counts[best] > 0 ? static_cast<ClassBits>(1u << best) : ClassBits{0};
     }
   }
-  encodeImageRuns(filtered_, detail::kernelsFor(options_.kernels), encodeScratch_, seg.runs);
+  const detail::RowKernels& kernels = detail::kernelsFor(options_.kernels);
+  RunList& out = seg.runs;
+  out.runs.resize(static_cast<std::size_t>(w) * h);
+  out.rowStart.resize(static_cast<std::size_t>(h) + 1);
+  std::uint32_t n = 0;
+  for (int y = 0; y < h; ++y) {
+    out.rowStart[static_cast<std::size_t>(y)] = n;
+    n += kernels.encodeRuns(&filtered_.pixels[static_cast<std::size_t>(y) * w], w,
+                            static_cast<std::uint16_t>(y), out.runs.data() + n,
+                            encodeScratch_.data());
+  }
+  out.rowStart[static_cast<std::size_t>(h)] = n;
+  out.runs.resize(n);
 }
 
-// Pass 5b and 6: final regions of equal class, then one blob per region.
-void Segmenter::collectBlobs(Segmentation& seg, std::chrono::steady_clock::time_point& t) {
+// Pass 5b: final regions, runs of equal class that touch in successive rows.
+void Segmenter::groupFinalRegions(const Segmentation& seg) {
   const RunList& fr = seg.runs;
   const Run* runs = fr.runs.data();
   const std::size_t n = fr.runs.size();
   const int reach = options_.connectivity == 8 ? 1 : 0;
   growTo(parent_, n);
+  std::uint32_t* parent = parent_.data();
   for (std::uint32_t i = 0; i < n; ++i)
-    parent_[i] = i;
+    parent[i] = i;
+  auto runAt = [runs](std::size_t i) -> const Run& { return runs[i]; };
   for (int y = 1; y < seg.height; ++y)
-    forEachTouchingPair(runs, fr.rowBegin(y - 1), fr.rowEnd(y - 1), fr.rowBegin(y), fr.rowEnd(y),
-                        reach, [&](std::size_t a, std::size_t b) {
+    forEachTouchingPair(fr.rowBegin(y - 1), fr.rowEnd(y - 1), fr.rowBegin(y), fr.rowEnd(y), reach,
+                        runAt, [&](std::size_t a, std::size_t b) {
                           if (runs[a].cls == runs[b].cls)
-                            unite(parent_, static_cast<std::uint32_t>(a),
+                            unite(parent, static_cast<std::uint32_t>(a),
                                   static_cast<std::uint32_t>(b));
                         });
-  seg.timings.merge = lap(t);
+}
 
-  seg.blobs.clear();
+// Pass 6: one blob per final region, its statistics summed over its runs.
+void Segmenter::collectBlobs(Segmentation& seg) {
+  const Run* runs = seg.runs.runs.data();
+  const std::size_t n = seg.runs.runs.size();
+  std::uint32_t* parent = parent_.data();
+  std::vector<Blob>& blobs = seg.blobs;
+  blobs.clear();
   blobSums_.clear();
   growTo(blobOf_, n);
   for (std::uint32_t i = 0; i < n; ++i) {
     const Run& r = runs[i];
-    const std::uint32_t root = findRoot(parent_, i);
-    if (root == i) {  // roots come first: a region's root is its first run
-      blobOf_[i] = static_cast<std::uint32_t>(seg.blobs.size());
-      Blob b;
+    const std::uint32_t root = findRoot(parent, i);
+    std::uint32_t id;
+    if (root == i) {  // a region's root is its first run, so it comes first
+      id = static_cast<std::uint32_t>(blobs.size());
+      Blob& b = blobs.emplace_back();
       b.cls = r.cls;
       b.x0 = r.x0;
       b.x1 = r.x1 - 1;
-      b.y0 = b.y1 = r.y;
-      seg.blobs.push_back(b);
+      b.y0 = r.y;
       blobSums_.push_back(0);
       blobSums_.push_back(0);
     } else {
-      blobOf_[i] = blobOf_[root];
+      id = blobOf_[root];
     }
-    const std::uint32_t id = blobOf_[i];
-    Blob& b = seg.blobs[id];
-    const std::int64_t len = r.length();
-    b.area += static_cast<std::uint32_t>(len);
+    blobOf_[i] = id;
+    Blob& b = blobs[id];
+    const std::int64_t length = r.length();
+    b.area += static_cast<std::uint32_t>(length);
     b.runs += 1;
     b.x0 = std::min<int>(b.x0, r.x0);
     b.x1 = std::max<int>(b.x1, r.x1 - 1);
-    b.y1 = r.y;                                                               // rows come in order
-    blobSums_[2 * id] += (static_cast<std::int64_t>(r.x0) + r.x1 - 1) * len;  // twice the sum of x
-    blobSums_[2 * id + 1] += static_cast<std::int64_t>(r.y) * len;
+    b.y1 = r.y;  // rows come in order
+    blobSums_[2 * id] += (static_cast<std::int64_t>(r.x0) + r.x1 - 1) * length;
+    blobSums_[2 * id + 1] += static_cast<std::int64_t>(r.y) * length;
   }
   std::size_t kept = 0;
-  for (std::size_t id = 0; id < seg.blobs.size(); ++id) {
-    Blob b = seg.blobs[id];
+  for (std::size_t id = 0; id < blobs.size(); ++id) {
+    Blob& b = blobs[id];
     if (b.area < static_cast<std::uint32_t>(options_.minArea)) continue;
     b.cx = static_cast<double>(blobSums_[2 * id]) / (2.0 * b.area);
     b.cy = static_cast<double>(blobSums_[2 * id + 1]) / b.area;
-    seg.blobs[kept++] = b;
+    if (kept != id) blobs[kept] = b;
+    ++kept;
   }
-  seg.blobs.resize(kept);
-  seg.timings.blobs = lap(t);
+  blobs.resize(kept);
 }
 
 }  // namespace ctab

@@ -1,0 +1,228 @@
+// Segmentation speed: classify-only, every mode, the CMVision design and OpenCV's
+// connected components, on the synthetic field scene (640x480, also half ambiguous
+// and 1280x960) and on B-Human's 160 real Nao frames when ../shared is present.
+#include <benchmark/benchmark.h>
+#include <filesystem>
+#include <map>
+#include <opencv2/imgproc.hpp>
+
+#include "ctab/image_io.h"
+#include "ctab/segmentation.h"
+#include "ctab/table_io.h"
+
+#include "cmvision_baseline.h"
+#include "segmentation/row_kernels.h"
+#include "synthetic_scene.h"
+
+namespace {
+
+using namespace ctab;
+
+struct Frames {
+  ColorTable table;
+  std::vector<LoadedImage> images;
+};
+
+const bench::SyntheticScene& scene(int scale, bool halfAmbiguous) {
+  static std::map<std::pair<int, bool>, bench::SyntheticScene> cache;
+  auto key = std::make_pair(scale, halfAmbiguous);
+  auto it = cache.find(key);
+  if (it == cache.end()) it = cache.emplace(key, bench::makeFieldScene(scale, halfAmbiguous)).first;
+  return it->second;
+}
+
+const Frames& naoFrames() {
+  static const Frames frames = [] {
+    Frames f;
+    const std::filesystem::path dir =
+        std::filesystem::path(CTAB_SHARED_DIR) / "data/bhuman2009-nao";
+    auto table = loadTable((dir / "coltable.c64").string());
+    if (!table.ok()) return f;
+    f.table = table->table;
+    std::vector<std::filesystem::path> paths;
+    for (const auto& e : std::filesystem::directory_iterator(dir / "frames"))
+      paths.push_back(e.path());
+    std::sort(paths.begin(), paths.end());
+    for (const auto& p : paths) {
+      auto img = loadRawImage(p.string(), PixelFormat::YuyvMacroPixel, 320, 240);
+      if (img.ok()) f.images.push_back(std::move(img.value()));
+    }
+    return f;
+  }();
+  return frames;
+}
+
+void reportStages(benchmark::State& state, const StageTimings& sum, std::int64_t frames) {
+  const auto names = StageTimings::names();
+  const auto values = sum.values();
+  for (int i = 0; i < StageTimings::kStages; ++i)
+    state.counters[std::string(names[static_cast<std::size_t>(i)]) + "_ms"] =
+        values[static_cast<std::size_t>(i)] / static_cast<double>(frames);
+}
+
+void accumulate(StageTimings& sum, const StageTimings& t) {
+  sum.classify += t.classify;
+  sum.group += t.group;
+  sum.vote += t.vote;
+  sum.resolve += t.resolve;
+  sum.merge += t.merge;
+  sum.blobs += t.blobs;
+}
+
+SegmentationMode modeOf(std::int64_t i) {
+  return static_cast<SegmentationMode>(i);
+}
+
+// Arguments: mode, scale, half ambiguous, kernels (0 best, 1 portable).
+void BM_Segment_Scene(benchmark::State& state) {
+  const auto& s = scene(static_cast<int>(state.range(1)), state.range(2) != 0);
+  SegmenterOptions options;
+  options.mode = modeOf(state.range(0));
+  options.kernels = state.range(3) ? KernelChoice::Portable : KernelChoice::Best;
+  Segmenter segmenter(options);
+  Segmentation seg;
+  StageTimings sum;
+  for (auto _ : state) {
+    (void)segmenter.segment(s.image.view(), s.table, seg);
+    accumulate(sum, seg.timings);
+    benchmark::DoNotOptimize(seg.blobs.data());
+  }
+  reportStages(state, sum, state.iterations());
+  state.counters["blobs"] = static_cast<double>(seg.blobs.size());
+  state.counters["runs"] = static_cast<double>(seg.rawRuns.runs.size());
+  state.SetLabel(std::string(modeName(options.mode)) + " " + kernelName(options.kernels));
+}
+
+void sceneArgs(benchmark::internal::Benchmark* b) {
+  for (int mode = 0; mode < 3; ++mode)
+    b->Args({mode, 1, 0, 0});
+  for (int mode = 0; mode < 3; ++mode)
+    b->Args({mode, 1, 1, 0});
+  for (int mode = 0; mode < 2; ++mode)
+    b->Args({mode, 1, 0, 1});
+  for (int mode = 0; mode < 2; ++mode)
+    b->Args({mode, 2, 0, 0});
+  b->ArgNames({"mode", "scale", "half_ambiguous", "portable"});
+}
+BENCHMARK(BM_Segment_Scene)->Apply(sceneArgs)->Unit(benchmark::kMicrosecond);
+
+// Arguments: scale, half ambiguous, kernels.
+void BM_ClassifyOnly_Scene(benchmark::State& state) {
+  const auto& s = scene(static_cast<int>(state.range(0)), state.range(1) != 0);
+  const KernelChoice kernels = state.range(2) ? KernelChoice::Portable : KernelChoice::Best;
+  ClassImage out;
+  for (auto _ : state) {
+    classifyImage(s.image.view(), s.table, out, kernels);
+    benchmark::DoNotOptimize(out.pixels.data());
+  }
+  state.SetLabel(kernelName(kernels));
+}
+BENCHMARK(BM_ClassifyOnly_Scene)
+    ->Args({1, 0, 0})
+    ->Args({1, 0, 1})
+    ->Args({1, 1, 0})
+    ->Args({2, 0, 0})
+    ->ArgNames({"scale", "half_ambiguous", "portable"})
+    ->Unit(benchmark::kMicrosecond);
+
+// Each supported kernel set's classification of the scene, to compare the paths.
+void BM_ClassifyKernels_Scene(benchmark::State& state) {
+  const auto sets = detail::supportedKernels();
+  if (static_cast<std::size_t>(state.range(0)) >= sets.size()) {
+    state.SkipWithError("kernel set not supported on this CPU");
+    return;
+  }
+  const detail::RowKernels& k = *sets[static_cast<std::size_t>(state.range(0))];
+  const auto& s = scene(1, false);
+  const ImageView view = s.image.view();
+  ClassImage out(view.width, view.height);
+  for (auto _ : state) {
+    for (int y = 0; y < view.height; ++y)
+      k.classifyYCbCr444(view.row(y), s.table.data(),
+                         &out.pixels[static_cast<std::size_t>(y) * view.width], view.width);
+    benchmark::DoNotOptimize(out.pixels.data());
+  }
+  state.SetLabel(k.name);
+}
+BENCHMARK(BM_ClassifyKernels_Scene)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
+
+void BM_CMVisionDesign_Scene(benchmark::State& state) {
+  const auto& s = scene(static_cast<int>(state.range(0)), false);
+  bench::CmvisionBaseline cmv;
+  for (auto _ : state) {
+    cmv.process(s.image.view(), s.table);
+    benchmark::DoNotOptimize(cmv.regions().data());
+  }
+  state.counters["regions"] = static_cast<double>(cmv.regions().size());
+}
+BENCHMARK(BM_CMVisionDesign_Scene)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+
+// OpenCV: the classified image, then connectedComponentsWithStats once per class.
+void BM_OpenCVComponents_Scene(benchmark::State& state) {
+  const auto& s = scene(static_cast<int>(state.range(0)), false);
+  ClassImage classes;
+  cv::Mat mask, labels, stats, centroids;
+  int components = 0;
+  for (auto _ : state) {
+    classifyImage(s.image.view(), s.table, classes);
+    const cv::Mat img(classes.height, classes.width, CV_8UC1, classes.pixels.data());
+    components = 0;
+    for (int c = 0; c < s.classes.size(); ++c) {
+      cv::compare(img, cv::Scalar(1 << c), mask, cv::CMP_EQ);
+      components += cv::connectedComponentsWithStats(mask, labels, stats, centroids, 4, CV_32S) - 1;
+    }
+    benchmark::DoNotOptimize(components);
+  }
+  state.counters["blobs"] = components;
+}
+BENCHMARK(BM_OpenCVComponents_Scene)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// B-Human's real frames, one per iteration in turn: argument mode, kernels.
+void BM_Segment_Nao(benchmark::State& state) {
+  const Frames& f = naoFrames();
+  if (f.images.empty()) {
+    state.SkipWithError("../shared/data/bhuman2009-nao absent");
+    return;
+  }
+  SegmenterOptions options;
+  options.mode = modeOf(state.range(0));
+  options.kernels = state.range(1) ? KernelChoice::Portable : KernelChoice::Best;
+  Segmenter segmenter(options);
+  Segmentation seg;
+  StageTimings sum;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    (void)segmenter.segment(f.images[i].view, f.table, seg);
+    accumulate(sum, seg.timings);
+    i = (i + 1) % f.images.size();
+  }
+  reportStages(state, sum, state.iterations());
+  state.SetLabel(std::string(modeName(options.mode)) + " " + kernelName(options.kernels));
+}
+BENCHMARK(BM_Segment_Nao)
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({0, 1})
+    ->ArgNames({"mode", "portable"})
+    ->Unit(benchmark::kMicrosecond);
+
+void BM_ClassifyOnly_Nao(benchmark::State& state) {
+  const Frames& f = naoFrames();
+  if (f.images.empty()) {
+    state.SkipWithError("../shared/data/bhuman2009-nao absent");
+    return;
+  }
+  ClassImage out;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    classifyImage(f.images[i].view, f.table, out);
+    benchmark::DoNotOptimize(out.pixels.data());
+    i = (i + 1) % f.images.size();
+  }
+}
+BENCHMARK(BM_ClassifyOnly_Nao)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,49 @@
+// Runs the ctab binary as a script would: arguments, exit code, stdout and stderr.
+#pragma once
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <vector>
+
+#include "test_support.h"
+
+namespace ctab::test {
+
+struct CliRun {
+  int exitCode = -1;
+  std::string out, err;
+};
+
+inline std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+inline std::string shellQuote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s)
+    q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+inline CliRun runCtab(const ScratchDir& dir, const std::vector<std::string>& args) {
+  std::string cmd = shellQuote(CTAB_BINARY);
+  for (const auto& a : args)
+    cmd += " " + shellQuote(a);
+  cmd += " >" + shellQuote(dir.file("stdout.txt")) + " 2>" + shellQuote(dir.file("stderr.txt")) +
+         " </dev/null";
+  const int status = std::system(cmd.c_str());
+  CliRun r;
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = readText(dir.file("stdout.txt"));
+  r.err = readText(dir.file("stderr.txt"));
+  std::filesystem::remove(dir.file("stdout.txt"));
+  std::filesystem::remove(dir.file("stderr.txt"));
+  return r;
+}
+
+}  // namespace ctab::test
