@@ -63,6 +63,12 @@ run_demo() {
     "$ctab" convert "$bhuman" "$out/bhuman2009.ctab"
     "$ctab" info "$out/bhuman2009.ctab"
     ls -l "$bhuman" "$out/bhuman2009.ctab"
+    echo
+    echo "== Segmenting B-Human's Nao frames with it (outputs in $out/segmented/)"
+    "$ctab" segment --table "$bhuman" --raw yuyv-macro --size 320x240 --out "$out/segmented" \
+      ../shared/data/bhuman2009-nao/frames/*.yuyv
+    "$ctab" bench --table "$bhuman" --raw yuyv-macro --size 320x240 --rounds 5 \
+      ../shared/data/bhuman2009-nao/frames/00*.yuyv
   fi
   echo
   echo "Tables written to $out/. See '$ctab --help' for more."

@@ -14,6 +14,7 @@ add_executable(ctab_core_tests
   core/test_image.cpp
   core/test_row_kernels.cpp
   core/test_segmentation.cpp
+  core/test_segmentation_allocations.cpp
   core/segmentation_reference.cpp
 )
 # The row kernels are internal to the core; their tests reach into core/src.

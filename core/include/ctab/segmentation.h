@@ -156,7 +156,7 @@ class Segmenter {
   void resolveRegions();
   void mergeResolvedRuns(Segmentation& seg);
   void applyModeFilter(Segmentation& seg);
-  void groupFinalRegions(const Segmentation& seg);
+  void labelFinalRegions(const Segmentation& seg);
   void collectBlobs(Segmentation& seg);
 
   SegmenterOptions options_;
@@ -169,9 +169,20 @@ class Segmenter {
   std::vector<ClassBits> regionClass_;                         // per region: its raw class
   std::vector<std::array<std::uint32_t, kMaxClasses>> votes_;  // per region and member
   std::vector<ClassBits> resolved_;                            // per region: resolved class or none
-  std::vector<std::uint32_t> blobOf_;                          // final run -> blob
-  std::vector<std::int64_t> blobSums_;  // per blob: twice the sum of x, sum of y
-  ClassImage filtered_;                 // mode filter output
+  struct LabelStats {  // a provisional label's share of a final region
+    std::uint32_t area, runs;
+    int x0, x1, y0, y1;
+    std::int64_t twiceSumX, sumY;
+    ClassBits cls;
+  };
+  std::vector<std::uint32_t> labelOf_;  // final run -> its provisional label
+  // Sized to the runs and written in place: built on the stack and copied, a
+  // LabelStats cost a store-forwarding stall per new label.
+  std::vector<std::uint32_t, UninitializedAllocator<std::uint32_t>> labelParent_;
+  std::vector<LabelStats, UninitializedAllocator<LabelStats>> labelStats_;
+  std::uint32_t labelCount_ = 0;
+  bool unitedLabels_ = false;
+  ClassImage filtered_;  // mode filter output
 };
 
 }  // namespace ctab

@@ -160,7 +160,7 @@ Status Segmenter::segment(const ImageView& image, const ColorTable& table, Segme
       seg.timings.resolve = lap(t);
       break;
   }
-  groupFinalRegions(seg);
+  labelFinalRegions(seg);
   seg.timings.merge = lap(t);
   collectBlobs(seg);
   seg.timings.blobs = lap(t);
@@ -186,6 +186,8 @@ void Segmenter::encodeRows(const ImageView& image, const ColorTable& table, Segm
   ambiguousRowStart_.resize(static_cast<std::size_t>(h) + 1);
   std::uint32_t n = 0, m = 0;
   Run* runs = rr.runs.data();
+  // Plain regions keep ambiguous runs as they are: only the other modes need the list.
+  const bool listAmbiguous = options_.mode != SegmentationMode::Plain;
   std::uint32_t* ambiguous = ambiguousRuns_.data();
   for (int y = 0; y < h; ++y) {
     ClassBits* row = &raw.pixels[static_cast<std::size_t>(y) * w];
@@ -194,6 +196,10 @@ void Segmenter::encodeRows(const ImageView& image, const ColorTable& table, Segm
     ambiguousRowStart_[static_cast<std::size_t>(y)] = m;
     const std::uint32_t end = n + kernels.encodeRuns(row, w, static_cast<std::uint16_t>(y),
                                                      runs + n, encodeScratch_.data());
+    if (!listAmbiguous) {
+      n = end;
+      continue;
+    }
     for (; n < end; ++n) {  // branch-free append
       ambiguous[m] = n;
       m += isAmbiguous(runs[n].cls);
@@ -304,6 +310,10 @@ void Segmenter::resolveRegions() {
 void Segmenter::mergeResolvedRuns(Segmentation& seg) {
   const RunList& rr = seg.rawRuns;
   RunList& out = seg.runs;
+  if (regionClass_.empty()) {  // nothing to resolve: the raw runs are already maximal
+    out = rr;
+    return;
+  }
   out.runs.resize(rr.runs.size());
   out.rowStart.resize(static_cast<std::size_t>(seg.height) + 1);
   Run* dst = out.runs.data();
@@ -365,72 +375,105 @@ void Segmenter::applyModeFilter(Segmentation& seg) {
   out.runs.resize(n);
 }
 
-// Pass 5b: final regions, runs of equal class that touch in successive rows.
-void Segmenter::groupFinalRegions(const Segmentation& seg) {
+// Pass 5b: final regions in one sweep over the runs. Each run takes the label of the
+// first equal run above that it touches (or a new one), labels that meet are united,
+// and each label sums its runs' statistics; the smaller label stays the root, so a
+// region's root label is that of its first run.
+void Segmenter::labelFinalRegions(const Segmentation& seg) {
   const RunList& fr = seg.runs;
   const Run* runs = fr.runs.data();
-  const std::size_t n = fr.runs.size();
   const int reach = options_.connectivity == 8 ? 1 : 0;
-  growTo(parent_, n);
-  std::uint32_t* parent = parent_.data();
-  for (std::uint32_t i = 0; i < n; ++i)
-    parent[i] = i;
-  auto runAt = [runs](std::size_t i) -> const Run& { return runs[i]; };
-  for (int y = 1; y < seg.height; ++y)
-    forEachTouchingPair(fr.rowBegin(y - 1), fr.rowEnd(y - 1), fr.rowBegin(y), fr.rowEnd(y), reach,
-                        runAt, [&](std::size_t a, std::size_t b) {
-                          if (runs[a].cls == runs[b].cls)
-                            unite(parent, static_cast<std::uint32_t>(a),
-                                  static_cast<std::uint32_t>(b));
-                        });
+  growTo(labelOf_, fr.runs.size());
+  growTo(labelParent_, fr.runs.size());
+  growTo(labelStats_, fr.runs.size());
+  std::uint32_t* labelOf = labelOf_.data();
+  std::uint32_t* parent = labelParent_.data();
+  LabelStats* stats = labelStats_.data();
+  std::uint32_t labels = 0;
+  unitedLabels_ = false;
+  constexpr std::uint32_t kNoLabel = ~0u;
+  for (int y = 0; y < seg.height; ++y) {
+    std::size_t above = y > 0 ? fr.rowBegin(y - 1) : 0;
+    const std::size_t aboveEnd = y > 0 ? fr.rowBegin(y) : 0;
+    for (std::size_t j = fr.rowBegin(y); j < fr.rowEnd(y); ++j) {
+      const Run& r = runs[j];
+      std::uint32_t label = kNoLabel;
+      while (above < aboveEnd && runs[above].x1 + reach <= r.x0)
+        ++above;
+      for (std::size_t k = above; k < aboveEnd && runs[k].x0 < r.x1 + reach; ++k) {
+        if (runs[k].cls != r.cls) continue;
+        if (label == kNoLabel)
+          label = labelOf[k];
+        else if (labelOf[k] != label) {
+          unite(parent, label, labelOf[k]);
+          unitedLabels_ = true;
+        }
+      }
+      const std::int64_t length = r.length();
+      const std::int64_t twiceSumX = (static_cast<std::int64_t>(r.x0) + r.x1 - 1) * length;
+      if (label == kNoLabel) {
+        label = labels++;
+        parent[label] = label;
+        LabelStats& s = stats[label];
+        s.area = static_cast<std::uint32_t>(length);
+        s.runs = 1;
+        s.x0 = r.x0;
+        s.x1 = r.x1 - 1;
+        s.y0 = s.y1 = r.y;
+        s.twiceSumX = twiceSumX;
+        s.sumY = r.y * length;
+        s.cls = r.cls;
+      } else {
+        LabelStats& s = stats[label];
+        s.area += static_cast<std::uint32_t>(length);
+        s.runs += 1;
+        s.x0 = std::min<int>(s.x0, r.x0);
+        s.x1 = std::max<int>(s.x1, r.x1 - 1);
+        s.y1 = r.y;  // rows come in order; y0 is the label's first row
+        s.twiceSumX += twiceSumX;
+        s.sumY += r.y * length;
+      }
+      labelOf[j] = label;
+    }
+  }
+  labelCount_ = labels;
 }
 
-// Pass 6: one blob per final region, its statistics summed over its runs.
+// Pass 6: each label's statistics go to its root; each root is one blob.
 void Segmenter::collectBlobs(Segmentation& seg) {
-  const Run* runs = seg.runs.runs.data();
-  const std::size_t n = seg.runs.runs.size();
-  std::uint32_t* parent = parent_.data();
+  std::uint32_t* parent = labelParent_.data();
+  const std::uint32_t labels = labelCount_;
+  // Most frames' labels never meet (U-shapes are rare): then every label is a root.
+  for (std::uint32_t l = 0; unitedLabels_ && l < labels; ++l) {
+    const std::uint32_t root = findRoot(parent, l);
+    if (root == l) continue;
+    LabelStats& r = labelStats_[root];
+    const LabelStats& s = labelStats_[l];
+    r.area += s.area;
+    r.runs += s.runs;
+    r.x0 = std::min(r.x0, s.x0);
+    r.x1 = std::max(r.x1, s.x1);
+    r.y0 = std::min(r.y0, s.y0);
+    r.y1 = std::max(r.y1, s.y1);
+    r.twiceSumX += s.twiceSumX;
+    r.sumY += s.sumY;
+  }
   std::vector<Blob>& blobs = seg.blobs;
   blobs.clear();
-  blobSums_.clear();
-  growTo(blobOf_, n);
-  for (std::uint32_t i = 0; i < n; ++i) {
-    const Run& r = runs[i];
-    const std::uint32_t root = findRoot(parent, i);
-    std::uint32_t id;
-    if (root == i) {  // a region's root is its first run, so it comes first
-      id = static_cast<std::uint32_t>(blobs.size());
-      Blob& b = blobs.emplace_back();
-      b.cls = r.cls;
-      b.x0 = r.x0;
-      b.x1 = r.x1 - 1;
-      b.y0 = r.y;
-      blobSums_.push_back(0);
-      blobSums_.push_back(0);
-    } else {
-      id = blobOf_[root];
-    }
-    blobOf_[i] = id;
-    Blob& b = blobs[id];
-    const std::int64_t length = r.length();
-    b.area += static_cast<std::uint32_t>(length);
-    b.runs += 1;
-    b.x0 = std::min<int>(b.x0, r.x0);
-    b.x1 = std::max<int>(b.x1, r.x1 - 1);
-    b.y1 = r.y;  // rows come in order
-    blobSums_[2 * id] += (static_cast<std::int64_t>(r.x0) + r.x1 - 1) * length;
-    blobSums_[2 * id + 1] += static_cast<std::int64_t>(r.y) * length;
+  for (std::uint32_t l = 0; l < labels; ++l) {
+    const LabelStats& s = labelStats_[l];
+    if (parent[l] != l || s.area < static_cast<std::uint32_t>(options_.minArea)) continue;
+    Blob& b = blobs.emplace_back();
+    b.cls = s.cls;
+    b.area = s.area;
+    b.x0 = s.x0;
+    b.y0 = s.y0;
+    b.x1 = s.x1;
+    b.y1 = s.y1;
+    b.cx = static_cast<double>(s.twiceSumX) / (2.0 * s.area);
+    b.cy = static_cast<double>(s.sumY) / s.area;
+    b.runs = s.runs;
   }
-  std::size_t kept = 0;
-  for (std::size_t id = 0; id < blobs.size(); ++id) {
-    Blob& b = blobs[id];
-    if (b.area < static_cast<std::uint32_t>(options_.minArea)) continue;
-    b.cx = static_cast<double>(blobSums_[2 * id]) / (2.0 * b.area);
-    b.cy = static_cast<double>(blobSums_[2 * id + 1]) / b.area;
-    if (kept != id) blobs[kept] = b;
-    ++kept;
-  }
-  blobs.resize(kept);
 }
 
 }  // namespace ctab
