@@ -111,8 +111,9 @@ void BM_ClassifyOnly_Scene(benchmark::State& state) {
   const auto& s = scene(static_cast<int>(state.range(0)), state.range(1) != 0);
   const KernelChoice kernels = state.range(2) ? KernelChoice::Portable : KernelChoice::Best;
   ClassImage out;
+  PixelClassifier classifier(kernels);
   for (auto _ : state) {
-    classifyImage(s.image.view(), s.table, out, kernels);
+    classifier.classify(s.image.view(), s.table, out);
     benchmark::DoNotOptimize(out.pixels.data());
   }
   state.SetLabel(kernelName(kernels));
@@ -136,10 +137,13 @@ void BM_ClassifyKernels_Scene(benchmark::State& state) {
   const auto& s = scene(1, false);
   const ImageView view = s.image.view();
   ClassImage out(view.width, view.height);
+  std::vector<ClassBits> reordered;
+  detail::reorderForPext(s.table, reordered);
+  const ClassBits* lut = k.pextOrderTable ? reordered.data() : s.table.data();
   for (auto _ : state) {
     for (int y = 0; y < view.height; ++y)
-      k.classifyYCbCr444(view.row(y), s.table.data(),
-                         &out.pixels[static_cast<std::size_t>(y) * view.width], view.width);
+      k.classifyYCbCr444(view.row(y), lut, &out.pixels[static_cast<std::size_t>(y) * view.width],
+                         view.width);
     benchmark::DoNotOptimize(out.pixels.data());
   }
   state.SetLabel(k.name);
@@ -163,8 +167,9 @@ void BM_OpenCVComponents_Scene(benchmark::State& state) {
   ClassImage classes;
   cv::Mat mask, labels, stats, centroids;
   int components = 0;
+  PixelClassifier classifier;
   for (auto _ : state) {
-    classifyImage(s.image.view(), s.table, classes);
+    classifier.classify(s.image.view(), s.table, classes);
     const cv::Mat img(classes.height, classes.width, CV_8UC1, classes.pixels.data());
     components = 0;
     for (int c = 0; c < s.classes.size(); ++c) {
@@ -214,9 +219,10 @@ void BM_ClassifyOnly_Nao(benchmark::State& state) {
     return;
   }
   ClassImage out;
+  PixelClassifier classifier;
   std::size_t i = 0;
   for (auto _ : state) {
-    classifyImage(f.images[i].view, f.table, out);
+    classifier.classify(f.images[i].view, f.table, out);
     benchmark::DoNotOptimize(out.pixels.data());
     i = (i + 1) % f.images.size();
   }

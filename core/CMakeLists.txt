@@ -12,6 +12,7 @@ add_library(ctab_core STATIC
   src/formats/cdt_format.cpp
   src/formats/ctab_format.cpp
   src/formats/raw_format.cpp
+  src/segmentation/pixel_classifier.cpp
   src/segmentation/row_kernels_c.cpp
   src/segmentation/row_kernels_dispatch.cpp
   src/segmentation/row_kernels_x86.cpp

@@ -46,10 +46,11 @@ int runBench(const BenchOptions& options) {
   // Classify-only: the table lookup into a class image, nothing else.
   std::vector<double> classifyRounds;
   ClassImage classes;
+  PixelClassifier classifier;  // its reordered table is built in round 0
   for (int round = 0; round <= options.rounds; ++round) {
     const auto start = Clock::now();
     for (const LoadedImage& f : frames)
-      classifyImage(f.view, table, classes);
+      classifier.classify(f.view, table, classes);
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     if (round > 0) classifyRounds.push_back(ms * perFrame);  // round 0 warms the caches
   }
@@ -57,7 +58,7 @@ int runBench(const BenchOptions& options) {
 
   std::printf("%zu frames of %dx%d, %d rounds, one thread, kernels %s\n", frames.size(),
               frames[0].view.width, frames[0].view.height, options.rounds,
-              kernelName(KernelChoice::Best).c_str());
+              kernelName(KernelChoice::Best));
   std::printf("median ms per frame:\n%-11s", "mode");
   for (const char* name : StageTimings::names())
     std::printf(" %9s", name);

@@ -26,7 +26,10 @@ TEST(RowKernels, ClassifyEqualsThePortableKernel) {
   std::mt19937 rng(1);
   const ColorTable table = test::randomTable(rng, 8, true, 0.7);
   const RowKernels& ref = portableKernels();
+  std::vector<ClassBits> reordered;
+  reorderForPext(table, reordered);
   for (const RowKernels* k : supportedKernels()) {
+    const ClassBits* lut = k->pextOrderTable ? reordered.data() : table.data();
     for (int width : kWidths) {
       for (PixelFormat format :
            {PixelFormat::Ycbcr444, PixelFormat::Yuyv422, PixelFormat::YuyvMacroPixel}) {
@@ -38,10 +41,23 @@ TEST(RowKernels, ClassifyEqualsThePortableKernel) {
           b = static_cast<std::uint8_t>(rng());
         std::vector<ClassBits> want(static_cast<std::size_t>(width) + 8, 0xAB), got = want;
         ref.classifyFor(format)(src.data(), table.data(), want.data(), width);
-        k->classifyFor(format)(src.data(), table.data(), got.data(), width);
+        k->classifyFor(format)(src.data(), lut, got.data(), width);
         ASSERT_EQ(got, want) << k->name << " " << formatName(format) << " width " << width;
       }
     }
+  }
+}
+
+TEST(RowKernels, ReorderedTableHoldsEveryCellAtItsPextIndex) {
+  std::mt19937 rng(3);
+  const ColorTable table = test::randomTable(rng, 8, true, 0.7);
+  std::vector<ClassBits> reordered;
+  reorderForPext(table, reordered);
+  ASSERT_EQ(reordered.size(), static_cast<std::size_t>(kTableCells));
+  for (std::uint32_t i = 0; i < kTableCells; ++i) {
+    const CellCoord c = cellCoord(i);
+    ASSERT_EQ(reordered[static_cast<std::size_t>(c.y | c.cb << 6 | c.cr << 12)], table.cell(i))
+        << i;
   }
 }
 

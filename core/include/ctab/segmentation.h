@@ -23,6 +23,7 @@
 
 #include "ctab/color_table.h"
 #include "ctab/image.h"
+#include "ctab/pixel_classifier.h"
 
 namespace ctab {
 
@@ -32,9 +33,6 @@ enum class SegmentationMode {
   ModeFilter,  ///< each ambiguous pixel takes its 3x3 neighbourhood's most frequent member
 };
 const char* modeName(SegmentationMode mode);
-
-/// @brief Which row kernels run: the best this CPU supports, or the portable C ones.
-enum class KernelChoice { Best, Portable };
 
 struct SegmenterOptions {
   SegmentationMode mode = SegmentationMode::Ambiguous;
@@ -130,14 +128,6 @@ struct Segmentation {
 /// @brief Draws runs into a class image (pixels outside runs are none).
 void renderRuns(const RunList& runs, int width, int height, ClassImage& out);
 
-/// @brief The classify-only baseline: the table's class of every pixel, nothing else.
-/// The view must be valid (see validate()).
-void classifyImage(const ImageView& image, const ColorTable& table, ClassImage& out,
-                   KernelChoice kernels = KernelChoice::Best);
-
-/// @brief Names of the row kernels segment() uses with a choice, e.g. "AVX2+BMI2".
-std::string kernelName(KernelChoice kernels);
-
 class Segmenter {
  public:
   explicit Segmenter(SegmenterOptions options = {});
@@ -160,6 +150,7 @@ class Segmenter {
   void collectBlobs(Segmentation& seg);
 
   SegmenterOptions options_;
+  PixelClassifier classifier_;
   // Scratch kept between frames, so that a warmed-up segmenter allocates nothing.
   std::vector<std::uint16_t> encodeScratch_;
   std::vector<std::uint32_t> ambiguousRuns_;                   // raw run indices of ambiguous runs

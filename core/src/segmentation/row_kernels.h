@@ -12,7 +12,8 @@
 
 namespace ctab::detail {
 
-/// Writes the table's class of each of `width` pixels of one row.
+/// Writes the table's class of each of `width` pixels of one row. `table` is the
+/// ColorTable's cells, or their reordered copy for kernels with pextOrderTable.
 using ClassifyRowFn = void (*)(const std::uint8_t* src, const ClassBits* table, ClassBits* dst,
                                int width);
 
@@ -27,6 +28,8 @@ constexpr std::size_t encodeScratchSize(int width) {
 
 struct RowKernels {
   const char* name;
+  /// The classify kernels index the table reordered by reorderForPext().
+  bool pextOrderTable;
   ClassifyRowFn classifyYCbCr444;
   ClassifyRowFn classifyYUYV;       // width even
   ClassifyRowFn classifyYUYVMacro;  // one pixel per 4-byte macro-pixel
@@ -56,6 +59,10 @@ std::uint32_t EncodeRuns_AVX2(const ClassBits* classes, int width, std::uint16_t
 std::uint32_t EncodeRuns_AVX512(const ClassBits* classes, int width, std::uint16_t y, Run* out,
                                 std::uint16_t* scratch);
 #endif
+
+/// The cells reordered to index Y | Cb << 6 | Cr << 12 (the order in which PEXT of a
+/// little-endian `Y Cb Cr` or `Y0 Cb Y1 Cr` word gathers the six high bits).
+void reorderForPext(const ColorTable& table, std::vector<ClassBits>& out);
 
 /// The portable C kernels.
 const RowKernels& portableKernels();

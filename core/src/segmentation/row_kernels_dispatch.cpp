@@ -17,18 +17,27 @@ ClassifyRowFn RowKernels::classifyFor(PixelFormat format) const {
 
 namespace {
 
-const RowKernels kPortable{"C", ClassifyRow_YCbCr444_C, ClassifyRow_YUYV_C, ClassifyRow_YUYVMacro_C,
-                           EncodeRuns_C};
+const RowKernels kPortable{
+    "C", false, ClassifyRow_YCbCr444_C, ClassifyRow_YUYV_C, ClassifyRow_YUYVMacro_C, EncodeRuns_C};
 
 #if defined(CTAB_HAS_X86_KERNELS)
-const RowKernels kBmi2{"BMI2", ClassifyRow_YCbCr444_BMI2, ClassifyRow_YUYV_BMI2,
-                       ClassifyRow_YUYVMacro_BMI2, EncodeRuns_C};
+const RowKernels kBmi2{
+    "BMI2",      true, ClassifyRow_YCbCr444_BMI2, ClassifyRow_YUYV_BMI2, ClassifyRow_YUYVMacro_BMI2,
+    EncodeRuns_C};
 // Classification stays scalar with PEXT in every x86 set: AVX2 and AVX-512 gathers
 // of the cells were slower (docs/PERFORMANCE.md); the vector units find run starts.
-const RowKernels kAvx2{"AVX2+BMI2", ClassifyRow_YCbCr444_BMI2, ClassifyRow_YUYV_BMI2,
-                       ClassifyRow_YUYVMacro_BMI2, EncodeRuns_AVX2};
-const RowKernels kAvx512{"AVX-512+BMI2", ClassifyRow_YCbCr444_BMI2, ClassifyRow_YUYV_BMI2,
-                         ClassifyRow_YUYVMacro_BMI2, EncodeRuns_AVX512};
+const RowKernels kAvx2{"AVX2+BMI2",
+                       true,
+                       ClassifyRow_YCbCr444_BMI2,
+                       ClassifyRow_YUYV_BMI2,
+                       ClassifyRow_YUYVMacro_BMI2,
+                       EncodeRuns_AVX2};
+const RowKernels kAvx512{"AVX-512+BMI2",
+                         true,
+                         ClassifyRow_YCbCr444_BMI2,
+                         ClassifyRow_YUYV_BMI2,
+                         ClassifyRow_YUYVMacro_BMI2,
+                         EncodeRuns_AVX512};
 
 bool hasBmi2() {
   __builtin_cpu_init();
@@ -64,6 +73,16 @@ std::vector<const RowKernels*> supportedKernels() {
 const RowKernels& bestKernels() {
   static const RowKernels* best = supportedKernels().back();
   return *best;
+}
+
+void reorderForPext(const ColorTable& table, std::vector<ClassBits>& out) {
+  out.resize(kTableCells);
+  const ClassBits* cells = table.data();
+  // Written in order, read in 64-byte rows of Cr: each source line is used whole.
+  for (int cr = 0; cr < kTableSide; ++cr)
+    for (int cb = 0; cb < kTableSide; ++cb)
+      for (int y = 0; y < kTableSide; ++y)
+        out[static_cast<std::size_t>(y | cb << 6 | cr << 12)] = cells[(y << 12) | (cb << 6) | cr];
 }
 
 }  // namespace ctab::detail

@@ -18,39 +18,40 @@ inline std::uint32_t load32(const std::uint8_t* p) {
 
 }  // namespace
 
-// Byte-swapped, `Y Cb Cr x` puts Y in the top byte and Cr in the second lowest, so one
-// PEXT of the six high bits of each yields the table index [Y][Cb][Cr] directly.
+// The table is reordered to [Cr][Cb][Y] (reorderForPext), so that one PEXT of the
+// little-endian word `Y Cb Cr x` keeps the six high bits of each channel and packs
+// them into the index Y | Cb << 6 | Cr << 12 directly. Unrolled: the loop's own
+// instructions were a third of the work per pixel.
 __attribute__((target("bmi2"))) void ClassifyRow_YCbCr444_BMI2(const std::uint8_t* src,
                                                                const ClassBits* table,
                                                                ClassBits* dst, int width) {
   int x = 0;
-  // A 4-byte load at the last pixel would read past the row: that pixel goes the C way.
-  // Unrolled: the loop's own instructions were a third of the work per pixel.
+  // A 4-byte load at the last pixel would read past the row: that one is done apart.
 #pragma GCC unroll 8
   for (; x + 1 < width; ++x, src += 3)
-    dst[x] = table[_pext_u32(__builtin_bswap32(load32(src)), 0xFCFCFC00u)];
-  if (x < width) dst[x] = table[cellIndex(src[0], src[1], src[2])];
+    dst[x] = table[_pext_u32(load32(src), 0x00FCFCFCu)];
+  if (x < width) dst[x] = table[(src[0] >> 2) | (src[1] >> 2) << 6 | (src[2] >> 2) << 12];
 }
 
-// `Y0 Cb Y1 Cr` byte-swapped is Y0 Cb Y1 Cr from the top byte down: PEXT of Y0, Cb and
-// Cr gives the first pixel's index; the second differs only in its Y bits.
+// `Y0 Cb Y1 Cr`: PEXT of Y0, Cb and Cr gives the first pixel's index; the second
+// pixel's differs only in its six Y bits.
 __attribute__((target("bmi2"))) void ClassifyRow_YUYV_BMI2(const std::uint8_t* src,
                                                            const ClassBits* table, ClassBits* dst,
                                                            int width) {
+#pragma GCC unroll 4
   for (int x = 0; x < width; x += 2, src += 4) {
-    const std::uint32_t index0 = _pext_u32(__builtin_bswap32(load32(src)), 0xFCFC00FCu);
-    const std::uint32_t index1 =
-        (index0 & 0xFFFu) | (static_cast<std::uint32_t>(src[2] >> 2) << 12);
+    const std::uint32_t index0 = _pext_u32(load32(src), 0xFC00FCFCu);
     dst[x] = table[index0];
-    dst[x + 1] = table[index1];
+    dst[x + 1] = table[(index0 & ~0x3Fu) | (src[2] >> 2)];
   }
 }
 
 __attribute__((target("bmi2"))) void ClassifyRow_YUYVMacro_BMI2(const std::uint8_t* src,
                                                                 const ClassBits* table,
                                                                 ClassBits* dst, int width) {
+#pragma GCC unroll 8
   for (int x = 0; x < width; ++x, src += 4)
-    dst[x] = table[_pext_u32(__builtin_bswap32(load32(src)), 0xFCFC00FCu)];
+    dst[x] = table[_pext_u32(load32(src), 0xFC00FCFCu)];
 }
 
 // Run starts are where a class differs from its left neighbour, found 32 pixels at a
@@ -58,79 +59,60 @@ __attribute__((target("bmi2"))) void ClassifyRow_YUYVMacro_BMI2(const std::uint8
 // yet seen, so no scalar tail is left (it was a tenth of the time at 640 wide).
 namespace {
 
-// Calls collect(x, wanted) for chunks [x, x+32) with x >= 1 that cover 1..width-1.
-template <typename Collect>
-inline void forEachChunk(int width, Collect&& collect, std::uint32_t& firstScalar) {
-  int x = 1;
-  for (; x + 32 <= width; x += 32)
-    collect(x, ~0u);
-  firstScalar = static_cast<std::uint32_t>(width);
-  if (x >= width) return;
-  if (width >= 33) {
-    const int last = width - 32;
-    collect(last, ~((1u << (x - last)) - 1u));
-  } else {
-    firstScalar = static_cast<std::uint32_t>(x);  // rows narrower than a chunk
-  }
+// Bit i set when pixel x+i starts a run, for the chunk [x, x+32), x >= 1.
+__attribute__((target("avx2"), always_inline)) inline std::uint32_t runStartsAvx2(
+    const ClassBits* classes, int x) {
+  const __m256i cur = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(classes + x));
+  const __m256i left = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(classes + x - 1));
+  return ~static_cast<std::uint32_t>(_mm256_movemask_epi8(_mm256_cmpeq_epi8(cur, left)));
 }
 
-struct Avx2RunWriter {
-  const ClassBits* classes;
-  std::uint16_t y;
-  Run* out;
-  std::uint32_t n = 0;
-  int start = 0;
+// The mask of the last, overlapping chunk: only pixels from `seen` on are new.
+inline std::uint32_t unseenFrom(int chunk, int seen) {
+  return ~((1u << (seen - chunk)) - 1u);
+}
 
-  void emit(int end) {
-    const ClassBits cls = classes[start];
-    out[n] = Run{static_cast<std::uint16_t>(start), static_cast<std::uint16_t>(end), y, cls, 0};
-    n += cls != 0;  // branch-free: runs of none are overwritten by the next
-    start = end;
-  }
-  __attribute__((target("avx2,bmi"))) void collect(int x, std::uint32_t wanted) {
-    const __m256i cur = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(classes + x));
-    const __m256i left = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(classes + x - 1));
-    std::uint32_t starts =
-        ~static_cast<std::uint32_t>(_mm256_movemask_epi8(_mm256_cmpeq_epi8(cur, left))) & wanted;
-    while (starts) {
-      emit(x + static_cast<int>(_tzcnt_u32(starts)));
-      starts = _blsr_u32(starts);
-    }
-  }
-};
-
-struct Avx512StartCollector {
-  const ClassBits* classes;
-  std::uint16_t* starts;
-  std::uint32_t count = 0;
-
-  __attribute__((target("avx512f,avx512bw,avx512vl,avx512vbmi2,popcnt"))) void collect(
-      int x, std::uint32_t wanted) {
-    const __m512i lane =
-        _mm512_set_epi16(31, 30, 29, 28, 27, 26, 25, 24, 23, 22, 21, 20, 19, 18, 17, 16, 15, 14, 13,
-                         12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0);
-    const __m256i cur = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(classes + x));
-    const __m256i left = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(classes + x - 1));
-    const __mmask32 differ = _mm256_cmpneq_epi8_mask(cur, left) & wanted;
-    const __m512i xs = _mm512_add_epi16(lane, _mm512_set1_epi16(static_cast<short>(x)));
-    _mm512_storeu_si512(starts + count, _mm512_maskz_compress_epi16(differ, xs));
-    count += static_cast<std::uint32_t>(_mm_popcnt_u32(differ));
-  }
-};
+// Writes the x of each run start in [x, x+32) (those in `wanted`) to out, in order,
+// and returns how many. Writes 64 bytes at out whatever the count.
+__attribute__((target("avx512f,avx512bw,avx512vl,avx512vbmi2,popcnt"),
+               always_inline)) inline std::uint32_t
+compressRunStarts(const ClassBits* classes, int x, std::uint32_t wanted, __m512i lane,
+                  std::uint16_t* out) {
+  const __m256i cur = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(classes + x));
+  const __m256i left = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(classes + x - 1));
+  const __mmask32 differ = _mm256_cmpneq_epi8_mask(cur, left) & wanted;
+  const __m512i xs = _mm512_add_epi16(lane, _mm512_set1_epi16(static_cast<short>(x)));
+  _mm512_storeu_si512(out, _mm512_maskz_compress_epi16(differ, xs));
+  return static_cast<std::uint32_t>(_mm_popcnt_u32(differ));
+}
 
 }  // namespace
 
 __attribute__((target("avx2,bmi"))) std::uint32_t EncodeRuns_AVX2(const ClassBits* classes,
                                                                   int width, std::uint16_t y,
                                                                   Run* out, std::uint16_t*) {
-  Avx2RunWriter writer{classes, y, out};
-  std::uint32_t scalarFrom;
-  forEachChunk(
-      width, [&](int x, std::uint32_t wanted) { writer.collect(x, wanted); }, scalarFrom);
-  for (int x = static_cast<int>(scalarFrom); x < width; ++x)
-    if (classes[x] != classes[x - 1]) writer.emit(x);
-  writer.emit(width);
-  return writer.n;
+  std::uint32_t n = 0;
+  int start = 0;
+  auto emit = [&](int end) {
+    const ClassBits cls = classes[start];
+    out[n] = Run{static_cast<std::uint16_t>(start), static_cast<std::uint16_t>(end), y, cls, 0};
+    n += cls != 0;  // branch-free: runs of none are overwritten by the next
+    start = end;
+  };
+  int x = 1;
+  for (; x + 32 <= width; x += 32)
+    for (std::uint32_t m = runStartsAvx2(classes, x); m; m &= m - 1)
+      emit(x + __builtin_ctz(m));
+  if (x < width && width >= 33) {
+    const int last = width - 32;
+    for (std::uint32_t m = runStartsAvx2(classes, last) & unseenFrom(last, x); m; m &= m - 1)
+      emit(last + __builtin_ctz(m));
+  } else {
+    for (; x < width; ++x)
+      if (classes[x] != classes[x - 1]) emit(x);
+  }
+  emit(width);
+  return n;
 }
 
 // With AVX-512 the run starts of 32 pixels are compressed into a list in registers,
@@ -138,14 +120,20 @@ __attribute__((target("avx2,bmi"))) std::uint32_t EncodeRuns_AVX2(const ClassBit
 __attribute__((target("avx512f,avx512bw,avx512vl,avx512vbmi2,bmi,bmi2,popcnt"))) std::uint32_t
 EncodeRuns_AVX512(const ClassBits* classes, int width, std::uint16_t y, Run* out,
                   std::uint16_t* starts) {
-  Avx512StartCollector collector{classes, starts};
-  collector.starts[collector.count++] = 0;
-  std::uint32_t scalarFrom;
-  forEachChunk(
-      width, [&](int x, std::uint32_t wanted) { collector.collect(x, wanted); }, scalarFrom);
-  std::uint32_t count = collector.count;
-  for (int x = static_cast<int>(scalarFrom); x < width; ++x)
-    if (classes[x] != classes[x - 1]) starts[count++] = static_cast<std::uint16_t>(x);
+  const __m512i lane = _mm512_set_epi16(31, 30, 29, 28, 27, 26, 25, 24, 23, 22, 21, 20, 19, 18, 17,
+                                        16, 15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0);
+  std::uint32_t count = 0;
+  starts[count++] = 0;
+  int x = 1;
+  for (; x + 32 <= width; x += 32)
+    count += compressRunStarts(classes, x, ~0u, lane, starts + count);
+  if (x < width && width >= 33) {
+    count +=
+        compressRunStarts(classes, width - 32, unseenFrom(width - 32, x), lane, starts + count);
+  } else {
+    for (; x < width; ++x)
+      if (classes[x] != classes[x - 1]) starts[count++] = static_cast<std::uint16_t>(x);
+  }
   starts[count] = static_cast<std::uint16_t>(width);
   // Each run is written as one 64-bit word (x0, x1, y, class, 0 from the lowest bits).
   static_assert(sizeof(Run) == 8, "a run is written as one 64-bit word");

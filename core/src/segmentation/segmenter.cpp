@@ -101,10 +101,6 @@ Status validate(const SegmenterOptions& options) {
   return {};
 }
 
-std::string kernelName(KernelChoice kernels) {
-  return detail::kernelsFor(kernels).name;
-}
-
 void renderRuns(const RunList& runs, int width, int height, ClassImage& out) {
   out.width = width;
   out.height = height;
@@ -113,24 +109,14 @@ void renderRuns(const RunList& runs, int width, int height, ClassImage& out) {
     std::fill_n(&out.pixels[static_cast<std::size_t>(r.y) * width + r.x0], r.length(), r.cls);
 }
 
-void classifyImage(const ImageView& image, const ColorTable& table, ClassImage& out,
-                   KernelChoice kernels) {
-  const auto classify = detail::kernelsFor(kernels).classifyFor(image.format);
-  out.width = image.width;
-  out.height = image.height;
-  out.pixels.resize(static_cast<std::size_t>(image.width) * image.height);
-  for (int y = 0; y < image.height; ++y)
-    classify(image.row(y), table.data(), &out.pixels[static_cast<std::size_t>(y) * image.width],
-             image.width);
-}
-
-Segmenter::Segmenter(SegmenterOptions options) : options_(options) {
-  if (!validate(options_)) options_ = SegmenterOptions{};
-}
+Segmenter::Segmenter(SegmenterOptions options)
+    : options_(validate(options) ? options : SegmenterOptions{}), classifier_(options_.kernels) {}
 
 Status Segmenter::setOptions(const SegmenterOptions& options) {
   Status valid = validate(options);
-  if (valid) options_ = options;
+  if (!valid) return valid;
+  if (options.kernels != options_.kernels) classifier_ = PixelClassifier(options.kernels);
+  options_ = options;
   return valid;
 }
 
@@ -170,8 +156,9 @@ Status Segmenter::segment(const ImageView& image, const ColorTable& table, Segme
 // Pass 1: classify each row, run-length encode it while it is in the cache, and note
 // which runs are ambiguous (the only ones passes 2 to 4 look at).
 void Segmenter::encodeRows(const ImageView& image, const ColorTable& table, Segmentation& seg) {
-  const detail::RowKernels& kernels = detail::kernelsFor(options_.kernels);
+  const detail::RowKernels& kernels = classifier_.kernels();
   const auto classify = kernels.classifyFor(image.format);
+  const ClassBits* lut = classifier_.prepare(table);
   const int w = image.width, h = image.height;
   const std::size_t pixels = static_cast<std::size_t>(w) * h;
   ClassImage& raw = seg.rawClasses;
@@ -186,12 +173,14 @@ void Segmenter::encodeRows(const ImageView& image, const ColorTable& table, Segm
   ambiguousRowStart_.resize(static_cast<std::size_t>(h) + 1);
   std::uint32_t n = 0, m = 0;
   Run* runs = rr.runs.data();
-  // Plain regions keep ambiguous runs as they are: only the other modes need the list.
-  const bool listAmbiguous = options_.mode != SegmentationMode::Plain;
+  // Plain regions keep ambiguous runs as they are: only the other modes need the
+  // list, and only when the table has ambiguous cells at all.
+  const bool listAmbiguous =
+      options_.mode != SegmentationMode::Plain && classifier_.hasAmbiguousCells(table);
   std::uint32_t* ambiguous = ambiguousRuns_.data();
   for (int y = 0; y < h; ++y) {
     ClassBits* row = &raw.pixels[static_cast<std::size_t>(y) * w];
-    classify(image.row(y), table.data(), row, w);
+    classify(image.row(y), lut, row, w);
     rr.rowStart[static_cast<std::size_t>(y)] = n;
     ambiguousRowStart_[static_cast<std::size_t>(y)] = m;
     const std::uint32_t end = n + kernels.encodeRuns(row, w, static_cast<std::uint16_t>(y),
@@ -458,12 +447,15 @@ void Segmenter::collectBlobs(Segmentation& seg) {
     r.twiceSumX += s.twiceSumX;
     r.sumY += s.sumY;
   }
+  // Sized once and then overwritten, instead of an emplace_back (a capacity check and
+  // a cleared record) per blob.
   std::vector<Blob>& blobs = seg.blobs;
-  blobs.clear();
+  if (blobs.size() < labels) blobs.resize(labels);
+  std::size_t kept = 0;
   for (std::uint32_t l = 0; l < labels; ++l) {
     const LabelStats& s = labelStats_[l];
     if (parent[l] != l || s.area < static_cast<std::uint32_t>(options_.minArea)) continue;
-    Blob& b = blobs.emplace_back();
+    Blob& b = blobs[kept++];
     b.cls = s.cls;
     b.area = s.area;
     b.x0 = s.x0;
@@ -474,6 +466,7 @@ void Segmenter::collectBlobs(Segmentation& seg) {
     b.cy = static_cast<double>(s.sumY) / s.area;
     b.runs = s.runs;
   }
+  blobs.resize(kept);
 }
 
 }  // namespace ctab
