@@ -73,6 +73,72 @@ void growTo(std::vector<T, A>& v, std::size_t n) {
   if (v.size() < n) v.resize(n);
 }
 
+struct LabelTally {
+  std::uint32_t labels = 0;
+  bool united = false;  // whether any two labels met
+};
+
+// The labelling sweep, with the connectivity's reach (0 or 1) known at compile time
+// and all state in locals: in the member version the compiler spilled half of it.
+template <int Reach, typename Stats>
+LabelTally labelRuns(const RunList& fr, int height, std::uint32_t* labelOf, std::uint32_t* parent,
+                     Stats* stats) {
+  constexpr std::uint32_t kNoLabel = ~0u;
+  const Run* runs = fr.runs.data();
+  const std::uint32_t* rowStart = fr.rowStart.data();
+  LabelTally tally;
+  std::uint32_t labels = 0;
+  bool united = false;
+  for (int y = 0; y < height; ++y) {
+    std::size_t above = y > 0 ? rowStart[y - 1] : 0;
+    const std::size_t aboveEnd = y > 0 ? rowStart[y] : 0;
+    const std::size_t end = rowStart[y + 1];
+    for (std::size_t j = rowStart[y]; j < end; ++j) {
+      const Run r = runs[j];
+      std::uint32_t label = kNoLabel;
+      while (above < aboveEnd && runs[above].x1 + Reach <= r.x0)
+        ++above;
+      for (std::size_t k = above; k < aboveEnd && runs[k].x0 < r.x1 + Reach; ++k) {
+        if (runs[k].cls != r.cls) continue;
+        if (label == kNoLabel) {
+          label = labelOf[k];
+        } else if (labelOf[k] != label) {
+          unite(parent, label, labelOf[k]);
+          united = true;
+        }
+      }
+      const std::int64_t length = r.x1 - r.x0;
+      const std::int64_t twiceSumX = (static_cast<std::int64_t>(r.x0) + r.x1 - 1) * length;
+      if (label == kNoLabel) {
+        label = labels++;
+        parent[label] = label;
+        Stats& s = stats[label];
+        s.area = static_cast<std::uint32_t>(length);
+        s.runs = 1;
+        s.x0 = r.x0;
+        s.x1 = r.x1 - 1;
+        s.y0 = s.y1 = r.y;
+        s.twiceSumX = twiceSumX;
+        s.sumY = r.y * length;
+        s.cls = r.cls;
+      } else {
+        Stats& s = stats[label];
+        s.area += static_cast<std::uint32_t>(length);
+        s.runs += 1;
+        s.x0 = std::min<int>(s.x0, r.x0);
+        s.x1 = std::max<int>(s.x1, r.x1 - 1);
+        s.y1 = r.y;  // rows come in order; y0 is the label's first row
+        s.twiceSumX += twiceSumX;
+        s.sumY += r.y * length;
+      }
+      labelOf[j] = label;
+    }
+  }
+  tally.labels = labels;
+  tally.united = united;
+  return tally;
+}
+
 }  // namespace
 
 const char* modeName(SegmentationMode mode) {
@@ -369,63 +435,17 @@ void Segmenter::applyModeFilter(Segmentation& seg) {
 // and each label sums its runs' statistics; the smaller label stays the root, so a
 // region's root label is that of its first run.
 void Segmenter::labelFinalRegions(const Segmentation& seg) {
-  const RunList& fr = seg.runs;
-  const Run* runs = fr.runs.data();
-  const int reach = options_.connectivity == 8 ? 1 : 0;
-  growTo(labelOf_, fr.runs.size());
-  growTo(labelParent_, fr.runs.size());
-  growTo(labelStats_, fr.runs.size());
-  std::uint32_t* labelOf = labelOf_.data();
-  std::uint32_t* parent = labelParent_.data();
-  LabelStats* stats = labelStats_.data();
-  std::uint32_t labels = 0;
-  unitedLabels_ = false;
-  constexpr std::uint32_t kNoLabel = ~0u;
-  for (int y = 0; y < seg.height; ++y) {
-    std::size_t above = y > 0 ? fr.rowBegin(y - 1) : 0;
-    const std::size_t aboveEnd = y > 0 ? fr.rowBegin(y) : 0;
-    for (std::size_t j = fr.rowBegin(y); j < fr.rowEnd(y); ++j) {
-      const Run& r = runs[j];
-      std::uint32_t label = kNoLabel;
-      while (above < aboveEnd && runs[above].x1 + reach <= r.x0)
-        ++above;
-      for (std::size_t k = above; k < aboveEnd && runs[k].x0 < r.x1 + reach; ++k) {
-        if (runs[k].cls != r.cls) continue;
-        if (label == kNoLabel)
-          label = labelOf[k];
-        else if (labelOf[k] != label) {
-          unite(parent, label, labelOf[k]);
-          unitedLabels_ = true;
-        }
-      }
-      const std::int64_t length = r.length();
-      const std::int64_t twiceSumX = (static_cast<std::int64_t>(r.x0) + r.x1 - 1) * length;
-      if (label == kNoLabel) {
-        label = labels++;
-        parent[label] = label;
-        LabelStats& s = stats[label];
-        s.area = static_cast<std::uint32_t>(length);
-        s.runs = 1;
-        s.x0 = r.x0;
-        s.x1 = r.x1 - 1;
-        s.y0 = s.y1 = r.y;
-        s.twiceSumX = twiceSumX;
-        s.sumY = r.y * length;
-        s.cls = r.cls;
-      } else {
-        LabelStats& s = stats[label];
-        s.area += static_cast<std::uint32_t>(length);
-        s.runs += 1;
-        s.x0 = std::min<int>(s.x0, r.x0);
-        s.x1 = std::max<int>(s.x1, r.x1 - 1);
-        s.y1 = r.y;  // rows come in order; y0 is the label's first row
-        s.twiceSumX += twiceSumX;
-        s.sumY += r.y * length;
-      }
-      labelOf[j] = label;
-    }
-  }
-  labelCount_ = labels;
+  const std::size_t n = seg.runs.runs.size();
+  growTo(labelOf_, n);
+  growTo(labelParent_, n);
+  growTo(labelStats_, n);
+  const LabelTally tally = options_.connectivity == 8
+                               ? labelRuns<1>(seg.runs, seg.height, labelOf_.data(),
+                                              labelParent_.data(), labelStats_.data())
+                               : labelRuns<0>(seg.runs, seg.height, labelOf_.data(),
+                                              labelParent_.data(), labelStats_.data());
+  labelCount_ = tally.labels;
+  unitedLabels_ = tally.united;
 }
 
 // Pass 6: each label's statistics go to its root; each root is one blob.
