@@ -7,6 +7,8 @@
 #include <iostream>
 #include <string>
 
+#include "ctab/table_io.h"
+
 namespace ctab::cli {
 
 /// Exit codes are part of the CLI contract.
@@ -22,6 +24,16 @@ Command addInfoCommand(CLI::App& app);
 Command addConvertCommand(CLI::App& app);
 Command addSegmentCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
+
+/// The LoadOptions of a --classes flag (empty: none given), or why it is not a class list.
+inline Result<LoadOptions> loadOptionsFromClassesFlag(const std::string& classesFlag) {
+  LoadOptions load;
+  if (classesFlag.empty()) return load;
+  auto classes = ClassSet::fromList(classesFlag);
+  if (!classes) return Error{"--classes: " + classes.error().message};
+  load.classes = classes.value();
+  return load;
+}
 
 /// One line on stderr: "ctab: <message>". Returns kExitFailure for `return fail(...)`.
 inline int fail(const std::string& message) {

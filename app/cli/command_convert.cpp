@@ -17,13 +17,9 @@ struct ConvertOptions {
 int runConvert(const ConvertOptions& options) {
   if (!formatFromPath(options.output))
     return fail(options.output + ": unknown table format (expected .ctab, .c64, .raw or .cdt)");
-  LoadOptions load;
-  if (!options.classes.empty()) {
-    auto classes = ClassSet::fromList(options.classes);
-    if (!classes) return fail("--classes: " + classes.error().message);
-    load.classes = classes.value();
-  }
-  auto doc = loadTable(options.input, load);
+  auto load = loadOptionsFromClassesFlag(options.classes);
+  if (!load) return fail(load.error().message);
+  auto doc = loadTable(options.input, load.value());
   if (!doc) return fail(doc.error().message);
   stampCreatedIfMissing(doc->metadata);
   auto saved = saveTable(options.output, doc.value());

@@ -65,13 +65,9 @@ Command addInfoCommand(CLI::App& app) {
                   "Class names, comma-separated, lowest bit first (for .raw; replaces others')");
   sub->add_flag("--json", options->json, "Print JSON instead of text");
   return {sub, [options]() {
-            LoadOptions load;
-            if (!options->classes.empty()) {
-              auto classes = ClassSet::fromList(options->classes);
-              if (!classes) return fail("--classes: " + classes.error().message);
-              load.classes = classes.value();
-            }
-            auto doc = loadTable(options->file, load);
+            auto load = loadOptionsFromClassesFlag(options->classes);
+            if (!load) return fail(load.error().message);
+            auto doc = loadTable(options->file, load.value());
             if (!doc) return fail(doc.error().message);
             const TableStats stats = computeStats(doc->table);
             const TableFormat format = *formatFromPath(options->file);
