@@ -91,8 +91,11 @@ TEST(Cli, ConvertWarnsAboutWhatTheTargetFormatCannotKeep) {
 
 TEST(Cli, HelpOnEveryCommandExitsZero) {
   ScratchDir dir;
-  for (const std::vector<std::string>& args :
-       {std::vector<std::string>{"--help"}, {"info", "--help"}, {"convert", "--help"}}) {
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"--help"},
+                                               {"info", "--help"},
+                                               {"convert", "--help"},
+                                               {"segment", "--help"},
+                                               {"bench", "--help"}}) {
     const CliRun r = ctab(dir, args);
     EXPECT_EQ(r.exitCode, 0) << args[0];
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
