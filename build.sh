@@ -53,25 +53,26 @@ run_tests() {
 run_demo() {
   local ctab="$BUILD_DIR/bin/ctab" out="$BUILD_DIR/demo"
   mkdir -p "$out"
-  echo "== The starting table (resources/default.cdt), converted to .ctab"
-  "$ctab" convert resources/default.cdt "$out/default.ctab"
-  "$ctab" info "$out/default.ctab"
+  echo "== The starting table, resources/default.ctab"
+  "$ctab" info resources/default.ctab
+  echo
+  echo "== Segmenting sample_images/ with it (outputs in $out/segmented/)"
+  "$ctab" segment --table resources/default.ctab --out "$out/segmented" sample_images/*.png
+  echo
+  echo "== How well, against the ground truth in sample_images/truth/"
+  "$ctab" eval --table resources/default.ctab --truth sample_images/truth sample_images/*.png | tail -3
   local bhuman=../shared/data/bhuman2009-nao/coltable.c64
   if [ -f "$bhuman" ]; then
     echo
-    echo "== B-Human's 2009 table from ../shared, imported and saved as .ctab"
+    echo "== B-Human's 2009 table and Nao frames from ../shared (outputs in $out/nao/)"
     "$ctab" convert "$bhuman" "$out/bhuman2009.ctab"
-    "$ctab" info "$out/bhuman2009.ctab"
-    ls -l "$bhuman" "$out/bhuman2009.ctab"
-    echo
-    echo "== Segmenting B-Human's Nao frames with it (outputs in $out/segmented/)"
-    "$ctab" segment --table "$bhuman" --raw yuyv-macro --size 320x240 --out "$out/segmented" \
+    "$ctab" segment --table "$bhuman" --raw yuyv-macro --size 320x240 --out "$out/nao" \
       ../shared/data/bhuman2009-nao/frames/*.yuyv
     "$ctab" bench --table "$bhuman" --raw yuyv-macro --size 320x240 --rounds 5 \
-      ../shared/data/bhuman2009-nao/frames/00*.yuyv
+      ../shared/data/bhuman2009-nao/frames/00*.yuyv | tail -3
   fi
   echo
-  echo "Tables written to $out/. See '$ctab --help' for more."
+  echo "The editor is not written yet; the images above are in $out/. See '$ctab --help'."
 }
 
 main() {

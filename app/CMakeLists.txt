@@ -4,6 +4,10 @@ add_library(ctab_cli STATIC
   cli/command_info.cpp
   cli/command_segment.cpp
   cli/command_bench.cpp
+  cli/command_render.cpp
+  cli/command_eval.cpp
+  cli/command_learn.cpp
+  cli/truth_input.cpp
   cli/frame_input.cpp
   cli/segment_options.cpp
 )

@@ -8,8 +8,9 @@ int main(int argc, char** argv) {
   CLI::App app{"ctab: colour tables for robot-soccer vision (Colortable Studio)", "ctab"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "ctab 0.1.0");
-  const std::vector<Command> commands = {addInfoCommand(app), addConvertCommand(app),
-                                         addSegmentCommand(app), addBenchCommand(app)};
+  const std::vector<Command> commands = {
+      addInfoCommand(app),   addConvertCommand(app), addSegmentCommand(app), addBenchCommand(app),
+      addRenderCommand(app), addEvalCommand(app),    addLearnCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version

@@ -6,6 +6,9 @@ add_library(ctab_core STATIC
   src/image.cpp
   src/image_io.cpp
   src/segmentation_io.cpp
+  src/scene_renderer.cpp
+  src/evaluation.cpp
+  src/table_learning.cpp
   src/table_document.cpp
   src/table_io.cpp
   src/formats/c64_format.cpp

@@ -16,15 +16,21 @@ add_executable(ctab_core_tests
   core/test_segmentation.cpp
   core/test_segmentation_allocations.cpp
   core/segmentation_reference.cpp
+  core/test_scene_renderer.cpp
+  core/test_evaluation.cpp
+  core/test_table_learning.cpp
+  core/test_default_table.cpp
 )
 # The row kernels are internal to the core; their tests reach into core/src.
 target_include_directories(ctab_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_SOURCE_DIR}/core/src)
 target_link_libraries(ctab_core_tests PRIVATE ctab_core GTest::gtest_main)
-target_compile_definitions(ctab_core_tests PRIVATE CTAB_SHARED_DIR="${CTAB_SHARED_DIR}")
+target_compile_definitions(ctab_core_tests PRIVATE
+  CTAB_SHARED_DIR="${CTAB_SHARED_DIR}"
+  CTAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(ctab_core_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(ctab_cli_tests cli/test_cli.cpp cli/test_cli_segment.cpp)
+add_executable(ctab_cli_tests cli/test_cli.cpp cli/test_cli_segment.cpp cli/test_cli_quality.cpp)
 target_include_directories(ctab_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ctab_cli_tests PRIVATE ctab_core GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(ctab_cli_tests PRIVATE

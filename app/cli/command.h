@@ -24,6 +24,9 @@ Command addInfoCommand(CLI::App& app);
 Command addConvertCommand(CLI::App& app);
 Command addSegmentCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
+Command addRenderCommand(CLI::App& app);
+Command addEvalCommand(CLI::App& app);
+Command addLearnCommand(CLI::App& app);
 
 /// The LoadOptions of a --classes flag (empty: none given), or why it is not a class list.
 inline Result<LoadOptions> loadOptionsFromClassesFlag(const std::string& classesFlag) {

@@ -1,6 +1,7 @@
 #include "ctab/image_io.h"
 
 #include <algorithm>
+#include <cctype>
 #include <opencv2/imgcodecs.hpp>
 
 namespace ctab {
@@ -75,6 +76,91 @@ std::vector<std::uint8_t> toRgb(const ImageView& view) {
       out[2] = clamp(Y + 1.772 * cb);
     }
   return rgb;
+}
+
+Status writeImagePng(const std::string& path, const ImageView& image) {
+  const std::vector<std::uint8_t> rgb = toRgb(image);
+  cv::Mat bgr(image.height, image.width, CV_8UC3);
+  for (int y = 0; y < image.height; ++y) {
+    std::uint8_t* row = bgr.ptr<std::uint8_t>(y);
+    const std::uint8_t* src = &rgb[static_cast<std::size_t>(y) * image.width * 3];
+    for (int x = 0; x < image.width; ++x) {
+      row[3 * x] = src[3 * x + 2];
+      row[3 * x + 1] = src[3 * x + 1];
+      row[3 * x + 2] = src[3 * x];
+    }
+  }
+  std::vector<std::uint8_t> png;
+  try {
+    if (!cv::imencode(".png", bgr, png)) return fileError(path, "cannot encode PNG");
+  } catch (const cv::Exception& e) {
+    return fileError(path, "cannot encode PNG: " + e.msg);
+  }
+  return writeFileAtomically(path, Bytes(png.begin(), png.end()));
+}
+
+Result<ClassImage> loadLabelImage(const std::string& path) {
+  auto bytes = readFileBytes(path);
+  if (!bytes) return bytes.error();
+  if (bytes->empty()) return fileError(path, "file is empty");
+  const Bytes& b = bytes.value();
+  if (b.size() >= 2 && b[0] == 'P' && b[1] == '5') {
+    // P5 <w> <h> <maxval>, whitespace-separated, comments after '#', one space, pixels.
+    std::size_t pos = 2;
+    int fields[3] = {0, 0, 0};
+    for (int& field : fields) {
+      while (pos < b.size() && (std::isspace(b[pos]) || b[pos] == '#')) {
+        if (b[pos] == '#')
+          while (pos < b.size() && b[pos] != '\n')
+            ++pos;
+        else
+          ++pos;
+      }
+      if (pos >= b.size() || !std::isdigit(b[pos])) return fileError(path, "malformed PGM header");
+      long v = 0;
+      while (pos < b.size() && std::isdigit(b[pos]) && v < 1000000)
+        v = v * 10 + (b[pos++] - '0');
+      field = static_cast<int>(v);
+    }
+    ++pos;  // the single whitespace byte before the pixels
+    const int w = fields[0], h = fields[1];
+    if (w < 1 || h < 1 || w > 65535 || h > 65535) return fileError(path, "PGM size out of range");
+    if (fields[2] != 255) return fileError(path, "PGM maxval must be 255 (one byte per pixel)");
+    const std::size_t need = static_cast<std::size_t>(w) * h;
+    if (b.size() < pos + need)
+      return fileError(
+          path, "truncated PGM: " + std::to_string(b.size() - std::min(b.size(), pos)) + " of " +
+                    std::to_string(need) + " pixel bytes");
+    ClassImage img(w, h);
+    std::copy(b.begin() + static_cast<long>(pos), b.begin() + static_cast<long>(pos + need),
+              img.pixels.begin());
+    return img;
+  }
+  cv::Mat grey;
+  try {
+    grey = cv::imdecode(
+        cv::Mat(1, static_cast<int>(b.size()), CV_8UC1, const_cast<std::uint8_t*>(b.data())),
+        cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception& e) {
+    return fileError(path, "cannot decode label image: " + e.msg);
+  }
+  if (grey.empty()) return fileError(path, "cannot decode label image (not a PGM or PNG file?)");
+  if (grey.depth() != CV_8U) return fileError(path, "label image must have 8-bit values");
+  // Grey levels saved as RGB or RGBA (as some datasets do) are accepted when the
+  // colour channels agree everywhere.
+  const int channels = grey.channels();
+  ClassImage img(grey.cols, grey.rows);
+  for (int y = 0; y < grey.rows; ++y) {
+    const std::uint8_t* row = grey.ptr<std::uint8_t>(y);
+    for (int x = 0; x < grey.cols; ++x) {
+      const std::uint8_t* p = row + x * channels;
+      if (channels >= 3 && (p[0] != p[1] || p[0] != p[2]))
+        return fileError(path, "label image has colours at (" + std::to_string(x) + ", " +
+                                   std::to_string(y) + "); expected grey label values");
+      img.at(x, y) = p[0];
+    }
+  }
+  return img;
 }
 
 Status writePgm(const std::string& path, const ClassImage& image) {

@@ -27,6 +27,14 @@ Result<LoadedImage> loadRawImage(const std::string& path, PixelFormat format, in
 /// @brief Converts a view to RGB bytes (the inverse BT.601 equations), for display.
 std::vector<std::uint8_t> toRgb(const ImageView& view);
 
+/// @brief A PNG of a YCbCr image (converted to RGB by the inverse BT.601 equations),
+/// written atomically.
+Status writeImagePng(const std::string& path, const ImageView& image);
+
+/// @brief Reads a one-byte-per-pixel label image: binary PGM (P5, maxval 255) or an
+/// 8-bit grey PNG.
+Result<ClassImage> loadLabelImage(const std::string& path);
+
 /// @brief Binary PGM (P5, maxval 255), one byte per pixel, written atomically.
 Status writePgm(const std::string& path, const ClassImage& image);
 
