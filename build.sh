@@ -4,6 +4,7 @@
 #   bash build.sh run    build and open the editor on sample_images/ (a demo for now)
 #   bash build.sh test   build and run every test
 #   bash build.sh build  only install and build
+#   bash build.sh sanitize  build with AddressSanitizer and UBSan into build-asan/, run the tests
 #
 # On Debian 12 as root it apt-gets every package it needs; as another user it uses
 # sudo when present. The build lands in build/ (binaries in build/bin/).
@@ -50,6 +51,14 @@ run_tests() {
   (cd "$BUILD_DIR" && ctest --output-on-failure -j"$JOBS" --timeout 600)
 }
 
+run_sanitized_tests() {
+  # Memory and undefined-behaviour errors fail the run; benchmarks are not built.
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCTAB_BUILD_BENCH=OFF \
+    -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1"
+  cmake --build build-asan -j"$JOBS"
+  (cd build-asan && ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j"$JOBS" --timeout 900)
+}
+
 run_demo() {
   local ctab="$BUILD_DIR/bin/ctab" out="$BUILD_DIR/demo"
   mkdir -p "$out"
@@ -81,7 +90,8 @@ main() {
     run) install_missing; build; run_demo ;;
     test) install_missing; build; run_tests ;;
     build) install_missing; build ;;
-    *) echo "usage: bash build.sh [run|test|build]" >&2; exit 2 ;;
+    sanitize) install_missing; run_sanitized_tests ;;
+    *) echo "usage: bash build.sh [run|test|build|sanitize]" >&2; exit 2 ;;
   esac
 }
 
