@@ -1,6 +1,8 @@
 # Third-party libraries, all from Debian's packages (build.sh installs them).
 
 find_package(ZLIB REQUIRED)
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)

@@ -4,6 +4,7 @@ add_library(ctab_core STATIC
   src/color_detection_table.cpp
   src/file_io.cpp
   src/image.cpp
+  src/image_decoding.cpp
   src/image_io.cpp
   src/segmentation_io.cpp
   src/scene_renderer.cpp
@@ -24,5 +25,5 @@ add_library(ctab_core STATIC
 target_include_directories(ctab_core PUBLIC include PRIVATE src)
 target_link_libraries(ctab_core
   PUBLIC ctab_warnings
-  PRIVATE ZLIB::ZLIB nlohmann_json::nlohmann_json ctab_opencv)
+  PRIVATE ZLIB::ZLIB PNG::PNG JPEG::JPEG nlohmann_json::nlohmann_json ctab_opencv)
 set_target_properties(ctab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

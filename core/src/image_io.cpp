@@ -2,7 +2,13 @@
 
 #include <algorithm>
 #include <cctype>
+#include <iostream>
+#include <mutex>
+#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "image_decoding.h"
 
 namespace ctab {
 namespace {
@@ -17,31 +23,84 @@ Bytes encodePgm(const ClassImage& image) {
 
 }  // namespace
 
+namespace {
+
+// PNG and JPEG through their libraries directly (their messages become the error);
+// anything else (BMP, ...) through OpenCV, with OpenCV's own logging silenced.
+Result<detail::DecodedImage> decodeImage(const Bytes& bytes, const std::string& path) {
+  if (detail::isPng(bytes)) return detail::decodePng(bytes, path);
+  if (detail::isJpeg(bytes)) return detail::decodeJpeg(bytes, path);
+  static const bool silenced = [] {
+    cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+    return true;
+  }();
+  (void)silenced;
+  cv::Mat mat;
+  std::string complaint;
+  {
+    // OpenCV 4.6 writes decoding failures straight to std::cerr; they are caught
+    // here (one decode at a time) so that the caller's error stays one line.
+    static std::mutex cerrMutex;
+    std::lock_guard<std::mutex> lock(cerrMutex);
+    std::ostringstream caught;
+    std::streambuf* const original = std::cerr.rdbuf(caught.rdbuf());
+    try {
+      mat = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8UC1,
+                                 const_cast<std::uint8_t*>(bytes.data())),
+                         cv::IMREAD_UNCHANGED);
+    } catch (const cv::Exception& e) {
+      complaint = e.msg;
+    }
+    std::cerr.rdbuf(original);
+    if (complaint.empty()) complaint = caught.str();
+  }
+  if (mat.empty()) {
+    // OpenCV's message is long and multi-line: keep its gist, on one line.
+    const auto says = complaint.find("error: ");
+    std::string gist = says == std::string::npos ? "" : complaint.substr(says + 7);
+    gist = gist.substr(0, gist.find_first_of("\n"));
+    return fileError(path, gist.empty() ? "cannot decode image (not a PNG, JPEG or BMP file?)"
+                                        : "cannot decode image: " + gist);
+  }
+  if (mat.depth() != CV_8U) return fileError(path, "image must have 8-bit channels");
+  if (mat.cols > 65535 || mat.rows > 65535)
+    return fileError(path, "image of " + std::to_string(mat.cols) + "x" + std::to_string(mat.rows) +
+                               " is larger than 65535 pixels a side");
+  detail::DecodedImage out;
+  out.width = mat.cols;
+  out.height = mat.rows;
+  out.channels = mat.channels();
+  out.pixels.resize(static_cast<std::size_t>(mat.cols) * mat.rows * out.channels);
+  for (int y = 0; y < mat.rows; ++y) {
+    const std::uint8_t* src = mat.ptr<std::uint8_t>(y);
+    std::uint8_t* dst = &out.pixels[static_cast<std::size_t>(y) * mat.cols * out.channels];
+    for (int x = 0; x < mat.cols; ++x)
+      for (int c = 0; c < out.channels; ++c) {
+        // OpenCV orders colour channels BGR(A); ours are RGB(A).
+        const int from = out.channels >= 3 && c < 3 ? 2 - c : c;
+        dst[x * out.channels + c] = src[x * out.channels + from];
+      }
+  }
+  return out;
+}
+
+}  // namespace
+
 Result<LoadedImage> loadImageFile(const std::string& path) {
   auto bytes = readFileBytes(path);
   if (!bytes) return bytes.error();
   if (bytes->empty()) return fileError(path, "file is empty");
-  cv::Mat bgr;
-  try {
-    bgr = cv::imdecode(cv::Mat(1, static_cast<int>(bytes->size()), CV_8UC1, bytes->data()),
-                       cv::IMREAD_COLOR);
-  } catch (const cv::Exception& e) {
-    return fileError(path, "cannot decode image: " + e.msg);
-  }
-  if (bgr.empty() || bgr.type() != CV_8UC3)
-    return fileError(path, "cannot decode image (not a PNG, JPEG or BMP file?)");
-  if (bgr.cols > 65535 || bgr.rows > 65535)
-    return fileError(path, "image of " + std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows) +
-                               " is larger than 65535 pixels a side");
+  auto decoded = decodeImage(bytes.value(), path);
+  if (!decoded) return decoded.error();
+  const detail::DecodedImage& d = decoded.value();
   LoadedImage out;
-  out.bytes.resize(static_cast<std::size_t>(bgr.cols) * bgr.rows * 3);
-  for (int y = 0; y < bgr.rows; ++y) {
-    const std::uint8_t* src = bgr.ptr<std::uint8_t>(y);
-    std::uint8_t* dst = &out.bytes[static_cast<std::size_t>(y) * bgr.cols * 3];
-    for (int x = 0; x < bgr.cols; ++x)
-      rgbToYcbcr(src[3 * x + 2], src[3 * x + 1], src[3 * x], dst + 3 * x);
+  out.bytes.resize(static_cast<std::size_t>(d.width) * d.height * 3);
+  for (std::size_t i = 0; i < static_cast<std::size_t>(d.width) * d.height; ++i) {
+    const std::uint8_t* p = &d.pixels[i * static_cast<std::size_t>(d.channels)];
+    const bool grey = d.channels < 3;
+    rgbToYcbcr(p[0], grey ? p[0] : p[1], grey ? p[0] : p[2], &out.bytes[i * 3]);
   }
-  out.view = {PixelFormat::Ycbcr444, out.bytes.data(), bgr.cols, bgr.rows, bgr.cols * 3};
+  out.view = {PixelFormat::Ycbcr444, out.bytes.data(), d.width, d.height, d.width * 3};
   return out;
 }
 
@@ -136,30 +195,20 @@ Result<ClassImage> loadLabelImage(const std::string& path) {
               img.pixels.begin());
     return img;
   }
-  cv::Mat grey;
-  try {
-    grey = cv::imdecode(
-        cv::Mat(1, static_cast<int>(b.size()), CV_8UC1, const_cast<std::uint8_t*>(b.data())),
-        cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception& e) {
-    return fileError(path, "cannot decode label image: " + e.msg);
-  }
-  if (grey.empty()) return fileError(path, "cannot decode label image (not a PGM or PNG file?)");
-  if (grey.depth() != CV_8U) return fileError(path, "label image must have 8-bit values");
+  auto decoded = decodeImage(b, path);
+  if (!decoded) return decoded.error();
+  const detail::DecodedImage& d = decoded.value();
   // Grey levels saved as RGB or RGBA (as some datasets do) are accepted when the
   // colour channels agree everywhere.
-  const int channels = grey.channels();
-  ClassImage img(grey.cols, grey.rows);
-  for (int y = 0; y < grey.rows; ++y) {
-    const std::uint8_t* row = grey.ptr<std::uint8_t>(y);
-    for (int x = 0; x < grey.cols; ++x) {
-      const std::uint8_t* p = row + x * channels;
-      if (channels >= 3 && (p[0] != p[1] || p[0] != p[2]))
+  ClassImage img(d.width, d.height);
+  for (int y = 0; y < d.height; ++y)
+    for (int x = 0; x < d.width; ++x) {
+      const std::uint8_t* p = &d.pixels[(static_cast<std::size_t>(y) * d.width + x) * d.channels];
+      if (d.channels >= 3 && (p[0] != p[1] || p[0] != p[2]))
         return fileError(path, "label image has colours at (" + std::to_string(x) + ", " +
                                    std::to_string(y) + "); expected grey label values");
       img.at(x, y) = p[0];
     }
-  }
   return img;
 }
 

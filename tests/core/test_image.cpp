@@ -80,6 +80,47 @@ TEST(ImageIo, BadImagesAndRawSizesAreClearErrors) {
             dir.file("none.png") + ": no such file");
 }
 
+TEST(ImageIo, JpegDecodes) {
+  // A 40x40 JPEG of one colour, RGB (30, 200, 10), as OpenCV's encoder wrote it.
+  auto img = loadImageFile(std::string(CTAB_SOURCE_DIR) + "/tests/data/green_40x40.jpg");
+  ASSERT_TRUE(img.ok()) << img.error().message;
+  ASSERT_EQ(img->view.width, 40);
+  std::uint8_t want[3], got[3];
+  rgbToYcbcr(30, 200, 10, want);
+  pixelAt(img->view, 20, 20, got);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(got[k], want[k], 3) << k;
+}
+
+// The codecs' own complaints become the one-line error; nothing reaches stderr.
+TEST(ImageIo, DamagedPngJpegAndBmpAreOneLineErrors) {
+  test::ScratchDir dir;
+  ClassImage img(8, 8);
+  ASSERT_TRUE(writeClassPng(dir.file("ok.png"), img, ClassSet::defaults()).ok());
+  Bytes png = readFileBytes(dir.file("ok.png")).value();
+  Bytes crc = png;
+  crc[20] ^= 1;  // inside IHDR
+  test::writeBytes(dir.file("crc.png"), crc);
+  test::writeBytes(dir.file("cut.png"), Bytes(png.begin(), png.begin() + 40));
+  test::writeBytes(dir.file("bad.jpg"),
+                   {0xFF, 0xD8, 0xFF, 0xE0, 0, 16, 'J', 'F', 'I', 'F', 0, 1, 2});
+  test::writeBytes(dir.file("cut.bmp"),
+                   {'B', 'M', 0x46, 0, 0, 0, 0, 0, 0, 0, 0x36, 0, 0, 0, 40, 0});
+  ::testing::internal::CaptureStderr();
+  const auto a = loadImageFile(dir.file("crc.png"));
+  const auto b = loadImageFile(dir.file("cut.png"));
+  const auto c = loadImageFile(dir.file("bad.jpg"));
+  const auto d = loadImageFile(dir.file("cut.bmp"));
+  const std::string printed = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(printed, "");
+  EXPECT_EQ(a.error().message, dir.file("crc.png") + ": cannot decode PNG: IHDR: CRC error");
+  EXPECT_EQ(b.error().message, dir.file("cut.png") + ": cannot decode PNG: the file ends early");
+  EXPECT_NE(c.error().message.find("bad.jpg: cannot decode JPEG: "), std::string::npos);
+  EXPECT_NE(d.error().message.find("cut.bmp: cannot decode image"), std::string::npos);
+  for (const auto* r : {&a, &b, &c, &d})
+    EXPECT_EQ(r->error().message.find('\n'), std::string::npos);
+}
+
 TEST(ImageIo, RawFramesOfTheRightSizeLoad) {
   test::ScratchDir dir;
   test::writeBytes(dir.file("f.yuyv"), Bytes(100, 7));
