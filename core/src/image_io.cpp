@@ -13,6 +13,16 @@
 namespace ctab {
 namespace {
 
+Status writeBgrPng(const std::string& path, const cv::Mat& bgr) {
+  std::vector<std::uint8_t> png;
+  try {
+    if (!cv::imencode(".png", bgr, png)) return fileError(path, "cannot encode PNG");
+  } catch (const cv::Exception& e) {
+    return fileError(path, "cannot encode PNG: " + e.msg);
+  }
+  return writeFileAtomically(path, Bytes(png.begin(), png.end()));
+}
+
 Bytes encodePgm(const ClassImage& image) {
   const std::string header =
       "P5\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n255\n";
@@ -149,13 +159,7 @@ Status writeImagePng(const std::string& path, const ImageView& image) {
       row[3 * x + 2] = src[3 * x];
     }
   }
-  std::vector<std::uint8_t> png;
-  try {
-    if (!cv::imencode(".png", bgr, png)) return fileError(path, "cannot encode PNG");
-  } catch (const cv::Exception& e) {
-    return fileError(path, "cannot encode PNG: " + e.msg);
-  }
-  return writeFileAtomically(path, Bytes(png.begin(), png.end()));
+  return writeBgrPng(path, bgr);
 }
 
 Result<ClassImage> loadLabelImage(const std::string& path) {
@@ -230,13 +234,7 @@ Status writeClassPng(const std::string& path, const ClassImage& image, const Cla
       row[3 * x + 2] = c.r;
     }
   }
-  std::vector<std::uint8_t> png;
-  try {
-    if (!cv::imencode(".png", bgr, png)) return fileError(path, "cannot encode PNG");
-  } catch (const cv::Exception& e) {
-    return fileError(path, "cannot encode PNG: " + e.msg);
-  }
-  return writeFileAtomically(path, Bytes(png.begin(), png.end()));
+  return writeBgrPng(path, bgr);
 }
 
 }  // namespace ctab
