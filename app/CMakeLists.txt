@@ -1,6 +1,7 @@
 # The CLI's commands form a library so that main stays thin.
 add_library(ctab_cli STATIC
   cli/command_convert.cpp
+  cli/command_diff.cpp
   cli/command_info.cpp
   cli/command_segment.cpp
   cli/command_bench.cpp

@@ -27,6 +27,7 @@ Command addBenchCommand(CLI::App& app);
 Command addRenderCommand(CLI::App& app);
 Command addEvalCommand(CLI::App& app);
 Command addLearnCommand(CLI::App& app);
+Command addDiffCommand(CLI::App& app);
 
 /// The LoadOptions of a --classes flag (empty: none given), or why it is not a class list.
 inline Result<LoadOptions> loadOptionsFromClassesFlag(const std::string& classesFlag) {

@@ -89,6 +89,30 @@ TEST(Cli, ConvertWarnsAboutWhatTheTargetFormatCannotKeep) {
   EXPECT_NE(r.err.find("cells differ"), std::string::npos);
 }
 
+TEST(Cli, DiffCountsChangedCellsPerClassAndExitsLikeDiff) {
+  ScratchDir dir;
+  TableDocument doc;
+  doc.table.paint(Ycbcr{100, 100, 100}, 1, PaintOp::Add, 1);  // 27 orange cells
+  ASSERT_TRUE(saveTable(dir.file("a.ctab"), doc).ok());
+  ASSERT_TRUE(saveTable(dir.file("same.c64"), doc).ok());
+  doc.table.paint(Ycbcr{100, 100, 100}, 0, PaintOp::SetExclusive, 8);  // one cell orange -> red
+  doc.table.paint(Ycbcr{200, 20, 20}, 0, PaintOp::Add, 2);             // one new yellow cell
+  ASSERT_TRUE(saveTable(dir.file("b.ctab"), doc).ok());
+  const CliRun same = ctab(dir, {"diff", dir.file("a.ctab"), dir.file("a.ctab")});
+  EXPECT_EQ(same.exitCode, 0) << same.err;
+  EXPECT_NE(same.out.find("0 of 262144 cells differ"), std::string::npos);
+  const CliRun differ = ctab(dir, {"diff", "--json", dir.file("a.ctab"), dir.file("b.ctab")});
+  EXPECT_EQ(differ.exitCode, 1) << differ.err;
+  const auto j = nlohmann::json::parse(differ.out);
+  EXPECT_EQ(j["changed_cells"], 2);
+  EXPECT_EQ(j["classes"][0]["lost"], 1);    // orange
+  EXPECT_EQ(j["classes"][1]["gained"], 1);  // yellow
+  EXPECT_EQ(j["classes"][3]["gained"], 1);  // red
+  // Same cells but B-Human's class names: the tables differ in their classes.
+  EXPECT_EQ(ctab(dir, {"diff", dir.file("a.ctab"), dir.file("same.c64")}).exitCode, 1);
+  EXPECT_EQ(ctab(dir, {"diff", dir.file("a.ctab"), dir.file("none.ctab")}).exitCode, 2);
+}
+
 TEST(Cli, HelpOnEveryCommandExitsZero) {
   ScratchDir dir;
   for (const std::vector<std::string>& args : {std::vector<std::string>{"--help"},

@@ -1,0 +1,70 @@
+// ctab diff A B: which cells two tables disagree on, per class. Exit code as diff(1):
+// 0 when the cells are equal, 1 when they differ, 2 on bad usage or input.
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "ctab/table_io.h"
+
+#include "command.h"
+
+namespace ctab::cli {
+namespace {
+
+constexpr int kExitDiffer = 1;
+
+struct DiffOptions {
+  std::string a, b;
+  bool json = false;
+};
+
+int runDiff(const DiffOptions& options) {
+  auto a = loadTable(options.a);
+  if (!a) return fail(a.error().message);
+  auto b = loadTable(options.b);
+  if (!b) return fail(b.error().message);
+  const ChangeList changes = diff(a->table, b->table);
+  // Per class bit: cells that gain it and cells that lose it from A to B.
+  std::uint32_t gained[kMaxClasses] = {}, lost[kMaxClasses] = {};
+  for (const CellChange& c : changes)
+    for (int k = 0; k < kMaxClasses; ++k) {
+      const bool before = c.before & (1u << k), after = c.after & (1u << k);
+      gained[k] += after && !before;
+      lost[k] += before && !after;
+    }
+  const ClassSet& names = b->classes.size() >= a->classes.size() ? b->classes : a->classes;
+  if (options.json) {
+    nlohmann::ordered_json classes = nlohmann::ordered_json::array();
+    for (int k = 0; k < names.size(); ++k)
+      classes.push_back({{"class", names.at(k).name}, {"gained", gained[k]}, {"lost", lost[k]}});
+    nlohmann::ordered_json out = {{"a", options.a},
+                                  {"b", options.b},
+                                  {"changed_cells", changes.size()},
+                                  {"same_classes", a->classes == b->classes},
+                                  {"classes", classes}};
+    std::printf("%s\n", out.dump(2).c_str());
+  } else {
+    std::printf("%zu of %d cells differ\n", changes.size(), kTableCells);
+    if (a->classes != b->classes)
+      std::printf("class sets differ: %s / %s\n",
+                  a->classes.describe(a->classes.validBits()).c_str(),
+                  b->classes.describe(b->classes.validBits()).c_str());
+    for (int k = 0; k < names.size(); ++k)
+      if (gained[k] || lost[k])
+        std::printf("  %-12s +%u -%u cells\n", names.at(k).name.c_str(), gained[k], lost[k]);
+  }
+  return changes.empty() && a->classes == b->classes ? kExitOk : kExitDiffer;
+}
+
+}  // namespace
+
+Command addDiffCommand(CLI::App& app) {
+  auto options = std::make_shared<DiffOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "diff", "Compare two tables cell by cell: exit 0 when equal, 1 when they differ.");
+  sub->add_option("A", options->a, "First table")->required();
+  sub->add_option("B", options->b, "Second table")->required();
+  sub->add_flag("--json", options->json, "Print JSON instead of text");
+  return {sub, [options]() { return runDiff(*options); }};
+}
+
+}  // namespace ctab::cli
