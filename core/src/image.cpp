@@ -33,6 +33,12 @@ Status validate(const ImageView& view) {
   if (view.width < 1 || view.height < 1 || view.width > 65535 || view.height > 65535)
     return Error{"image size " + std::to_string(view.width) + "x" + std::to_string(view.height) +
                  " is outside 1..65535"};
+  // Runs and their indices are 32-bit: a frame may have at most 2^30 pixels (a 32768 x
+  // 32768 image), far beyond any camera.
+  if (static_cast<std::uint64_t>(view.width) * static_cast<std::uint64_t>(view.height) >
+      (1ull << 30))
+    return Error{"image of " + std::to_string(view.width) + "x" + std::to_string(view.height) +
+                 " pixels is larger than 2^30 pixels"};
   if (view.format == PixelFormat::Yuyv422 && view.width % 2 != 0)
     return Error{"a YUYV image needs an even width, not " + std::to_string(view.width)};
   if (view.stride < rowBytes(view.format, view.width))

@@ -47,6 +47,13 @@ TEST(CdtFormat, HandWrittenFileWithCommentsAndCrLf) {
   EXPECT_FALSE(parsed->cdt.rect(0, 7));
 }
 
+TEST(CdtFormat, MetadataKeysThatAppearInTheKeyword) {
+  auto parsed = parseCdt("cdt 1\nmeta eta  two words \nmeta a b\n", "t.cdt");
+  ASSERT_TRUE(parsed.ok()) << parsed.error().message;
+  EXPECT_EQ(parsed->metadata.at("eta"), "two words ");
+  EXPECT_EQ(parsed->metadata.at("a"), "b");
+}
+
 TEST(CdtFormat, ErrorsNameTheFileTheLineAndTheProblem) {
   EXPECT_EQ(errorOf(""), "t.cdt: file is empty");
   EXPECT_NE(errorOf("hello\n").find("t.cdt:1: not a colour detection table"), std::string::npos);

@@ -45,7 +45,10 @@ std::string formatCdt(const CdtDocument& doc) {
     std::string flat = value;
     for (char& c : flat)
       if (c == '\n' || c == '\r') c = ' ';
-    out << "meta " << key << " " << flat << "\n";
+    std::string word = key.empty() ? "_" : key;  // a key is one word in this format
+    for (char& c : word)
+      if (c == ' ' || c == '\t' || c == '\n' || c == '\r') c = '_';
+    out << "meta " << word << " " << flat << "\n";
   }
   const ClassSet& classes = doc.cdt.classes();
   for (const BaseClass& c : classes.all())
@@ -100,7 +103,9 @@ Result<CdtDocument> parseCdt(const std::string& text, const std::string& path) {
       sawHeader = true;
     } else if (words[0] == "meta") {
       if (words.size() < 2) return at("'meta' needs a key");
-      const auto keyEnd = line.find(words[1]) + words[1].size();
+      // The key is the second word: look for it after the first ("meta" contains "eta").
+      const auto keyEnd =
+          line.find(words[1], line.find(words[0]) + words[0].size()) + words[1].size();
       const auto valueStart = line.find_first_not_of(" \t", keyEnd);
       metadata[words[1]] = valueStart == std::string::npos ? "" : line.substr(valueStart);
     } else if (words[0] == "class") {
