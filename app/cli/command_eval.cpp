@@ -22,6 +22,7 @@ struct EvalOptions {
   FrameOptions frames;
   SegmentFlags flags;
   std::string ball = "orange";
+  bool ballGiven = false;
 };
 
 void printEvaluation(const char* mode, const Evaluation& e, const ClassSet& classes) {
@@ -45,7 +46,9 @@ int runEval(const EvalOptions& options) {
   if (!doc) return fail(doc.error().message);
   const ClassSet& classes = doc->classes;
   const auto ballIndex = classes.indexOf(options.ball);
-  if (!ballIndex && options.ball != "none")
+  // The default ball class may be missing from a table (field and lines only);
+  // a class asked for by name must exist.
+  if (!ballIndex && options.ball != "none" && options.ballGiven)
     return fail("--ball: the table has no class '" + options.ball + "'");
   auto mapping = loadTruthMapping(options.truth, classes);
   if (!mapping) return fail(mapping.error().message);
@@ -98,10 +101,14 @@ Command addEvalCommand(CLI::App& app) {
   addTruthOptions(*sub, options->truth);
   addSegmentFlags(*sub, options->flags, false);
   addFrameOptions(*sub, options->frames);
-  sub->add_option("--ball", options->ball, "The ball's class (default orange; none: no ball)");
+  CLI::Option* ball =
+      sub->add_option("--ball", options->ball, "The ball's class (default orange; none: no ball)");
   sub->add_option("INPUT", options->inputs, "Frames: PNG, JPEG, BMP, or raw with --raw")
       ->required();
-  return {sub, [options]() { return runEval(*options); }};
+  return {sub, [options, ball]() {
+            options->ballGiven = ball->count() > 0;
+            return runEval(*options);
+          }};
 }
 
 }  // namespace ctab::cli
