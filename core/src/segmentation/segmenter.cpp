@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 
 #include "ctab/segmentation.h"
 
@@ -71,6 +72,15 @@ void forEachTouchingPair(std::size_t aBegin, std::size_t aEnd, std::size_t bBegi
 template <typename T, typename A>
 void growTo(std::vector<T, A>& v, std::size_t n) {
   if (v.size() < n) v.resize(n);
+}
+
+// A plain memcpy: vector assignment constructs elements one by one through the
+// uninitialising allocator.
+void copyRuns(const RunList& from, RunList& to) {
+  to.runs.resize(from.runs.size());
+  if (!from.runs.empty())
+    std::memcpy(to.runs.data(), from.runs.data(), from.runs.size() * sizeof(Run));
+  to.rowStart.assign(from.rowStart.begin(), from.rowStart.end());
 }
 
 struct LabelTally {
@@ -205,7 +215,7 @@ Status Segmenter::segment(const ImageView& image, const ColorTable& table, Segme
       mergeResolvedRuns(seg);
       break;
     case SegmentationMode::Plain:
-      seg.runs = seg.rawRuns;
+      copyRuns(seg.rawRuns, seg.runs);
       break;
     case SegmentationMode::ModeFilter:
       applyModeFilter(seg);
@@ -366,7 +376,7 @@ void Segmenter::mergeResolvedRuns(Segmentation& seg) {
   const RunList& rr = seg.rawRuns;
   RunList& out = seg.runs;
   if (regionClass_.empty()) {  // nothing to resolve: the raw runs are already maximal
-    out = rr;
+    copyRuns(rr, out);
     return;
   }
   out.runs.resize(rr.runs.size());
@@ -454,8 +464,8 @@ void Segmenter::collectBlobs(Segmentation& seg) {
   const std::uint32_t labels = labelCount_;
   // Most frames' labels never meet (U-shapes are rare): then every label is a root.
   for (std::uint32_t l = 0; unitedLabels_ && l < labels; ++l) {
+    if (parent[l] == l) continue;  // a root already: most labels
     const std::uint32_t root = findRoot(parent, l);
-    if (root == l) continue;
     LabelStats& r = labelStats_[root];
     const LabelStats& s = labelStats_[l];
     r.area += s.area;
