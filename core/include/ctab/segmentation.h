@@ -128,6 +128,17 @@ struct Segmentation {
 /// @brief Draws runs into a class image (pixels outside runs are none).
 void renderRuns(const RunList& runs, int width, int height, ClassImage& out);
 
+namespace detail {
+/// A run of the row above as the labelling sweep reads it. Each row ends with a
+/// sentinel whose x0 and x1 exceed every run's, so the sweep needs no bounds checks
+/// (removing them made the sweep a fifth faster).
+struct LabelledRun {
+  std::int32_t x0, x1;
+  std::uint32_t label;
+  ClassBits cls;
+};
+}  // namespace detail
+
 class Segmenter {
  public:
   explicit Segmenter(SegmenterOptions options = {});
@@ -166,7 +177,7 @@ class Segmenter {
     std::int64_t twiceSumX, sumY;
     ClassBits cls;
   };
-  std::vector<std::uint32_t> labelOf_;  // final run -> its provisional label
+  std::vector<detail::LabelledRun> labelRows_;  // two rows for the labelling sweep
   // Sized to the runs and written in place: built on the stack and copied, a
   // LabelStats cost a store-forwarding stall per new label.
   std::vector<std::uint32_t, UninitializedAllocator<std::uint32_t>> labelParent_;

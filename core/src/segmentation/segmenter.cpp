@@ -90,30 +90,35 @@ struct LabelTally {
 
 // The labelling sweep, with the connectivity's reach (0 or 1) known at compile time
 // and all state in locals: in the member version the compiler spilled half of it.
+using detail::LabelledRun;
+
 template <int Reach, typename Stats>
-LabelTally labelRuns(const RunList& fr, int height, std::uint32_t* labelOf, std::uint32_t* parent,
-                     Stats* stats) {
+LabelTally labelRuns(const RunList& fr, int height, LabelledRun* rows, std::size_t rowCapacity,
+                     std::uint32_t* parent, Stats* stats) {
   constexpr std::uint32_t kNoLabel = ~0u;
+  constexpr std::int32_t kBeyond = 1 << 20;
   const Run* runs = fr.runs.data();
   const std::uint32_t* rowStart = fr.rowStart.data();
-  LabelTally tally;
+  LabelledRun* above = rows;  // the previous row's runs, then a sentinel
+  LabelledRun* current = rows + rowCapacity;
+  above[0] = {kBeyond, kBeyond, 0, 0};
   std::uint32_t labels = 0;
   bool united = false;
   for (int y = 0; y < height; ++y) {
-    std::size_t above = y > 0 ? rowStart[y - 1] : 0;
-    const std::size_t aboveEnd = y > 0 ? rowStart[y] : 0;
+    const LabelledRun* a = above;
+    LabelledRun* out = current;
     const std::size_t end = rowStart[y + 1];
     for (std::size_t j = rowStart[y]; j < end; ++j) {
       const Run r = runs[j];
       std::uint32_t label = kNoLabel;
-      while (above < aboveEnd && runs[above].x1 + Reach <= r.x0)
-        ++above;
-      for (std::size_t k = above; k < aboveEnd && runs[k].x0 < r.x1 + Reach; ++k) {
-        if (runs[k].cls != r.cls) continue;
+      while (a->x1 + Reach <= r.x0)
+        ++a;
+      for (const LabelledRun* k = a; k->x0 < r.x1 + Reach; ++k) {
+        if (k->cls != r.cls) continue;
         if (label == kNoLabel) {
-          label = labelOf[k];
-        } else if (labelOf[k] != label) {
-          unite(parent, label, labelOf[k]);
+          label = k->label;
+        } else if (k->label != label) {
+          unite(parent, label, k->label);
           united = true;
         }
       }
@@ -141,9 +146,12 @@ LabelTally labelRuns(const RunList& fr, int height, std::uint32_t* labelOf, std:
         s.twiceSumX += twiceSumX;
         s.sumY += r.y * length;
       }
-      labelOf[j] = label;
+      *out++ = {r.x0, r.x1, label, r.cls};
     }
+    *out = {kBeyond, kBeyond, 0, 0};
+    std::swap(above, current);
   }
+  LabelTally tally;
   tally.labels = labels;
   tally.united = united;
   return tally;
@@ -446,13 +454,16 @@ void Segmenter::applyModeFilter(Segmentation& seg) {
 // region's root label is that of its first run.
 void Segmenter::labelFinalRegions(const Segmentation& seg) {
   const std::size_t n = seg.runs.runs.size();
-  growTo(labelOf_, n);
+  // Two rows of labelled runs (a row has at most width runs) and their sentinels.
+  const std::size_t rowCapacity = static_cast<std::size_t>(seg.width) + 1;
+  growTo(labelRows_, 2 * rowCapacity);
   growTo(labelParent_, n);
   growTo(labelStats_, n);
+  LabelledRun* rows = labelRows_.data();
   const LabelTally tally = options_.connectivity == 8
-                               ? labelRuns<1>(seg.runs, seg.height, labelOf_.data(),
+                               ? labelRuns<1>(seg.runs, seg.height, rows, rowCapacity,
                                               labelParent_.data(), labelStats_.data())
-                               : labelRuns<0>(seg.runs, seg.height, labelOf_.data(),
+                               : labelRuns<0>(seg.runs, seg.height, rows, rowCapacity,
                                               labelParent_.data(), labelStats_.data());
   labelCount_ = tally.labels;
   unitedLabels_ = tally.united;
