@@ -59,22 +59,17 @@ int runEval(const EvalOptions& options) {
   Segmentation seg;
   ClassImage predicted;
   for (const std::string& input : options.inputs) {
-    auto frame = loadFrame(input, format.value());
-    if (!frame) return fail(frame.error().message);
-    auto truth = loadTruth(options.truth.dir, stemOf(input), mapping.value());
-    if (!truth) return fail(truth.error().message);
-    if (truth->width != frame->view.width || truth->height != frame->view.height)
-      return fail(input + ": its truth is " + std::to_string(truth->width) + "x" +
-                  std::to_string(truth->height) + ", the frame " +
-                  std::to_string(frame->view.width) + "x" + std::to_string(frame->view.height));
+    auto labelled = loadLabelledFrame(input, format.value(), options.truth, mapping.value());
+    if (!labelled) return fail(labelled.error().message);
+    const ImageView& view = labelled->frame.view;
     for (int m = 0; m < 3; ++m) {
       SegmenterOptions segOptions = toOptions(options.flags);
       segOptions.mode = modes[m];
       Segmenter segmenter(segOptions);
-      if (Status s = segmenter.segment(frame->view, doc->table, seg); !s)
+      if (Status s = segmenter.segment(view, doc->table, seg); !s)
         return fail(input + ": " + s.error().message);
       renderRuns(seg.runs, seg.width, seg.height, predicted);
-      evaluations[m].add(predicted, truth.value(), seg.blobs, ballIndex ? *ballIndex : -1);
+      evaluations[m].add(predicted, labelled->truth, seg.blobs, ballIndex ? *ballIndex : -1);
     }
   }
   std::printf("%zu frames, table %s\n", options.inputs.size(), options.table.c_str());

@@ -36,11 +36,9 @@ int runLearn(const LearnCommandOptions& options) {
   if (!mapping) return fail(mapping.error().message);
   ColourStatistics statistics;
   for (const std::string& input : options.inputs) {
-    auto frame = loadFrame(input, format.value());
-    if (!frame) return fail(frame.error().message);
-    auto truth = loadTruth(options.truth.dir, stemOf(input), mapping.value());
-    if (!truth) return fail(truth.error().message);
-    if (Status s = statistics.add(frame->view, truth.value()); !s)
+    auto labelled = loadLabelledFrame(input, format.value(), options.truth, mapping.value());
+    if (!labelled) return fail(labelled.error().message);
+    if (Status s = statistics.add(labelled->frame.view, labelled->truth); !s)
       return fail(input + ": " + s.error().message);
   }
   TableDocument doc;

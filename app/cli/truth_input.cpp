@@ -24,4 +24,19 @@ Result<std::optional<TruthMapping>> loadTruthMapping(const TruthOptions& options
   return std::optional<TruthMapping>{std::move(mapping.value())};
 }
 
+Result<LabelledFrame> loadLabelledFrame(const std::string& input, const FrameFormat& format,
+                                        const TruthOptions& truth,
+                                        const std::optional<TruthMapping>& mapping) {
+  auto frame = loadFrame(input, format);
+  if (!frame) return frame.error();
+  auto labels = loadTruth(truth.dir, stemOf(input), mapping);
+  if (!labels) return labels.error();
+  const ImageView& v = frame->view;
+  if (labels->width != v.width || labels->height != v.height)
+    return fileError(input, "its truth is " + std::to_string(labels->width) + "x" +
+                                std::to_string(labels->height) + ", the frame " +
+                                std::to_string(v.width) + "x" + std::to_string(v.height));
+  return LabelledFrame{std::move(frame.value()), std::move(labels.value())};
+}
+
 }  // namespace ctab::cli
