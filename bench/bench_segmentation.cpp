@@ -60,13 +60,12 @@ void reportStages(benchmark::State& state, const StageTimings& sum, std::int64_t
         values[static_cast<std::size_t>(i)] / static_cast<double>(frames);
 }
 
-void accumulate(StageTimings& sum, const StageTimings& t) {
-  sum.classify += t.classify;
-  sum.group += t.group;
-  sum.vote += t.vote;
-  sum.resolve += t.resolve;
-  sum.merge += t.merge;
-  sum.blobs += t.blobs;
+// The Nao frames, or nullptr (and the benchmark marked skipped) without ../shared.
+const Frames* naoFramesOrSkip(benchmark::State& state) {
+  const Frames& f = naoFrames();
+  if (!f.images.empty()) return &f;
+  state.SkipWithError("../shared/data/bhuman2009-nao absent");
+  return nullptr;
 }
 
 SegmentationMode modeOf(std::int64_t i) {
@@ -84,7 +83,7 @@ void BM_Segment_Scene(benchmark::State& state) {
   StageTimings sum;
   for (auto _ : state) {
     (void)segmenter.segment(s.image.view(), s.table, seg);
-    accumulate(sum, seg.timings);
+    sum += seg.timings;
     benchmark::DoNotOptimize(seg.blobs.data());
   }
   reportStages(state, sum, state.iterations());
@@ -184,11 +183,9 @@ BENCHMARK(BM_OpenCVComponents_Scene)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 // B-Human's real frames, one per iteration in turn: argument mode, kernels.
 void BM_Segment_Nao(benchmark::State& state) {
-  const Frames& f = naoFrames();
-  if (f.images.empty()) {
-    state.SkipWithError("../shared/data/bhuman2009-nao absent");
-    return;
-  }
+  const Frames* frames = naoFramesOrSkip(state);
+  if (!frames) return;
+  const Frames& f = *frames;
   SegmenterOptions options;
   options.mode = modeOf(state.range(0));
   options.kernels = state.range(1) ? KernelChoice::Portable : KernelChoice::Best;
@@ -198,7 +195,7 @@ void BM_Segment_Nao(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     (void)segmenter.segment(f.images[i].view, f.table, seg);
-    accumulate(sum, seg.timings);
+    sum += seg.timings;
     i = (i + 1) % f.images.size();
   }
   reportStages(state, sum, state.iterations());
@@ -213,11 +210,9 @@ BENCHMARK(BM_Segment_Nao)
     ->Unit(benchmark::kMicrosecond);
 
 void BM_ClassifyOnly_Nao(benchmark::State& state) {
-  const Frames& f = naoFrames();
-  if (f.images.empty()) {
-    state.SkipWithError("../shared/data/bhuman2009-nao absent");
-    return;
-  }
+  const Frames* frames = naoFramesOrSkip(state);
+  if (!frames) return;
+  const Frames& f = *frames;
   ClassImage out;
   PixelClassifier classifier;
   std::size_t i = 0;

@@ -74,19 +74,19 @@ int runBench(const BenchOptions& options) {
     std::vector<std::vector<double>> stages(StageTimings::kStages);
     std::vector<double> total;
     for (int round = 0; round <= options.rounds; ++round) {
-      std::array<double, StageTimings::kStages> sum{};
+      StageTimings sum;
       const auto start = Clock::now();
       for (const LoadedImage& f : frames) {
         (void)segmenter.segment(f.view, table, seg);  // frames were checked on loading
-        const auto values = seg.timings.values();
-        for (int s = 0; s < StageTimings::kStages; ++s)
-          sum[static_cast<std::size_t>(s)] += values[static_cast<std::size_t>(s)];
+        sum += seg.timings;
       }
       const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
       if (round == 0) continue;
       total.push_back(ms * perFrame);
+      const auto summed = sum.values();
       for (int s = 0; s < StageTimings::kStages; ++s)
-        stages[static_cast<std::size_t>(s)].push_back(sum[static_cast<std::size_t>(s)] * perFrame);
+        stages[static_cast<std::size_t>(s)].push_back(summed[static_cast<std::size_t>(s)] *
+                                                      perFrame);
     }
     std::printf("%-11s", modeName(mode));
     for (const auto& s : stages)

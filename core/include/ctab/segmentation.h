@@ -112,6 +112,16 @@ struct StageTimings {
   std::array<double, kStages> values() const {
     return {classify, group, vote, resolve, merge, blobs};
   }
+  /// @brief Adds another frame's timings, stage by stage (for sums over frames).
+  StageTimings& operator+=(const StageTimings& o) {
+    classify += o.classify;
+    group += o.group;
+    vote += o.vote;
+    resolve += o.resolve;
+    merge += o.merge;
+    blobs += o.blobs;
+    return *this;
+  }
 };
 
 /// @brief The result of one frame. Reuse one object across frames: its buffers are
