@@ -26,6 +26,7 @@ target_compile_options(ctab_warnings INTERFACE -Wall -Wextra $<$<BOOL:${CTAB_WER
 include(cmake/dependencies.cmake)
 
 add_subdirectory(core)
+add_subdirectory(ui)
 add_subdirectory(app)
 
 if(CTAB_BUILD_TESTS)

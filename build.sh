@@ -16,7 +16,7 @@ PACKAGES=(
   g++ make cmake pkg-config git ca-certificates
   zlib1g-dev libpng-dev libjpeg-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev
-  qtbase5-dev libqt5test5
+  qtbase5-dev libqt5test5 fonts-dejavu-core xvfb xauth
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   libeigen3-dev
 )

@@ -17,3 +17,7 @@ target_link_libraries(ctab_cli PUBLIC ctab_core CLI11::CLI11 nlohmann_json::nloh
 
 add_executable(ctab ctab_main.cpp)
 target_link_libraries(ctab PRIVATE ctab_cli)
+
+# The editor: a thin main on ui/'s library.
+add_executable(ctab-studio studio_main.cpp)
+target_link_libraries(ctab-studio PRIVATE ctab_ui)

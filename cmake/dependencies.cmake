@@ -6,6 +6,7 @@ find_package(JPEG REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Qt5 5.12 REQUIRED COMPONENTS Widgets)
 
 # OpenCV: only core, imgproc and imgcodecs. Debian's per-module -dev packages carry no
 # CMake config (that comes with the full libopencv-dev and its hundreds of packages),
@@ -27,6 +28,7 @@ endif()
 
 if(CTAB_BUILD_TESTS)
   find_package(GTest REQUIRED)
+  find_package(Qt5 5.12 REQUIRED COMPONENTS Test)
 endif()
 if(CTAB_BUILD_BENCH)
   find_package(benchmark REQUIRED)

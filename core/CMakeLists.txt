@@ -21,6 +21,10 @@ add_library(ctab_core STATIC
   src/segmentation/row_kernels_dispatch.cpp
   src/segmentation/row_kernels_x86.cpp
   src/segmentation/segmenter.cpp
+  src/segmentation/explain.cpp
+  src/segmentation/segmentation_summary.cpp
+  src/brush_sampling.cpp
+  src/cell_histogram.cpp
 )
 target_include_directories(ctab_core PUBLIC include PRIVATE src)
 target_link_libraries(ctab_core

@@ -112,6 +112,24 @@ ChangeList ColorTable::paint(const std::vector<Ycbcr>& colours, int radius, Pain
   return changes;
 }
 
+ChangeList ColorTable::paintCells(const std::vector<std::uint32_t>& cells, PaintOp op,
+                                  ClassBits classes) {
+  ChangeList changes;
+  for (const std::uint32_t index : cells) {
+    if (index >= static_cast<std::uint32_t>(kTableCells)) continue;
+    const ClassBits before = cells_[index];
+    const ClassBits after = applyOp(before, op, classes);
+    if (after != before) {  // ops are idempotent: a repeated cell changes once
+      cells_[index] = after;
+      changes.push_back({index, before, after});
+    }
+  }
+  std::sort(changes.begin(), changes.end(),
+            [](const CellChange& a, const CellChange& b) { return a.index < b.index; });
+  if (!changes.empty()) revision_ = freshRevision();
+  return changes;
+}
+
 ChangeList ColorTable::clearEverywhere(ClassBits classes) {
   ChangeList changes;
   for (std::uint32_t i = 0; i < kTableCells; ++i) {

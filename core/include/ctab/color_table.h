@@ -87,6 +87,10 @@ class ColorTable {
   /// covered cell is changed once, so undoing the stroke restores it exactly.
   ChangeList paint(const std::vector<Ycbcr>& colours, int radius, PaintOp op, ClassBits classes);
 
+  /// @brief Applies op to exactly the given cells (any order, repeats allowed): the
+  /// brush of the colour-space slice.
+  ChangeList paintCells(const std::vector<std::uint32_t>& cells, PaintOp op, ClassBits classes);
+
   /// @brief Removes classes from every cell of the table.
   ChangeList clearEverywhere(ClassBits classes);
 

@@ -135,6 +135,19 @@ struct Segmentation {
   StageTimings timings;
 };
 
+/// @brief Why a pixel ended up with its class: the answer to "what happened here?" that
+/// the editor shows under the cursor. Filled from the segmenter's last frame.
+struct PixelExplanation {
+  ClassBits raw = 0;       ///< the table's class of the pixel
+  ClassBits resolved = 0;  ///< its class after resolution (what the blobs are made of)
+  /// True when the pixel lies in an ambiguous region that perimeter votes decided
+  /// (ambiguous mode only); then the fields below describe that region.
+  bool votedRegion = false;
+  std::array<std::uint32_t, kMaxClasses> votes{};  ///< perimeter votes per member class
+  std::uint32_t regionRuns = 0;                    ///< runs the region consists of
+  int threshold = 0;  ///< the threshold the best member had to beat
+};
+
 /// @brief Draws runs into a class image (pixels outside runs are none).
 void renderRuns(const RunList& runs, int width, int height, ClassImage& out);
 
@@ -159,6 +172,11 @@ class Segmenter {
 
   /// @brief Segments one frame with the table. Fails only on an invalid view.
   Status segment(const ImageView& image, const ColorTable& table, Segmentation& out);
+
+  /// @brief Explains pixel (x, y) of the last segment() result `seg` (pass that same
+  /// object, unchanged since). Out-of-image pixels give a default explanation.
+  /// @note Valid until the next segment() call, whose region state it reads.
+  PixelExplanation explain(const Segmentation& seg, int x, int y) const;
 
  private:
   void encodeRows(const ImageView& image, const ColorTable& table, Segmentation& seg);

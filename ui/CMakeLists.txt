@@ -1,0 +1,51 @@
+# The editor's widgets and document model: a library on ctab_core, linked by the
+# ctab-studio main, its tests and its benchmark.
+set(CMAKE_AUTOMOC ON)
+
+add_library(ctab_ui STATIC
+  document/editor_document.cpp
+  document/table_edit_command.cpp
+  document/frame_library.cpp
+  preview/segmentation_preview.cpp
+  preview/stage_statistics.cpp
+  render/class_overlay.cpp
+  tools/brush_state.cpp
+  tools/image_brush_tool.cpp
+  tools/slice_brush_tool.cpp
+  views/view_transform.cpp
+  views/image_canvas.cpp
+  views/image_view_area.cpp
+  views/slice_canvas.cpp
+  views/slice_panel.cpp
+  panels/class_palette.cpp
+  panels/statistics_panel.cpp
+  panels/frame_strip.cpp
+  panels/help_overlay.cpp
+  dialogs/metadata_dialog.cpp
+  dialogs/raw_format_dialog.cpp
+  main_window.cpp
+  main_window_actions.cpp
+  main_window_files.cpp
+  studio_app.cpp
+  # Headers with Q_OBJECT are listed so AUTOMOC finds them beside their sources.
+  document/editor_document.h
+  document/frame_library.h
+  preview/segmentation_preview.h
+  tools/brush_state.h
+  tools/image_brush_tool.h
+  tools/slice_brush_tool.h
+  views/view_transform.h
+  views/image_canvas.h
+  views/image_view_area.h
+  views/slice_canvas.h
+  views/slice_panel.h
+  panels/class_palette.h
+  panels/statistics_panel.h
+  panels/frame_strip.h
+  panels/help_overlay.h
+  dialogs/metadata_dialog.h
+  dialogs/raw_format_dialog.h
+  main_window.h
+)
+target_include_directories(ctab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ctab_ui PUBLIC ctab_core Qt5::Widgets)

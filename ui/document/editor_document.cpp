@@ -1,0 +1,129 @@
+#include "document/editor_document.h"
+
+#include <QFileInfo>
+
+#include "document/table_edit_command.h"
+
+namespace studio {
+
+EditorDocument::EditorDocument(QObject* parent) : QObject(parent) {
+  undo_.setUndoLimit(0);  // no practical depth limit: commands hold changed cells only
+  connect(&undo_, &QUndoStack::cleanChanged, this,
+          [this](bool clean) { emit modifiedChanged(!clean); });
+}
+
+QString EditorDocument::displayName() const {
+  return path_.isEmpty() ? tr("Untitled") : QFileInfo(path_).fileName();
+}
+
+void EditorDocument::reset(ctab::TableDocument content, const QString& path) {
+  undo_.clear();
+  doc_ = std::move(content);
+  path_ = path;
+  undo_.setClean();
+  emit documentReset();
+  emit classesChanged();
+  emit tableChanged();
+  emit metadataChanged();
+  emit pathChanged();
+  emit modifiedChanged(false);
+}
+
+ctab::Status EditorDocument::open(const QString& path, const ctab::LoadOptions& options) {
+  auto loaded = ctab::loadTable(path.toStdString(), options);
+  if (!loaded) return loaded.error();
+  // Only our own format is the document's file; other formats are imported copies
+  // that Save must not overwrite in a lossy format unasked.
+  const bool own = ctab::formatFromPath(path.toStdString()) == ctab::TableFormat::Ctab;
+  reset(std::move(loaded.value()), own ? QFileInfo(path).absoluteFilePath() : QString());
+  return {};
+}
+
+ctab::Result<ctab::SaveWarnings> EditorDocument::saveAs(const QString& path) {
+  ctab::TableDocument toSave = doc_;
+  ctab::stampCreatedIfMissing(toSave.metadata);
+  auto saved = ctab::saveTable(path.toStdString(), toSave);
+  if (!saved) return saved;
+  doc_.metadata = toSave.metadata;
+  const QString absolute = QFileInfo(path).absoluteFilePath();
+  if (absolute != path_) {
+    path_ = absolute;
+    emit pathChanged();
+  }
+  undo_.setClean();
+  return saved;
+}
+
+ctab::Result<ctab::SaveWarnings> EditorDocument::exportTo(const QString& path) const {
+  return ctab::saveTable(path.toStdString(), doc_);
+}
+
+ctab::Status EditorDocument::importFrom(const QString& path, const ctab::LoadOptions& options) {
+  auto loaded = ctab::loadTable(path.toStdString(), options);
+  if (!loaded) return loaded.error();
+  auto* command = new TableEditCommand(this, ctab::diff(doc_.table, loaded->table),
+                                       tr("Import %1").arg(QFileInfo(path).fileName()));
+  if (loaded->classes != doc_.classes) command->setClassChange(doc_.classes, loaded->classes);
+  undo_.push(command);
+  return {};
+}
+
+void EditorDocument::paintColours(int stroke, const std::vector<ctab::Ycbcr>& colours, int radius,
+                                  ctab::PaintOp op, ctab::ClassBits classes) {
+  // Paint to learn the changed cells, then hand them to the stack, whose redo()
+  // writes them again: the command stays the one place that changes the table.
+  ctab::ChangeList changes = doc_.table.paint(colours, radius, op, classes);
+  doc_.table.revert(changes);
+  pushEdit(std::move(changes), paintOpName(op), stroke);
+}
+
+void EditorDocument::paintCells(int stroke, const std::vector<std::uint32_t>& cells,
+                                ctab::PaintOp op, ctab::ClassBits classes) {
+  ctab::ChangeList changes = doc_.table.paintCells(cells, op, classes);
+  doc_.table.revert(changes);
+  pushEdit(std::move(changes), paintOpName(op) + tr(" in slice"), stroke);
+}
+
+void EditorDocument::pushEdit(ctab::ChangeList changes, const QString& text, int stroke) {
+  if (changes.empty()) return;  // nothing changed: no empty step in the history
+  undo_.push(new TableEditCommand(this, std::move(changes), text, stroke));
+}
+
+void EditorDocument::setMetadata(const ctab::Metadata& metadata) {
+  if (metadata == doc_.metadata) return;
+  undo_.push(new MetadataCommand(this, doc_.metadata, metadata));
+}
+
+void EditorDocument::applyFromCommand(const ctab::ChangeList& changes, bool forward) {
+  if (forward)
+    doc_.table.apply(changes);
+  else
+    doc_.table.revert(changes);
+  emit tableChanged();
+}
+
+void EditorDocument::setClassesFromCommand(const ctab::ClassSet& classes) {
+  doc_.classes = classes;
+  emit classesChanged();
+}
+
+void EditorDocument::setMetadataFromCommand(const ctab::Metadata& metadata) {
+  doc_.metadata = metadata;
+  emit metadataChanged();
+}
+
+QString paintOpName(ctab::PaintOp op) {
+  switch (op) {
+    case ctab::PaintOp::Add:
+      return EditorDocument::tr("Add");
+    case ctab::PaintOp::SetExclusive:
+      return EditorDocument::tr("Replace");
+    case ctab::PaintOp::Remove:
+      return EditorDocument::tr("Remove class");
+    case ctab::PaintOp::Clear:
+      return EditorDocument::tr("Erase");
+  }
+  return {};
+}
+
+}  // namespace studio

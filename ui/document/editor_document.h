@@ -1,0 +1,76 @@
+// The open table: class set, cells, metadata, file path and undo history. Every
+// change of the table goes through the undo stack as a TableEditCommand; the stack's
+// clean state is the saved state. Views subscribe to the signals and never edit the
+// table themselves.
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+#include <vector>
+
+#include "ctab/table_document.h"
+#include "ctab/table_io.h"
+
+namespace studio {
+
+class EditorDocument : public QObject {
+  Q_OBJECT
+ public:
+  explicit EditorDocument(QObject* parent = nullptr);
+
+  const ctab::TableDocument& content() const { return doc_; }
+  const ctab::ColorTable& table() const { return doc_.table; }
+  const ctab::ClassSet& classes() const { return doc_.classes; }
+  const ctab::Metadata& metadata() const { return doc_.metadata; }
+  /// Empty for a document never saved.
+  const QString& path() const { return path_; }
+  /// "default.ctab", or "Untitled" before the first save.
+  QString displayName() const;
+  bool isModified() const { return !undo_.isClean(); }
+  QUndoStack* undoStack() { return &undo_; }
+
+  /// Starts an empty table with the default classes (no undo history).
+  void reset(ctab::TableDocument content = {}, const QString& path = QString());
+  /// Opens a table file; on failure the current document stays as it was.
+  ctab::Status open(const QString& path, const ctab::LoadOptions& options = {});
+  /// Saves to path (atomically) and makes it the document's file.
+  ctab::Result<ctab::SaveWarnings> saveAs(const QString& path);
+  /// Writes a copy in another format; the document's file and state stay.
+  ctab::Result<ctab::SaveWarnings> exportTo(const QString& path) const;
+  /// Replaces the cells (and classes) by a file's, as one undoable command.
+  ctab::Status importFrom(const QString& path, const ctab::LoadOptions& options = {});
+
+  /// A brush dab on colours of the image (stroke: see TableEditCommand).
+  void paintColours(int stroke, const std::vector<ctab::Ycbcr>& colours, int radius,
+                    ctab::PaintOp op, ctab::ClassBits classes);
+  /// A brush dab on cells of the colour-space slice.
+  void paintCells(int stroke, const std::vector<std::uint32_t>& cells, ctab::PaintOp op,
+                  ctab::ClassBits classes);
+  void setMetadata(const ctab::Metadata& metadata);
+
+  // For the commands only: the document's state as redo and undo leave it.
+  void applyFromCommand(const ctab::ChangeList& changes, bool forward);
+  void setClassesFromCommand(const ctab::ClassSet& classes);
+  void setMetadataFromCommand(const ctab::Metadata& metadata);
+
+ signals:
+  void tableChanged();
+  void classesChanged();
+  void metadataChanged();
+  /// A new, opened or saved-as document: path, history and everything else new.
+  void documentReset();
+  void pathChanged();
+  void modifiedChanged(bool modified);
+
+ private:
+  void pushEdit(ctab::ChangeList changes, const QString& text, int stroke);
+  ctab::TableDocument doc_;
+  QString path_;
+  QUndoStack undo_;
+};
+
+/// Text for a paint operation as the user sees it in the undo history.
+QString paintOpName(ctab::PaintOp op);
+
+}  // namespace studio

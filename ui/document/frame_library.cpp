@@ -1,0 +1,142 @@
+#include "document/frame_library.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <algorithm>
+
+namespace studio {
+namespace {
+
+QImage rgbImage(const ctab::ImageView& view) {
+  const std::vector<std::uint8_t> rgb = ctab::toRgb(view);
+  QImage image(view.width, view.height, QImage::Format_RGB888);
+  for (int y = 0; y < view.height; ++y)
+    std::copy_n(&rgb[static_cast<std::size_t>(y) * view.width * 3], view.width * 3,
+                image.scanLine(y));
+  return image;
+}
+
+}  // namespace
+
+FrameLibrary::FrameLibrary(QObject* parent) : QObject(parent) {}
+
+QStringList FrameLibrary::imageSuffixes() {
+  return {"png", "jpg", "jpeg", "bmp"};
+}
+
+QStringList FrameLibrary::rawSuffixes() {
+  return {"yuyv", "yuv"};
+}
+
+bool FrameLibrary::isFrameFile(const QString& path) {
+  const QString suffix = QFileInfo(path).suffix().toLower();
+  return imageSuffixes().contains(suffix) || rawSuffixes().contains(suffix);
+}
+
+int FrameLibrary::open(const QStringList& paths) {
+  std::vector<QString> added;
+  const std::size_t problemsBefore = problems_.size();
+  for (const QString& path : paths) {
+    const QFileInfo info(path);
+    if (info.isDir()) {
+      QStringList names = QDir(path).entryList(QDir::Files, QDir::Name);
+      for (const QString& name : names)
+        if (isFrameFile(name)) openFile(QDir(path).filePath(name), added);
+    } else {
+      openFile(path, added);
+    }
+  }
+  if (problems_.size() != problemsBefore) emit problemsChanged();
+  if (added.empty()) return 0;
+  emit framesChanged();
+  if (current_ < 0) setCurrentIndex(count() - static_cast<int>(added.size()));
+  return static_cast<int>(added.size());
+}
+
+void FrameLibrary::openFile(const QString& path, std::vector<QString>& added) {
+  const std::string file = path.toStdString();
+  ctab::Result<ctab::LoadedImage> loaded = ctab::Error{};
+  if (rawSuffixes().contains(QFileInfo(path).suffix().toLower())) {
+    const std::optional<RawFrameFormat> layout = rawFormatFor(path);
+    if (!layout) {
+      problems_.push_back({path, tr("%1: raw frame skipped, no format given").arg(path)});
+      return;
+    }
+    loaded = ctab::loadRawImage(file, layout->format, layout->width, layout->height);
+  } else {
+    loaded = ctab::loadImageFile(file);
+  }
+  if (!loaded) {
+    problems_.push_back({path, QString::fromStdString(loaded.error().message)});
+    return;
+  }
+  auto frame = std::make_unique<Frame>();
+  frame->path = path;
+  frame->image = std::move(loaded.value());
+  frame->rgb = rgbImage(frame->image.view);
+  frame->thumbnail = frame->rgb.scaled(120, 90, Qt::KeepAspectRatio, Qt::SmoothTransformation);
+  frames_.push_back(std::move(frame));
+  added.push_back(path);
+}
+
+std::optional<RawFrameFormat> FrameLibrary::rawFormatFor(const QString& path) {
+  const QString folder = QFileInfo(path).absolutePath();
+  for (const auto& [known, layout] : folderFormats_)
+    if (known == folder) return layout;
+  std::optional<RawFrameFormat> layout;
+  if (rawFormat_) layout = rawFormat_(folder, path);
+  folderFormats_.emplace_back(folder, layout);
+  return layout;
+}
+
+void FrameLibrary::clear() {
+  frames_.clear();
+  problems_.clear();
+  folderFormats_.clear();
+  current_ = -1;
+  emit framesChanged();
+  emit problemsChanged();
+  emit currentChanged(-1);
+}
+
+void FrameLibrary::setCurrentIndex(int index) {
+  if (frames_.empty()) return;
+  index = std::clamp(index, 0, count() - 1);
+  if (index == current_) return;
+  current_ = index;
+  emit currentChanged(index);
+}
+
+std::optional<RawFrameFormat> parseRawFrameFormat(const QString& format, const QString& size) {
+  RawFrameFormat f;
+  if (format == "yuv444")
+    f.format = ctab::PixelFormat::Ycbcr444;
+  else if (format == "yuyv")
+    f.format = ctab::PixelFormat::Yuyv422;
+  else if (format == "yuyv-macro")
+    f.format = ctab::PixelFormat::YuyvMacroPixel;
+  else
+    return std::nullopt;
+  const QStringList parts = size.toLower().split('x');
+  if (parts.size() != 2) return std::nullopt;
+  bool okW = false, okH = false;
+  f.width = parts[0].toInt(&okW);
+  f.height = parts[1].toInt(&okH);
+  if (!okW || !okH || f.width < 1 || f.height < 1 || f.width > 65535 || f.height > 65535)
+    return std::nullopt;
+  return f;
+}
+
+QString rawFormatName(ctab::PixelFormat format) {
+  switch (format) {
+    case ctab::PixelFormat::Ycbcr444:
+      return "yuv444";
+    case ctab::PixelFormat::Yuyv422:
+      return "yuyv";
+    case ctab::PixelFormat::YuyvMacroPixel:
+      return "yuyv-macro";
+  }
+  return {};
+}
+
+}  // namespace studio

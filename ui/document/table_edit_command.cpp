@@ -1,0 +1,68 @@
+#include "document/table_edit_command.h"
+
+#include "document/editor_document.h"
+
+namespace studio {
+
+TableEditCommand::TableEditCommand(EditorDocument* document, ctab::ChangeList changes,
+                                   const QString& text, int stroke)
+    : document_(document), changes_(std::move(changes)), stroke_(stroke) {
+  setText(text);
+}
+
+void TableEditCommand::setClassChange(ctab::ClassSet before, ctab::ClassSet after) {
+  classes_ = std::make_pair(std::move(before), std::move(after));
+}
+
+void TableEditCommand::redo() {
+  if (classes_) document_->setClassesFromCommand(classes_->second);
+  document_->applyFromCommand(changes_, true);
+}
+
+void TableEditCommand::undo() {
+  document_->applyFromCommand(changes_, false);
+  if (classes_) document_->setClassesFromCommand(classes_->first);
+}
+
+bool TableEditCommand::mergeWith(const QUndoCommand* other) {
+  const auto* next = dynamic_cast<const TableEditCommand*>(other);
+  if (!next || next->stroke_ != stroke_ || stroke_ == 0 || next->classes_ || classes_) return false;
+  changes_ = composeChanges(changes_, next->changes_);
+  setObsolete(changes_.empty());
+  return true;
+}
+
+ctab::ChangeList composeChanges(const ctab::ChangeList& first, const ctab::ChangeList& second) {
+  ctab::ChangeList out;
+  out.reserve(first.size() + second.size());
+  std::size_t i = 0, j = 0;
+  while (i < first.size() || j < second.size()) {
+    if (j == second.size() || (i < first.size() && first[i].index < second[j].index)) {
+      out.push_back(first[i++]);
+    } else if (i == first.size() || second[j].index < first[i].index) {
+      out.push_back(second[j++]);
+    } else {
+      const ctab::CellChange joined{first[i].index, first[i].before, second[j].after};
+      if (joined.before != joined.after) out.push_back(joined);
+      ++i;
+      ++j;
+    }
+  }
+  return out;
+}
+
+MetadataCommand::MetadataCommand(EditorDocument* document, ctab::Metadata before,
+                                 ctab::Metadata after)
+    : document_(document), before_(std::move(before)), after_(std::move(after)) {
+  setText(QObject::tr("Edit metadata"));
+}
+
+void MetadataCommand::redo() {
+  document_->setMetadataFromCommand(after_);
+}
+
+void MetadataCommand::undo() {
+  document_->setMetadataFromCommand(before_);
+}
+
+}  // namespace studio

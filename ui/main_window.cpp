@@ -1,0 +1,285 @@
+#include "main_window.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileInfo>
+#include <QLabel>
+#include <QListWidget>
+#include <QMimeData>
+#include <QSettings>
+#include <QSlider>
+#include <QSpinBox>
+#include <QStatusBar>
+
+#include "document/editor_document.h"
+#include "panels/class_palette.h"
+#include "panels/frame_strip.h"
+#include "panels/help_overlay.h"
+#include "panels/statistics_panel.h"
+#include "preview/segmentation_preview.h"
+#include "tools/brush_state.h"
+#include "tools/image_brush_tool.h"
+#include "tools/slice_brush_tool.h"
+#include "views/image_canvas.h"
+#include "views/slice_panel.h"
+
+namespace studio {
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent),
+      document_(new EditorDocument(this)),
+      frames_(new FrameLibrary(this)),
+      preview_(new SegmentationPreview(document_, this)),
+      brush_(new BrushState(this)),
+      imageTool_(new ImageBrushTool(document_, frames_, brush_, this)),
+      imageArea_(new ImageViewArea(preview_, this)),
+      slicePanel_(new SlicePanel(document_, brush_, this)),
+      statistics_(new StatisticsPanel(preview_, this)),
+      strip_(new FrameStrip(frames_, this)),
+      problems_(new QListWidget(this)),
+      palette_(new ClassPalette(brush_, this)),
+      help_(new HelpOverlay(this)),
+      hoverLabel_(new QLabel(this)),
+      imageRadius_(new QSpinBox(this)),
+      colourRadius_(new QSpinBox(this)),
+      opacity_(new QSlider(Qt::Horizontal, this)),
+      minBlobArea_(new QSpinBox(this)) {
+  setObjectName("mainWindow");
+  setAcceptDrops(true);
+  setCentralWidget(imageArea_);
+  imageArea_->setTool(imageTool_);
+  imageArea_->setClasses(&document_->classes());
+  statusBar()->addWidget(hoverLabel_, 1);
+  hoverLabel_->setObjectName("hoverLabel");
+  hoverLabel_->setTextFormat(Qt::PlainText);
+
+  imageRadius_->setRange(0, BrushState::kMaxImageRadius);
+  imageRadius_->setSuffix(tr(" px"));
+  imageRadius_->setToolTip(tr("Brush radius in image pixels  ([ and ])"));
+  colourRadius_->setRange(0, BrushState::kMaxColourRadius);
+  colourRadius_->setSuffix(tr(" cells"));
+  colourRadius_->setToolTip(tr("Brush radius in table cells around each colour  (Shift+[ and Shift+])"));
+  opacity_->setRange(0, 100);
+  opacity_->setValue(85);
+  opacity_->setMaximumWidth(120);
+  opacity_->setToolTip(tr("Opacity of the class overlay over the frame"));
+  minBlobArea_->setRange(1, 100000);
+  minBlobArea_->setValue(20);
+  minBlobArea_->setSuffix(tr(" px"));
+  minBlobArea_->setToolTip(tr("Blobs smaller than this are not drawn"));
+
+  createDocks();
+  createActions();
+  createMenusAndToolbars();
+
+  connect(imageRadius_, qOverload<int>(&QSpinBox::valueChanged), brush_, &BrushState::setImageRadius);
+  connect(colourRadius_, qOverload<int>(&QSpinBox::valueChanged), brush_, &BrushState::setColourRadius);
+  connect(opacity_, &QSlider::valueChanged, this, [this](int v) { imageArea_->setOverlayOpacity(v / 100.0); });
+  connect(minBlobArea_, qOverload<int>(&QSpinBox::valueChanged), imageArea_, &ImageViewArea::setMinBlobArea);
+  connect(brush_, &BrushState::changed, this, &MainWindow::syncBrushControls);
+  connect(document_, &EditorDocument::modifiedChanged, this, &MainWindow::updateTitle);
+  connect(document_, &EditorDocument::pathChanged, this, &MainWindow::updateTitle);
+  connect(document_, &EditorDocument::classesChanged, this, [this] {
+    palette_->setClasses(document_->classes());
+    imageArea_->setClasses(&document_->classes());
+  });
+  connect(frames_, &FrameLibrary::currentChanged, this, &MainWindow::frameChanged);
+  connect(frames_, &FrameLibrary::problemsChanged, this, &MainWindow::refreshProblems);
+  connect(imageArea_, &ImageViewArea::hovered, this, &MainWindow::showHover);
+  connect(slicePanel_, &SlicePanel::hovered, this, &MainWindow::showSliceHover);
+  connect(imageTool_, &ImageBrushTool::picked, this, &MainWindow::pickColour);
+  connect(imageTool_, &ImageBrushTool::feedbackChanged, imageArea_->primary(), qOverload<>(&QWidget::update));
+  connect(slicePanel_->tool(), &SliceBrushTool::picked, this,
+          [this](ctab::ClassBits classes) { brush_->setClasses(classes); });
+  frames_->setRawFormatProvider(
+      [this](const QString& folder, const QString& sample) { return askRawFormat(folder, sample); });
+
+  palette_->setClasses(document_->classes());
+  restoreSettings();
+  syncBrushControls();
+  updateTitle();
+  refreshProblems();
+  imageArea_->primary()->setFocus();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::createDocks() {
+  auto dock = [this](QWidget* content, const QString& title, const QString& name, Qt::DockWidgetArea area) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(name);
+    d->setWidget(content);
+    addDockWidget(area, d);
+    return d;
+  };
+  // The right column runs to the bottom; frames and problems sit under the image.
+  setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+  sliceDock_ = dock(slicePanel_, tr("Colour space"), "sliceDock", Qt::RightDockWidgetArea);
+  statisticsDock_ = dock(statistics_, tr("Segmentation time (ms)"), "statisticsDock", Qt::RightDockWidgetArea);
+  framesDock_ = dock(strip_, tr("Frames"), "framesDock", Qt::BottomDockWidgetArea);
+  problems_->setObjectName("problemsList");
+  problemsDock_ = dock(problems_, tr("Problems"), "problemsDock", Qt::BottomDockWidgetArea);
+  tabifyDockWidget(framesDock_, problemsDock_);
+  framesDock_->raise();
+  // Room for the frame first: the statistics at their natural height, a low strip.
+  resizeDocks({statisticsDock_}, {statisticsDock_->minimumSizeHint().height()}, Qt::Vertical);
+  resizeDocks({framesDock_}, {150}, Qt::Vertical);
+  resizeDocks({sliceDock_}, {360}, Qt::Horizontal);
+}
+
+void MainWindow::updateTitle() {
+  setWindowTitle(QString("%1%2 \u2014 Colortable Studio")
+                     .arg(document_->displayName(), document_->isModified() ? "*" : ""));
+}
+
+void MainWindow::frameChanged() {
+  const Frame* frame = frames_->current();
+  preview_->setFrame(frame);
+  slicePanel_->setFrame(frame);
+  imageArea_->refresh();
+}
+
+void MainWindow::showHover(QPoint pixel) {
+  const Frame* frame = frames_->current();
+  if (!frame || pixel.x() < 0) {
+    hoverLabel_->clear();
+    return;
+  }
+  std::uint8_t p[3];
+  ctab::pixelAt(frame->view(), pixel.x(), pixel.y(), p);
+  const ctab::ClassSet& classes = document_->classes();
+  const ctab::ClassBits cell = document_->table().classify(p[0], p[1], p[2]);
+  QString text = tr("x %1  y %2   Y %3 Cb %4 Cr %5   cell %6")
+                     .arg(pixel.x())
+                     .arg(pixel.y())
+                     .arg(p[0])
+                     .arg(p[1])
+                     .arg(p[2])
+                     .arg(QString::fromStdString(classes.describe(cell)));
+  if (!preview_->isStale()) {
+    const ctab::PixelExplanation e = preview_->explain(pixel.x(), pixel.y());
+    if (e.votedRegion) {
+      QStringList votes;
+      for (int c = 0; c < ctab::kMaxClasses; ++c)
+        if (e.raw & (1u << c))
+          votes << QString("%1 %2").arg(QString::fromStdString(classes.describe(ctab::ClassBits(1u << c))))
+                       .arg(e.votes[static_cast<std::size_t>(c)]);
+      text += tr("   region of %1 runs, votes: %2 (threshold %3) \u2192 %4")
+                  .arg(e.regionRuns)
+                  .arg(votes.join(", "))
+                  .arg(e.threshold)
+                  .arg(e.resolved ? QString::fromStdString(classes.describe(e.resolved)) : tr("deleted"));
+    } else {
+      text += tr("   \u2192 %1").arg(QString::fromStdString(classes.describe(e.resolved)));
+    }
+  }
+  hoverLabel_->setText(text);
+}
+
+void MainWindow::showSliceHover(int level, int cb, int cr) {
+  if (cb < 0) {
+    hoverLabel_->clear();
+    return;
+  }
+  const ctab::ClassBits cell = document_->table().cell(ctab::CellCoord{level, cb, cr});
+  hoverLabel_->setText(tr("cell Y %1 Cb %2 Cr %3 (colours Y %4-%5, Cb %6-%7, Cr %8-%9)   %10")
+                           .arg(level).arg(cb).arg(cr)
+                           .arg(level * 4).arg(level * 4 + 3)
+                           .arg(cb * 4).arg(cb * 4 + 3)
+                           .arg(cr * 4).arg(cr * 4 + 3)
+                           .arg(QString::fromStdString(document_->classes().describe(cell))));
+}
+
+void MainWindow::pickColour(ctab::Ycbcr colour, ctab::ClassBits classes) {
+  if (classes) brush_->setClasses(classes);
+  slicePanel_->setLevel(colour.y >> 2);
+  statusBar()->showMessage(tr("Picked %1 at Y %2 Cb %3 Cr %4")
+                               .arg(QString::fromStdString(document_->classes().describe(classes)))
+                               .arg(colour.y).arg(colour.cb).arg(colour.cr),
+                           4000);
+}
+
+void MainWindow::syncBrushControls() {
+  const QSignalBlocker b1(imageRadius_), b2(colourRadius_);
+  imageRadius_->setValue(brush_->imageRadius());
+  colourRadius_->setValue(brush_->colourRadius());
+  imageArea_->setCursorRadius(brush_->imageRadius());
+  for (QAction* act : a_.modes->actions())
+    if (act->data().toInt() == static_cast<int>(brush_->mode())) act->setChecked(true);
+}
+
+void MainWindow::refreshProblems() {
+  problems_->clear();
+  for (const FrameProblem& p : frames_->problems())
+    problems_->addItem(p.reason);
+  problemsDock_->setWindowTitle(frames_->problems().empty()
+                                    ? tr("Problems")
+                                    : tr("Problems (%1)").arg(frames_->problems().size()));
+  if (!frames_->problems().empty()) problemsDock_->raise();
+}
+
+bool MainWindow::setViewByName(const QString& name) {
+  a_.viewSplit->setChecked(name == "split");
+  a_.viewBlobs->setChecked(name == "blobs");
+  if (name == "original") a_.viewOriginal->trigger();
+  else if (name == "raw") a_.viewRaw->trigger();
+  else if (name == "resolved" || name == "blobs" || name == "split") a_.viewResolved->trigger();
+  else return false;
+  return true;
+}
+
+void MainWindow::restoreSettings() {
+  QSettings s;
+  restoreGeometry(s.value("window/geometry").toByteArray());
+  restoreState(s.value("window/state").toByteArray());
+  brush_->setImageRadius(s.value("brush/imageRadius", brush_->imageRadius()).toInt());
+  brush_->setColourRadius(s.value("brush/colourRadius", brush_->colourRadius()).toInt());
+  rebuildRecentMenu();
+}
+
+void MainWindow::saveSettings() const {
+  QSettings s;
+  s.setValue("window/geometry", saveGeometry());
+  s.setValue("window/state", saveState());
+  s.setValue("brush/imageRadius", brush_->imageRadius());
+  s.setValue("brush/colourRadius", brush_->colourRadius());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!maybeSave()) {
+    event->ignore();
+    return;
+  }
+  saveSettings();
+  event->accept();
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event) {
+  QMainWindow::resizeEvent(event);
+  if (help_->isVisible()) help_->setGeometry(rect());
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  QStringList frames;
+  for (const QUrl& url : event->mimeData()->urls()) {
+    const QString path = url.toLocalFile();
+    const auto format = ctab::formatFromPath(path.toStdString());
+    if (format == ctab::TableFormat::Ctab) {
+      if (maybeSave()) openTable(path);
+    } else if (!QFileInfo(path).isDir() && format) {
+      if (ctab::Status s = document_->importFrom(path); !s) showError(QString::fromStdString(s.error().message));
+    } else {
+      frames << path;
+    }
+  }
+  if (!frames.isEmpty()) openFrames(frames);
+  event->acceptProposedAction();
+}
+
+}  // namespace studio

@@ -1,0 +1,135 @@
+// The editor's window. It only wires the document, the frames, the preview, the tools,
+// the views and the panels together, and owns the actions; every computation lives in
+// the core, every piece of the window in its own class.
+#pragma once
+
+#include <QMainWindow>
+#include <optional>
+
+#include "ctab/table_io.h"
+#include "document/frame_library.h"
+#include "views/image_view_area.h"
+
+class QAction;
+class QActionGroup;
+class QDockWidget;
+class QLabel;
+class QListWidget;
+class QMenu;
+class QSlider;
+class QSpinBox;
+
+namespace studio {
+
+class BrushState;
+class ClassPalette;
+class EditorDocument;
+class FrameStrip;
+class HelpOverlay;
+class ImageBrushTool;
+class SegmentationPreview;
+class SlicePanel;
+class StatisticsPanel;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  EditorDocument* document() const { return document_; }
+  FrameLibrary* frames() const { return frames_; }
+  SegmentationPreview* preview() const { return preview_; }
+  BrushState* brush() const { return brush_; }
+  ImageViewArea* imageArea() const { return imageArea_; }
+  SlicePanel* slicePanel() const { return slicePanel_; }
+  HelpOverlay* helpOverlay() const { return help_; }
+  QLabel* hoverLabel() const { return hoverLabel_; }
+
+  /// Opens a table as the document; shows the error and keeps the document on failure.
+  bool openTable(const QString& path);
+  /// Opens frames and folders; unreadable files go to the problems panel.
+  void openFrames(const QStringList& paths);
+  /// Raw frames of every folder in this layout, without asking (the command line's --raw).
+  void setFixedRawFormat(std::optional<RawFrameFormat> format) { fixedRawFormat_ = format; }
+  /// The view a screenshot shows: original, raw, resolved, blobs or split.
+  bool setViewByName(const QString& name);
+  bool save();
+  bool saveAs();
+  /// Asks to save, discard or cancel when there is unsaved work; true to go on.
+  bool maybeSave();
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
+
+ private:
+  // main_window_actions.cpp
+  void createActions();
+  void createMenusAndToolbars();
+  QAction* makeAction(const QString& text, const QList<QKeySequence>& keys, const QString& tip);
+  // main_window_files.cpp
+  void newTable();
+  void openTableDialog();
+  void openFramesDialog();
+  void openFolderDialog();
+  void importTable();
+  void exportTable();
+  void editMetadata();
+  void addRecentFile(const QString& path);
+  void rebuildRecentMenu();
+  std::optional<RawFrameFormat> askRawFormat(const QString& folder, const QString& sample);
+  void showError(const QString& message);
+  // main_window.cpp
+  void createDocks();
+  void updateTitle();
+  void showHover(QPoint pixel);
+  void showSliceHover(int level, int cb, int cr);
+  void frameChanged();
+  void pickColour(ctab::Ycbcr colour, ctab::ClassBits classes);
+  void syncBrushControls();
+  void restoreSettings();
+  void saveSettings() const;
+  void refreshProblems();
+
+  EditorDocument* document_;
+  FrameLibrary* frames_;
+  SegmentationPreview* preview_;
+  BrushState* brush_;
+  ImageBrushTool* imageTool_;
+  ImageViewArea* imageArea_;
+  SlicePanel* slicePanel_;
+  StatisticsPanel* statistics_;
+  FrameStrip* strip_;
+  QListWidget* problems_;
+  ClassPalette* palette_;
+  HelpOverlay* help_;
+  QLabel* hoverLabel_;
+  QSpinBox* imageRadius_;
+  QSpinBox* colourRadius_;
+  QSlider* opacity_;
+  QSpinBox* minBlobArea_;
+  QDockWidget* sliceDock_ = nullptr;
+  QDockWidget* statisticsDock_ = nullptr;
+  QDockWidget* framesDock_ = nullptr;
+  QDockWidget* problemsDock_ = nullptr;
+  QMenu* recentMenu_ = nullptr;
+  std::optional<RawFrameFormat> fixedRawFormat_;
+
+  struct Actions {
+    QAction *newTable, *open, *save, *saveAs, *importTable, *exportTable, *metadata, *quit;
+    QAction *openFrames, *openFolder, *nextFrame, *previousFrame;
+    QAction *undo, *redo;
+    QAction *modeAdd, *modeReplace, *modeRemove, *modeErase;
+    QAction *imageSmaller, *imageLarger, *colourSmaller, *colourLarger;
+    QAction *viewOriginal, *viewRaw, *viewResolved, *viewBlobs, *viewSplit;
+    QAction *fit, *actualSize, *zoomIn, *zoomOut;
+    QAction* help;
+    QList<QAction*> classes;
+    QActionGroup *modes, *overlays;
+  } a_{};
+};
+
+}  // namespace studio

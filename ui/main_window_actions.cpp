@@ -1,0 +1,209 @@
+// The window's actions, menus and toolbars. Every action carries its shortcut in its
+// tooltip, and the F1 overlay lists them from here.
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QDockWidget>
+#include <QLabel>
+#include <QMenuBar>
+#include <QSlider>
+#include <QSpinBox>
+#include <QToolBar>
+#include <QUndoStack>
+
+#include "document/editor_document.h"
+#include "main_window.h"
+#include "panels/class_palette.h"
+#include "panels/help_overlay.h"
+#include "tools/brush_state.h"
+#include "views/image_canvas.h"
+#include "views/view_transform.h"
+
+namespace studio {
+
+QAction* MainWindow::makeAction(const QString& text, const QList<QKeySequence>& keys,
+                                const QString& tip) {
+  auto* action = new QAction(text, this);
+  action->setShortcuts(keys);
+  QString plain = QString(text).remove('&');
+  if (!keys.isEmpty()) plain += "  (" + keys.first().toString(QKeySequence::NativeText) + ")";
+  action->setToolTip(tip.isEmpty() ? plain : plain + "\n" + tip);
+  action->setStatusTip(tip);
+  addAction(action);  // window-wide: shortcuts work wherever the focus is
+  return action;
+}
+
+void MainWindow::createActions() {
+  using K = QKeySequence;
+  a_.newTable = makeAction(tr("&New Table"), {K::New}, tr("An empty table with the default classes"));
+  a_.open = makeAction(tr("&Open Table..."), {K::Open}, tr("Open a .ctab table"));
+  a_.save = makeAction(tr("&Save"), {K::Save}, tr("Save the table (.ctab)"));
+  a_.saveAs = makeAction(tr("Save &As..."), {K("Ctrl+Shift+S")}, tr("Save the table under another name"));
+  a_.importTable = makeAction(tr("&Import..."), {K("Ctrl+I")},
+                              tr("Replace the cells by a .c64, .raw or .cdt table (undoable)"));
+  a_.exportTable = makeAction(tr("&Export..."), {K("Ctrl+E")}, tr("Write the table as .c64, .raw or .cdt"));
+  a_.metadata = makeAction(tr("&Metadata..."), {}, tr("Venue, lighting, camera, author, notes"));
+  a_.quit = makeAction(tr("&Quit"), {K::Quit}, {});
+  a_.openFrames = makeAction(tr("Open &Frames..."), {K("Ctrl+Shift+O")},
+                             tr("Open camera frames: PNG, JPEG, BMP, raw .yuyv / .yuv"));
+  a_.openFolder = makeAction(tr("Open Frame F&older..."), {}, tr("Open every frame of a folder"));
+  a_.nextFrame = makeAction(tr("&Next Frame"), {K(Qt::Key_PageDown)}, {});
+  a_.previousFrame = makeAction(tr("&Previous Frame"), {K(Qt::Key_PageUp)}, {});
+
+  QUndoStack* stack = document_->undoStack();
+  a_.undo = stack->createUndoAction(this, tr("&Undo"));
+  a_.undo->setShortcuts({K::Undo});
+  a_.undo->setToolTip(tr("Undo the last stroke or edit  (%1)").arg(K(K::Undo).toString(K::NativeText)));
+  addAction(a_.undo);
+  a_.redo = stack->createRedoAction(this, tr("&Redo"));
+  a_.redo->setShortcuts({K("Ctrl+Shift+Z"), K("Ctrl+Y")});
+  a_.redo->setToolTip(tr("Redo  (Ctrl+Shift+Z)"));
+  addAction(a_.redo);
+
+  a_.modes = new QActionGroup(this);
+  auto mode = [&](const QString& text, const QString& key, const QString& tip, ctab::PaintOp op) {
+    QAction* act = makeAction(text, {K(key)}, tip);
+    act->setCheckable(true);
+    act->setData(static_cast<int>(op));
+    a_.modes->addAction(act);
+    connect(act, &QAction::triggered, this, [this, op] { brush_->setMode(op); });
+    return act;
+  };
+  a_.modeAdd = mode(tr("&Add"), "A", tr("Add the class: a cell with another class becomes ambiguous"),
+                    ctab::PaintOp::Add);
+  a_.modeReplace = mode(tr("&Replace"), "R", tr("Cells become exactly the chosen classes"),
+                        ctab::PaintOp::SetExclusive);
+  a_.modeRemove = mode(tr("Remove &Class"), "D", tr("Remove the chosen classes from the cells"),
+                       ctab::PaintOp::Remove);
+  a_.modeErase = mode(tr("&Erase"), "E", tr("Cells become none"), ctab::PaintOp::Clear);
+  a_.modeAdd->setChecked(true);
+
+  a_.imageSmaller = makeAction(tr("Smaller Image Brush"), {K("[")}, tr("Brush radius in image pixels"));
+  a_.imageLarger = makeAction(tr("Larger Image Brush"), {K("]")}, tr("Brush radius in image pixels"));
+  a_.colourSmaller = makeAction(tr("Smaller Colour Brush"), {K("Shift+["), K("{"), K("Shift+{")},
+                                tr("Brush radius in table cells"));
+  a_.colourLarger = makeAction(tr("Larger Colour Brush"), {K("Shift+]"), K("}"), K("Shift+}")},
+                               tr("Brush radius in table cells"));
+  connect(a_.imageSmaller, &QAction::triggered, this, [this] { brush_->setImageRadius(brush_->imageRadius() - 1); });
+  connect(a_.imageLarger, &QAction::triggered, this, [this] { brush_->setImageRadius(brush_->imageRadius() + 1); });
+  connect(a_.colourSmaller, &QAction::triggered, this, [this] { brush_->setColourRadius(brush_->colourRadius() - 1); });
+  connect(a_.colourLarger, &QAction::triggered, this, [this] { brush_->setColourRadius(brush_->colourRadius() + 1); });
+
+  a_.overlays = new QActionGroup(this);
+  auto overlay = [&](const QString& text, const QString& key, const QString& tip, Overlay o) {
+    QAction* act = makeAction(text, {K(key)}, tip);
+    act->setCheckable(true);
+    a_.overlays->addAction(act);
+    connect(act, &QAction::triggered, this, [this, o] { imageArea_->setOverlay(o); });
+    return act;
+  };
+  a_.viewOriginal = overlay(tr("&Original"), "F2", tr("The camera frame alone"), Overlay::Original);
+  a_.viewRaw = overlay(tr("Ra&w Classes"), "F3", tr("The table's classes; ambiguous cells striped"), Overlay::Raw);
+  a_.viewResolved = overlay(tr("Re&solved"), "F4", tr("What the robot sees after resolution"), Overlay::Resolved);
+  a_.viewResolved->setChecked(true);
+  a_.viewBlobs = makeAction(tr("&Blobs"), {K("B")}, tr("Bounding boxes, centroids and class names of the blobs"));
+  a_.viewBlobs->setCheckable(true);
+  connect(a_.viewBlobs, &QAction::toggled, imageArea_, &ImageViewArea::setBlobsShown);
+  a_.viewSplit = makeAction(tr("S&plit View"), {K("F5")}, tr("Original and resolved side by side, zoom in sync"));
+  a_.viewSplit->setCheckable(true);
+  connect(a_.viewSplit, &QAction::toggled, imageArea_, &ImageViewArea::setSplit);
+  a_.fit = makeAction(tr("&Fit"), {K("Ctrl+0")}, tr("The whole frame in the view"));
+  a_.actualSize = makeAction(tr("&1:1"), {K("Ctrl+1")}, tr("One frame pixel per screen pixel"));
+  a_.zoomIn = makeAction(tr("Zoom &In"), {K::ZoomIn}, {});
+  a_.zoomOut = makeAction(tr("Zoom O&ut"), {K::ZoomOut}, {});
+  connect(a_.fit, &QAction::triggered, imageArea_, &ImageViewArea::fit);
+  connect(a_.actualSize, &QAction::triggered, imageArea_, &ImageViewArea::actualSize);
+  auto zoomCentre = [this](double f) {
+    imageArea_->transform()->zoomAbout(QRectF(imageArea_->primary()->rect()).center(), f);
+  };
+  connect(a_.zoomIn, &QAction::triggered, this, [zoomCentre] { zoomCentre(1.25); });
+  connect(a_.zoomOut, &QAction::triggered, this, [zoomCentre] { zoomCentre(0.8); });
+
+  a_.help = makeAction(tr("&Keys and Mouse"), {K(Qt::Key_F1)}, tr("Every key and mouse binding"));
+  connect(a_.help, &QAction::triggered, help_, &HelpOverlay::toggle);
+
+  for (int bit = 0; bit < ctab::kMaxClasses; ++bit) {
+    QAction* act = makeAction(tr("Class %1").arg(bit + 1), {K(QString::number(bit + 1))},
+                              tr("Paint with class %1").arg(bit + 1));
+    connect(act, &QAction::triggered, this, [this, bit] { palette_->choose(bit, false); });
+    a_.classes << act;
+  }
+
+  connect(a_.newTable, &QAction::triggered, this, &MainWindow::newTable);
+  connect(a_.open, &QAction::triggered, this, &MainWindow::openTableDialog);
+  connect(a_.save, &QAction::triggered, this, &MainWindow::save);
+  connect(a_.saveAs, &QAction::triggered, this, &MainWindow::saveAs);
+  connect(a_.importTable, &QAction::triggered, this, &MainWindow::importTable);
+  connect(a_.exportTable, &QAction::triggered, this, &MainWindow::exportTable);
+  connect(a_.metadata, &QAction::triggered, this, &MainWindow::editMetadata);
+  connect(a_.quit, &QAction::triggered, this, &QWidget::close);
+  connect(a_.openFrames, &QAction::triggered, this, &MainWindow::openFramesDialog);
+  connect(a_.openFolder, &QAction::triggered, this, &MainWindow::openFolderDialog);
+  connect(a_.nextFrame, &QAction::triggered, frames_, &FrameLibrary::next);
+  connect(a_.previousFrame, &QAction::triggered, frames_, &FrameLibrary::previous);
+  help_->setActions(actions());
+}
+
+void MainWindow::createMenusAndToolbars() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addActions({a_.newTable, a_.open});
+  recentMenu_ = file->addMenu(tr("Open &Recent"));
+  file->addActions({a_.save, a_.saveAs});
+  file->addSeparator();
+  file->addActions({a_.importTable, a_.exportTable, a_.metadata});
+  file->addSeparator();
+  file->addActions({a_.openFrames, a_.openFolder, a_.nextFrame, a_.previousFrame});
+  file->addSeparator();
+  file->addAction(a_.quit);
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  edit->addActions({a_.undo, a_.redo});
+  QMenu* brush = menuBar()->addMenu(tr("&Brush"));
+  brush->addActions(a_.modes->actions());
+  brush->addSeparator();
+  brush->addActions({a_.imageSmaller, a_.imageLarger, a_.colourSmaller, a_.colourLarger});
+  brush->addSeparator();
+  brush->addActions(a_.classes);
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->addActions(a_.overlays->actions());
+  view->addActions({a_.viewBlobs, a_.viewSplit});
+  view->addSeparator();
+  view->addActions({a_.fit, a_.actualSize, a_.zoomIn, a_.zoomOut});
+  QMenu* panels = view->addMenu(tr("&Panels"));
+  for (QDockWidget* dock : {sliceDock_, statisticsDock_, framesDock_, problemsDock_})
+    panels->addAction(dock->toggleViewAction());
+  menuBar()->addMenu(tr("&Help"))->addAction(a_.help);
+
+  QToolBar* fileBar = addToolBar(tr("File"));
+  fileBar->setObjectName("fileToolBar");
+  fileBar->addActions({a_.open, a_.save, a_.openFrames});
+  fileBar->addSeparator();
+  fileBar->addActions({a_.undo, a_.redo});
+
+  QToolBar* brushBar = addToolBar(tr("Brush"));
+  brushBar->setObjectName("brushToolBar");
+  brushBar->addActions(a_.modes->actions());
+  brushBar->addSeparator();
+  brushBar->addWidget(new QLabel(tr(" Image radius "), brushBar));
+  brushBar->addWidget(imageRadius_);
+  brushBar->addWidget(new QLabel(tr(" Colour radius "), brushBar));
+  brushBar->addWidget(colourRadius_);
+
+  addToolBarBreak();
+  QToolBar* viewBar = addToolBar(tr("View"));
+  viewBar->setObjectName("viewToolBar");
+  viewBar->addActions(a_.overlays->actions());
+  viewBar->addActions({a_.viewBlobs, a_.viewSplit});
+  viewBar->addWidget(new QLabel(tr(" Opacity "), viewBar));
+  viewBar->addWidget(opacity_);
+  viewBar->addWidget(new QLabel(tr(" Blobs \u2265 "), viewBar));
+  viewBar->addWidget(minBlobArea_);
+  viewBar->addSeparator();
+  viewBar->addActions({a_.fit, a_.actualSize});
+
+  addToolBarBreak();
+  QToolBar* classBar = addToolBar(tr("Classes"));
+  classBar->setObjectName("classToolBar");
+  classBar->addWidget(palette_);
+}
+
+}  // namespace studio

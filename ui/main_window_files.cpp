@@ -1,0 +1,204 @@
+// The window's file operations: tables (new, open, save, import, export, recent),
+// frames, metadata, and the questions they ask.
+#include <QAction>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QInputDialog>
+#include <QMenu>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+
+#include "dialogs/metadata_dialog.h"
+#include "dialogs/raw_format_dialog.h"
+#include "document/editor_document.h"
+#include "main_window.h"
+
+namespace studio {
+namespace {
+constexpr int kRecentFiles = 8;
+const char* const kTableFilter = QT_TRANSLATE_NOOP("MainWindow", "Colour tables (*.ctab)");
+const char* const kForeignFilter =
+    QT_TRANSLATE_NOOP("MainWindow", "B-Human run-length (*.c64);;Raw cells (*.raw);;Colour Detection Table (*.cdt)");
+}  // namespace
+
+void MainWindow::showError(const QString& message) {
+  statusBar()->showMessage(message, 10000);
+  QMessageBox box(QMessageBox::Warning, tr("Colortable Studio"), message, QMessageBox::Ok, this);
+  box.setObjectName("errorBox");
+  box.exec();
+}
+
+bool MainWindow::openTable(const QString& path) {
+  const ctab::Status status = document_->open(path);
+  if (!status) {
+    showError(QString::fromStdString(status.error().message));
+    return false;
+  }
+  addRecentFile(path);
+  statusBar()->showMessage(tr("Opened %1").arg(path), 4000);
+  return true;
+}
+
+void MainWindow::openFrames(const QStringList& paths) {
+  const int added = frames_->open(paths);
+  if (added > 0) statusBar()->showMessage(tr("Opened %n frame(s)", "", added), 4000);
+}
+
+void MainWindow::newTable() {
+  if (maybeSave()) document_->reset();
+}
+
+void MainWindow::openTableDialog() {
+  if (!maybeSave()) return;
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open table"), QString(), tr(kTableFilter));
+  if (!path.isEmpty()) openTable(path);
+}
+
+void MainWindow::openFramesDialog() {
+  const QString filter = tr("Camera frames (*.png *.jpg *.jpeg *.bmp *.yuyv *.yuv)");
+  const QStringList paths = QFileDialog::getOpenFileNames(this, tr("Open frames"), QString(), filter);
+  if (!paths.isEmpty()) openFrames(paths);
+}
+
+void MainWindow::openFolderDialog() {
+  const QString dir = QFileDialog::getExistingDirectory(this, tr("Open a folder of frames"));
+  if (!dir.isEmpty()) openFrames({dir});
+}
+
+bool MainWindow::save() {
+  if (document_->path().isEmpty()) return saveAs();
+  const auto saved = document_->saveAs(document_->path());
+  if (!saved) {
+    showError(QString::fromStdString(saved.error().message));
+    return false;
+  }
+  statusBar()->showMessage(tr("Saved %1").arg(document_->path()), 4000);
+  return true;
+}
+
+bool MainWindow::saveAs() {
+  QString path = QFileDialog::getSaveFileName(this, tr("Save table"), document_->path(), tr(kTableFilter));
+  if (path.isEmpty()) return false;
+  if (QFileInfo(path).suffix().isEmpty()) path += ".ctab";
+  const auto saved = document_->saveAs(path);
+  if (!saved) {
+    showError(QString::fromStdString(saved.error().message));
+    return false;
+  }
+  addRecentFile(path);
+  return true;
+}
+
+bool MainWindow::maybeSave() {
+  if (!document_->isModified()) return true;
+  QMessageBox box(QMessageBox::Question, tr("Unsaved changes"),
+                  tr("%1 has unsaved changes. Save them?").arg(document_->displayName()),
+                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+  box.setObjectName("unsavedBox");
+  box.setDefaultButton(QMessageBox::Save);
+  switch (box.exec()) {
+    case QMessageBox::Save:
+      return save();
+    case QMessageBox::Discard:
+      return true;
+    default:
+      return false;
+  }
+}
+
+void MainWindow::importTable() {
+  const QString path =
+      QFileDialog::getOpenFileName(this, tr("Import table"), QString(), tr(kForeignFilter));
+  if (path.isEmpty()) return;
+  ctab::LoadOptions options;
+  if (ctab::formatFromPath(path.toStdString()) == ctab::TableFormat::Raw) {
+    // A .raw table has no names: ask for them, the document's own as the default.
+    QStringList names;
+    for (const auto& c : document_->classes().all())
+      names << QString::fromStdString(c.name);
+    bool ok = false;
+    const QString list = QInputDialog::getText(this, tr("Classes of the .raw table"),
+                                               tr("Class names, bit 0 first, separated by commas:"),
+                                               QLineEdit::Normal, names.join(','), &ok);
+    if (!ok) return;
+    auto classes = ctab::ClassSet::fromList(list.toStdString());
+    if (!classes) {
+      showError(QString::fromStdString(classes.error().message));
+      return;
+    }
+    options.classes = classes.value();
+  }
+  if (ctab::Status s = document_->importFrom(path, options); !s)
+    showError(QString::fromStdString(s.error().message));
+}
+
+void MainWindow::exportTable() {
+  QString selected;
+  const QString path =
+      QFileDialog::getSaveFileName(this, tr("Export table"), QString(), tr(kForeignFilter), &selected);
+  if (path.isEmpty()) return;
+  const auto saved = document_->exportTo(path);
+  if (!saved) {
+    showError(QString::fromStdString(saved.error().message));
+    return;
+  }
+  QStringList lost;
+  for (const std::string& w : saved.value())
+    lost << QString::fromStdString(w);
+  if (!lost.isEmpty())
+    QMessageBox::information(this, tr("Exported with losses"),
+                             tr("%1 was written; the format could not keep:\n%2").arg(path, lost.join('\n')));
+  else
+    statusBar()->showMessage(tr("Exported %1").arg(path), 4000);
+}
+
+void MainWindow::editMetadata() {
+  MetadataDialog dialog(document_->metadata(), this);
+  if (dialog.exec() == QDialog::Accepted) document_->setMetadata(dialog.metadata());
+}
+
+void MainWindow::addRecentFile(const QString& path) {
+  QSettings s;
+  QStringList recent = s.value("recentFiles").toStringList();
+  const QString absolute = QFileInfo(path).absoluteFilePath();
+  recent.removeAll(absolute);
+  recent.prepend(absolute);
+  while (recent.size() > kRecentFiles)
+    recent.removeLast();
+  s.setValue("recentFiles", recent);
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  if (!recentMenu_) return;
+  recentMenu_->clear();
+  const QStringList recent = QSettings().value("recentFiles").toStringList();
+  for (const QString& path : recent) {
+    QAction* act = recentMenu_->addAction(QFileInfo(path).fileName());
+    act->setToolTip(path);
+    connect(act, &QAction::triggered, this, [this, path] {
+      if (maybeSave()) openTable(path);
+    });
+  }
+  recentMenu_->setEnabled(!recent.isEmpty());
+}
+
+std::optional<RawFrameFormat> MainWindow::askRawFormat(const QString& folder, const QString& sample) {
+  if (fixedRawFormat_) return fixedRawFormat_;
+  // Remembered per folder: a team's log folder is asked about once, ever.
+  QSettings s;
+  const QString key = "rawFormats/" + QString(folder).replace('/', '|');
+  if (s.contains(key + "/format")) {
+    if (auto known = parseRawFrameFormat(s.value(key + "/format").toString(), s.value(key + "/size").toString()))
+      return known;
+  }
+  RawFormatDialog dialog(folder, guessRawFormat(QFileInfo(sample).size()), this);
+  if (dialog.exec() != QDialog::Accepted) return std::nullopt;
+  const RawFrameFormat f = dialog.format();
+  s.setValue(key + "/format", rawFormatName(f.format));
+  s.setValue(key + "/size", QString("%1x%2").arg(f.width).arg(f.height));
+  return f;
+}
+
+}  // namespace studio

@@ -1,0 +1,70 @@
+#include "panels/statistics_panel.h"
+
+#include <QHeaderView>
+#include <QLabel>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include "preview/segmentation_preview.h"
+
+namespace studio {
+
+StatisticsPanel::StatisticsPanel(SegmentationPreview* preview, QWidget* parent)
+    : QWidget(parent),
+      preview_(preview),
+      stages_(new QTableWidget(StageStatistics::kRows, 4, this)),
+      shares_(new QLabel(this)) {
+  stages_->setObjectName("stageTable");
+  stages_->setHorizontalHeaderLabels({tr("last"), tr("min"), tr("max"), tr("mean")});
+  QStringList rows;
+  for (const char* name : ctab::StageTimings::names())
+    rows << QString::fromLatin1(name);
+  rows << tr("total");
+  stages_->setVerticalHeaderLabels(rows);
+  stages_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  stages_->setSelectionMode(QAbstractItemView::NoSelection);
+  stages_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  stages_->horizontalHeader()->setMinimumSectionSize(stages_->fontMetrics().horizontalAdvance("00.000") + 8);
+  stages_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+  stages_->verticalHeader()->setDefaultSectionSize(stages_->fontMetrics().height() + 2);
+  stages_->setToolTip(tr("Milliseconds per stage of the live segmentation (Röfer 2007, Fig. 3)"));
+  for (int r = 0; r < StageStatistics::kRows; ++r)
+    for (int c = 0; c < 4; ++c) {
+      auto* item = new QTableWidgetItem;
+      item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+      stages_->setItem(r, c, item);
+    }
+  // Every row visible at once: the table is small and read at a glance.
+  stages_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  stages_->setFixedHeight(stages_->horizontalHeader()->sizeHint().height() +
+                            StageStatistics::kRows * stages_->verticalHeader()->defaultSectionSize() + 4);
+  shares_->setObjectName("frameShares");
+  shares_->setWordWrap(true);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(4, 4, 4, 4);
+  layout->addWidget(shares_);
+  layout->addWidget(stages_);
+  layout->addStretch(1);
+  connect(preview_, &SegmentationPreview::updated, this, &StatisticsPanel::refresh);
+  refresh();
+}
+
+void StatisticsPanel::refresh() {
+  const StageStatistics& s = preview_->statistics();
+  for (int r = 0; r < StageStatistics::kRows; ++r) {
+    const double values[4] = {s.last(r), s.min(r), s.max(r), s.mean(r)};
+    for (int c = 0; c < 4; ++c)
+      stages_->item(r, c)->setText(s.frames() ? QString::number(values[c], 'f', 3) : "-");
+  }
+  const ctab::SegmentationSummary& m = preview_->summary();
+  if (m.pixels == 0) {
+    shares_->setText(tr("No frame"));
+    return;
+  }
+  auto pct = [&](std::uint64_t n) { return QString::number(100.0 * n / m.pixels, 'f', 1) + " %"; };
+  shares_->setText(tr("Pixels: none %1, ambiguous %2 (resolved %3)\nBlobs: %4")
+                       .arg(pct(m.none), pct(m.ambiguous), pct(m.resolved))
+                       .arg(m.blobs));
+}
+
+}  // namespace studio

@@ -1,0 +1,56 @@
+#include "render/class_overlay.h"
+
+#include <array>
+#include <vector>
+
+namespace studio {
+namespace {
+
+// For every byte value, the member colours a stripe cycles through.
+struct StripePalette {
+  std::array<std::vector<QRgb>, 256> members;
+  explicit StripePalette(const ctab::ClassSet& set) {
+    for (int v = 1; v < 256; ++v)
+      for (int c = 0; c < ctab::kMaxClasses; ++c)
+        if (v & (1 << c)) {
+          const ctab::Rgb rgb = c < set.size() ? set.at(c).color : ctab::Rgb{255, 0, 255};
+          members[static_cast<std::size_t>(v)].push_back(qRgb(rgb.r, rgb.g, rgb.b));
+        }
+  }
+  QRgb at(ctab::ClassBits bits, int x, int y, int stripe) const {
+    const std::vector<QRgb>& m = members[bits];
+    if (m.empty()) return qRgba(0, 0, 0, 0);
+    if (m.size() == 1) return m[0];
+    return m[static_cast<std::size_t>((x + y) / stripe) % m.size()];
+  }
+};
+
+}  // namespace
+
+QColor toQColor(ctab::Rgb rgb) {
+  return QColor(rgb.r, rgb.g, rgb.b);
+}
+
+QImage classOverlay(const ctab::ClassImage& classes, const ctab::ClassSet& set, int stripe) {
+  QImage image(classes.width, classes.height, QImage::Format_ARGB32);
+  const StripePalette palette(set);
+  for (int y = 0; y < classes.height; ++y) {
+    auto* line = reinterpret_cast<QRgb*>(image.scanLine(y));
+    const ctab::ClassBits* row = &classes.pixels[static_cast<std::size_t>(y) * classes.width];
+    for (int x = 0; x < classes.width; ++x)
+      line[x] = palette.at(row[x], x, y, stripe);
+  }
+  return image;
+}
+
+QRgb overlayColour(ctab::ClassBits bits, const ctab::ClassSet& set, int x, int y, int stripe) {
+  return StripePalette(set).at(bits, x, y, stripe);
+}
+
+QImage classSwatch(ctab::ClassBits bits, const ctab::ClassSet& set, int size) {
+  ctab::ClassImage square(size, size);
+  std::fill(square.pixels.begin(), square.pixels.end(), bits);
+  return classOverlay(square, set, std::max(2, size / 6));
+}
+
+}  // namespace studio

@@ -1,0 +1,29 @@
+// The interface between a view and the tool acting in it (as Tiled's AbstractTool):
+// the view turns mouse events into image coordinates and forwards them; the tool
+// decides what they do, and may draw feedback (a rubber band) over the view.
+#pragma once
+
+#include <QPointF>
+#include <QTransform>
+#include <Qt>
+
+class QPainter;
+
+namespace studio {
+
+struct CanvasEvent {
+  QPointF pos;  ///< image coordinates (pixel (x, y) spans [x, x+1) x [y, y+1))
+  Qt::KeyboardModifiers modifiers;
+};
+
+class CanvasTool {
+ public:
+  virtual ~CanvasTool() = default;
+  virtual void press(const CanvasEvent& e) = 0;
+  virtual void move(const CanvasEvent& e) = 0;
+  virtual void release(const CanvasEvent& e) = 0;
+  /// Feedback drawn in view coordinates; imageToView maps image coordinates there.
+  virtual void paintFeedback(QPainter& painter, const QTransform& imageToView) const = 0;
+};
+
+}  // namespace studio

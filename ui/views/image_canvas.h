@@ -1,0 +1,70 @@
+// One image view: a camera frame with an optional class overlay and blobs, zoomed
+// with the wheel about the cursor, panned with the middle button or Space + drag,
+// nearest-neighbour pixels, aspect ratio always kept. Left-button gestures go to the
+// current tool; the brush's image radius is drawn as the cursor's outline.
+#pragma once
+
+#include <QImage>
+#include <QWidget>
+#include <optional>
+#include <vector>
+
+#include "ctab/class_set.h"
+#include "ctab/segmentation.h"
+
+namespace studio {
+
+class CanvasTool;
+class ViewTransform;
+
+class ImageCanvas : public QWidget {
+  Q_OBJECT
+ public:
+  ImageCanvas(ViewTransform* transform, QWidget* parent = nullptr);
+
+  void setImage(const QImage& image);
+  void setOverlay(const QImage& overlay);  ///< a null image shows none
+  void setOverlayOpacity(double opacity);
+  void setBlobs(const std::vector<ctab::Blob>* blobs, const ctab::ClassSet* classes, int minArea);
+  void setTool(CanvasTool* tool) { tool_ = tool; }
+  void setCursorRadius(int imagePixels);
+
+  const QImage& image() const { return image_; }
+  const QImage& overlay() const { return overlay_; }
+  ViewTransform* transform() const { return transform_; }
+  /// The image pixel under a view position, or nullopt outside the image.
+  std::optional<QPoint> pixelAt(QPointF viewPos) const;
+
+ signals:
+  void hovered(QPoint pixel);  ///< (-1, -1) when the cursor left the image
+  void zoomChanged();
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
+  void keyReleaseEvent(QKeyEvent* event) override;
+  void leaveEvent(QEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
+
+ private:
+  void paintBlobs(QPainter& painter) const;
+  void reportHover(QPointF viewPos);
+
+  ViewTransform* transform_;
+  QImage image_, overlay_;
+  double overlayOpacity_ = 0.85;
+  const std::vector<ctab::Blob>* blobs_ = nullptr;
+  const ctab::ClassSet* classes_ = nullptr;
+  int minBlobArea_ = 1;
+  CanvasTool* tool_ = nullptr;
+  int cursorRadius_ = -1;
+  std::optional<QPointF> mouse_;
+  bool spaceHeld_ = false, panning_ = false, toolActive_ = false;
+  QPointF panFrom_;
+};
+
+}  // namespace studio

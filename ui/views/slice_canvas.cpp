@@ -1,0 +1,185 @@
+#include "views/slice_canvas.h"
+
+#include <QMouseEvent>
+#include <QPainter>
+#include <QWheelEvent>
+#include <algorithm>
+#include <cmath>
+
+#include "ctab/image_io.h"
+#include "document/editor_document.h"
+#include "render/class_overlay.h"
+#include "tools/brush_state.h"
+#include "tools/canvas_tool.h"
+
+namespace studio {
+namespace {
+constexpr int kSide = ctab::kTableSide;
+constexpr int kAxisMargin = 18;  // room for the axis names
+}  // namespace
+
+SliceCanvas::SliceCanvas(EditorDocument* document, BrushState* brush, QWidget* parent)
+    : QWidget(parent), document_(document), brush_(brush) {
+  setMouseTracking(true);
+  setCursor(Qt::CrossCursor);
+  setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);  // draws a square within
+  connect(document_, &EditorDocument::tableChanged, this, qOverload<>(&QWidget::update));
+  connect(document_, &EditorDocument::classesChanged, this, qOverload<>(&QWidget::update));
+  connect(brush_, &BrushState::changed, this, qOverload<>(&QWidget::update));
+  rebuildTrueColours();
+}
+
+void SliceCanvas::setLevel(int level) {
+  level = std::clamp(level, 0, kSide - 1);
+  if (level == level_) return;
+  level_ = level;
+  rebuildTrueColours();
+  update();
+}
+
+void SliceCanvas::setClassOpacity(double opacity) {
+  classOpacity_ = opacity;
+  update();
+}
+
+void SliceCanvas::setHistogram(const std::vector<std::uint32_t>* counts) {
+  histogram_ = counts;
+  update();
+}
+
+void SliceCanvas::rebuildTrueColours() {
+  // The colour at each cell's centre, converted by the core's BT.601 equations.
+  std::vector<std::uint8_t> ycbcr(static_cast<std::size_t>(kSide) * kSide * 3);
+  for (int cr = 0; cr < kSide; ++cr)
+    for (int cb = 0; cb < kSide; ++cb) {
+      std::uint8_t* p = &ycbcr[(static_cast<std::size_t>(cr) * kSide + cb) * 3];
+      p[0] = static_cast<std::uint8_t>(level_ * 4 + 2);
+      p[1] = static_cast<std::uint8_t>(cb * 4 + 2);
+      p[2] = static_cast<std::uint8_t>(cr * 4 + 2);
+    }
+  const ctab::ImageView view{ctab::PixelFormat::Ycbcr444, ycbcr.data(), kSide, kSide, kSide * 3};
+  const std::vector<std::uint8_t> rgb = ctab::toRgb(view);
+  trueColours_ = QImage(kSide, kSide, QImage::Format_RGB888);
+  for (int cr = 0; cr < kSide; ++cr)
+    std::copy_n(&rgb[static_cast<std::size_t>(cr) * kSide * 3], kSide * 3,
+                trueColours_.scanLine(cr));
+}
+
+QRectF SliceCanvas::gridRect() const {
+  const double side = std::max(1, std::min(width(), height()) - kAxisMargin - 4);
+  return QRectF(kAxisMargin, 2, side, side);
+}
+
+QRectF SliceCanvas::cellRect(int cb, int cr) const {
+  const QRectF g = gridRect();
+  const double cell = g.width() / kSide;
+  return QRectF(g.left() + cb * cell, g.top() + (kSide - 1 - cr) * cell, cell, cell);
+}
+
+QPointF SliceCanvas::toCell(QPointF viewPos) const {
+  const QRectF g = gridRect();
+  const double cell = g.width() / kSide;
+  return QPointF((viewPos.x() - g.left()) / cell, kSide - (viewPos.y() - g.top()) / cell);
+}
+
+std::optional<QPoint> SliceCanvas::cellAt(QPointF viewPos) const {
+  const QPointF c = toCell(viewPos);
+  const int cb = static_cast<int>(std::floor(c.x())), cr = static_cast<int>(std::floor(c.y()));
+  if (cb < 0 || cr < 0 || cb >= kSide || cr >= kSide) return std::nullopt;
+  return QPoint(cb, cr);
+}
+
+void SliceCanvas::paintEvent(QPaintEvent*) {
+  QPainter painter(this);
+  painter.fillRect(rect(), palette().window());
+  const QRectF g = gridRect();
+  const ctab::ClassSet& classes = document_->classes();
+  const ctab::ColorTable& table = document_->table();
+  // True colours, flipped so that Cr grows upwards.
+  painter.drawImage(g, trueColours_.mirrored(false, true));
+  // Class colours over them; stripes make an ambiguous cell read as its members.
+  QImage classLayer(kSide, kSide, QImage::Format_ARGB32);
+  for (int cr = 0; cr < kSide; ++cr) {
+    auto* line = reinterpret_cast<QRgb*>(classLayer.scanLine(kSide - 1 - cr));
+    for (int cb = 0; cb < kSide; ++cb)
+      line[cb] = overlayColour(table.cell(ctab::CellCoord{level_, cb, cr}), classes, cb,
+                               kSide - 1 - cr, 1);
+  }
+  painter.setOpacity(classOpacity_);
+  painter.drawImage(g, classLayer);
+  painter.setOpacity(1.0);
+  const double cell = g.width() / kSide;
+  painter.setRenderHint(QPainter::Antialiasing, true);
+  // The frame's colours at this level: rings, so the class fill stays visible.
+  if (histogram_) {
+    for (int cb = 0; cb < kSide; ++cb)
+      for (int cr = 0; cr < kSide; ++cr) {
+        const std::uint32_t n = (*histogram_)[ctab::cellIndex(ctab::CellCoord{level_, cb, cr})];
+        if (n == 0) continue;
+        const QRectF r = cellRect(cb, cr);
+        const double radius = cell * std::min(0.42, 0.18 + 0.04 * std::log2(1.0 + n));
+        painter.setBrush(Qt::NoBrush);
+        painter.setPen(QPen(QColor(0, 0, 0, 200), std::max(1.0, cell * 0.12)));
+        painter.drawEllipse(r.center(), radius, radius);
+        painter.setPen(QPen(QColor(255, 255, 255, 230), std::max(0.6, cell * 0.05)));
+        painter.drawEllipse(r.center(), radius, radius);
+      }
+  }
+  // The brush's footprint under the cursor.
+  if (hoverCell_) {
+    const int rad = brush_->colourRadius();
+    const QRectF a = cellRect(std::max(0, hoverCell_->x() - rad), std::min(kSide - 1, hoverCell_->y() + rad));
+    const QRectF b = cellRect(std::min(kSide - 1, hoverCell_->x() + rad), std::max(0, hoverCell_->y() - rad));
+    painter.setBrush(Qt::NoBrush);
+    painter.setPen(QPen(Qt::black, 3));
+    painter.drawRect(a.united(b));
+    painter.setPen(QPen(Qt::white, 1));
+    painter.drawRect(a.united(b));
+  }
+  painter.setPen(palette().windowText().color());
+  painter.drawRect(g);
+  painter.drawText(QRectF(g.left(), g.bottom(), g.width(), kAxisMargin),
+                   Qt::AlignHCenter | Qt::AlignVCenter, tr("Cb \u2192"));
+  painter.save();
+  painter.translate(0, g.center().y());
+  painter.rotate(-90);
+  painter.drawText(QRectF(-g.height() / 2, 0, g.height(), kAxisMargin), Qt::AlignCenter,
+                   tr("Cr \u2192"));
+  painter.restore();
+}
+
+void SliceCanvas::mousePressEvent(QMouseEvent* event) {
+  if (event->button() != Qt::LeftButton || !tool_) return;
+  // A press outside the grid does nothing: no stray cells from a mis-click beside it.
+  if (!cellAt(event->localPos())) return;
+  toolActive_ = true;
+  tool_->press({toCell(event->localPos()), event->modifiers()});
+}
+
+void SliceCanvas::mouseMoveEvent(QMouseEvent* event) {
+  hoverCell_ = cellAt(event->localPos());
+  if (toolActive_) tool_->move({toCell(event->localPos()), event->modifiers()});
+  emit hovered(hoverCell_ ? hoverCell_->x() : -1, hoverCell_ ? hoverCell_->y() : -1);
+  update();
+}
+
+void SliceCanvas::mouseReleaseEvent(QMouseEvent* event) {
+  if (event->button() == Qt::LeftButton && toolActive_) {
+    toolActive_ = false;
+    tool_->release({toCell(event->localPos()), event->modifiers()});
+  }
+}
+
+void SliceCanvas::wheelEvent(QWheelEvent* event) {
+  const int steps = event->angleDelta().y() / 120;
+  if (steps != 0) emit levelStepped(steps);
+  event->accept();
+}
+
+void SliceCanvas::leaveEvent(QEvent*) {
+  hoverCell_.reset();
+  emit hovered(-1, -1);
+  update();
+}
+
+}  // namespace studio

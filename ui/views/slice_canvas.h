@@ -1,0 +1,68 @@
+// The Cb x Cr slice of the table at one Y level: each cell in its true colour, the
+// class colours over it at an adjustable opacity (ambiguous cells striped), and the
+// current frame's colours of that level as hollow rings that leave the class visible.
+// Cb runs left to right, Cr bottom to top.
+#pragma once
+
+#include <QImage>
+#include <QWidget>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace studio {
+
+class CanvasTool;
+class EditorDocument;
+class BrushState;
+
+class SliceCanvas : public QWidget {
+  Q_OBJECT
+ public:
+  SliceCanvas(EditorDocument* document, BrushState* brush, QWidget* parent = nullptr);
+
+  int level() const { return level_; }
+  void setLevel(int level);
+  void setClassOpacity(double opacity);
+  /// Pixel counts per table cell of the current frame (nullptr: no marks); the
+  /// caller keeps them alive.
+  void setHistogram(const std::vector<std::uint32_t>* counts);
+  void setTool(CanvasTool* tool) { tool_ = tool; }
+
+  /// The view rectangle of cell (cb, cr).
+  QRectF cellRect(int cb, int cr) const;
+  /// The cell under a view position, or nullopt outside the grid.
+  std::optional<QPoint> cellAt(QPointF viewPos) const;
+
+  QSize sizeHint() const override { return {320, 320}; }
+  QSize minimumSizeHint() const override { return {120, 120}; }
+
+ signals:
+  void hovered(int cb, int cr);  ///< (-1, -1) when outside
+  void levelStepped(int delta);  ///< the wheel asks for another level
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void leaveEvent(QEvent* event) override;
+
+ private:
+  QRectF gridRect() const;
+  QPointF toCell(QPointF viewPos) const;  ///< continuous cell coordinates
+  void rebuildTrueColours();
+
+  EditorDocument* document_;
+  BrushState* brush_;
+  CanvasTool* tool_ = nullptr;
+  int level_ = 32;
+  double classOpacity_ = 0.6;
+  QImage trueColours_;  ///< 64x64, the colour at each cell's centre
+  const std::vector<std::uint32_t>* histogram_ = nullptr;
+  std::optional<QPoint> hoverCell_;
+  bool toolActive_ = false;
+};
+
+}  // namespace studio
