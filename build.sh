@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Colortable Studio: install what is missing, build, then run the tool or the tests.
 #
-#   bash build.sh run    build and open the editor on sample_images/ (a demo for now)
+#   bash build.sh run    build and open the editor on sample_images/ (no display: a screenshot
+#                        and the batch demo)
 #   bash build.sh test   build and run every test
 #   bash build.sh build  only install and build
 #   bash build.sh sanitize  build with AddressSanitizer and UBSan into build-asan/, run the tests
@@ -56,7 +57,9 @@ run_sanitized_tests() {
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCTAB_BUILD_BENCH=OFF \
     -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1"
   cmake --build build-asan -j"$JOBS"
-  (cd build-asan && ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j"$JOBS" --timeout 900)
+  # Qt's and fontconfig's process-long caches are suppressed (.ci/lsan.supp), nothing else.
+  (cd build-asan && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/../.ci/lsan.supp" \
+    ctest --output-on-failure -j"$JOBS" --timeout 900)
 }
 
 run_demo() {
@@ -81,13 +84,25 @@ run_demo() {
       ../shared/data/bhuman2009-nao/frames/00*.yuyv | tail -3
   fi
   echo
-  echo "The editor is not written yet; the images above are in $out/. See '$ctab --help'."
+  echo "The images above are in $out/. See '$ctab --help' and '$BUILD_DIR/bin/ctab-studio --help'."
+}
+
+run_editor() {
+  local studio="$BUILD_DIR/bin/ctab-studio"
+  if [ -n "${DISPLAY:-}" ] || [ -n "${WAYLAND_DISPLAY:-}" ]; then
+    exec "$studio" --table resources/default.ctab sample_images/
+  fi
+  echo "No display (DISPLAY and WAYLAND_DISPLAY are unset): writing a screenshot of the editor to $BUILD_DIR/demo/studio.png and running the batch demo instead."
+  mkdir -p "$BUILD_DIR/demo"
+  QT_QPA_PLATFORM=offscreen "$studio" --screenshot "$BUILD_DIR/demo/studio.png" --view split \
+    --table resources/default.ctab sample_images/ 2>/dev/null
+  run_demo
 }
 
 main() {
   local what="${1:-run}"
   case "$what" in
-    run) install_missing; build; run_demo ;;
+    run) install_missing; build; run_editor ;;
     test) install_missing; build; run_tests ;;
     build) install_missing; build ;;
     sanitize) install_missing; run_sanitized_tests ;;

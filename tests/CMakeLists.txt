@@ -21,6 +21,7 @@ add_executable(ctab_core_tests
   core/test_table_learning.cpp
   core/test_default_table.cpp
   core/test_decoder_robustness.cpp
+  core/test_editor_queries.cpp
 )
 # The row kernels are internal to the core; their tests reach into core/src.
 target_include_directories(ctab_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
@@ -40,3 +41,24 @@ target_compile_definitions(ctab_cli_tests PRIVATE
   CTAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(ctab_cli_tests ctab)
 gtest_discover_tests(ctab_cli_tests DISCOVERY_TIMEOUT 60)
+
+# The editor, driven through its real window on Qt's offscreen platform.
+set(CMAKE_AUTOMOC ON)
+foreach(name test_editor_painting)
+  add_executable(${name} ui/${name}.cpp ui/studio_test_support.h)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/ui)
+  target_link_libraries(${name} PRIVATE ctab_ui Qt5::Test)
+  target_compile_definitions(${name} PRIVATE CTAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_test(NAME ui.${name} COMMAND ${name})
+  set_tests_properties(ui.${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
+endforeach()
+
+add_executable(ctab_studio_cli_tests ui/test_studio_command_line.cpp)
+target_include_directories(ctab_studio_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ctab_studio_cli_tests PRIVATE ctab_core GTest::gtest_main)
+target_compile_definitions(ctab_studio_cli_tests PRIVATE
+  CTAB_SHARED_DIR="${CTAB_SHARED_DIR}"
+  CTAB_STUDIO_BINARY="$<TARGET_FILE:ctab-studio>"
+  CTAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(ctab_studio_cli_tests ctab-studio)
+gtest_discover_tests(ctab_studio_cli_tests DISCOVERY_TIMEOUT 60)

@@ -106,7 +106,8 @@ int runStudio(int argc, char** argv) {
       const ctab::Status opened = mainWindow.document()->open(parser.value(table));
       if (!opened) return fail(QString::fromStdString(opened.error().message));
     }
-    mainWindow.frames()->setRawFormatProvider([](const QString&, const QString&) { return std::nullopt; });
+    mainWindow.frames()->setRawFormatProvider(
+        [rawFormat](const QString&, const QString&) { return rawFormat; });
     mainWindow.openFrames(parser.positionalArguments());
     if (!mainWindow.frames()->problems().empty()) {
       const FrameProblem& p = mainWindow.frames()->problems().front();

@@ -30,8 +30,10 @@ inline std::string shellQuote(const std::string& s) {
   return q + "'";
 }
 
-inline CliRun runCtab(const ScratchDir& dir, const std::vector<std::string>& args) {
-  std::string cmd = shellQuote(CTAB_BINARY);
+/// Runs a program with arguments (and optional VAR=value settings before it).
+inline CliRun runProgram(const std::string& program, const ScratchDir& dir,
+                         const std::vector<std::string>& args, const std::string& env = {}) {
+  std::string cmd = (env.empty() ? "" : env + " ") + shellQuote(program);
   for (const auto& a : args)
     cmd += " " + shellQuote(a);
   cmd += " >" + shellQuote(dir.file("stdout.txt")) + " 2>" + shellQuote(dir.file("stderr.txt")) +
@@ -45,5 +47,11 @@ inline CliRun runCtab(const ScratchDir& dir, const std::vector<std::string>& arg
   std::filesystem::remove(dir.file("stderr.txt"));
   return r;
 }
+
+#ifdef CTAB_BINARY
+inline CliRun runCtab(const ScratchDir& dir, const std::vector<std::string>& args) {
+  return runProgram(CTAB_BINARY, dir, args);
+}
+#endif
 
 }  // namespace ctab::test

@@ -1,0 +1,96 @@
+// Drives the real main window as a user would: QTest presses and key clicks, moves
+// with the button held, wheel turns, drops; and answers modal dialogs from a timer.
+#pragma once
+
+#include <QApplication>
+#include <QDir>
+#include <QMimeData>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+#include <QWheelEvent>
+#include <functional>
+
+#include "ctab/image_io.h"
+#include "main_window.h"
+#include "preview/segmentation_preview.h"
+#include "views/image_canvas.h"
+#include "views/view_transform.h"
+
+namespace studio::test {
+
+inline QString sourcePath(const QString& relative) {
+  return QDir(QStringLiteral(CTAB_SOURCE_DIR)).filePath(relative);
+}
+
+/// Settings and data of the tests stay out of the user's.
+inline void isolateSettings() {
+  QStandardPaths::setTestModeEnabled(true);
+  QApplication::setOrganizationName("ColortableStudioTests");
+  QApplication::setApplicationName("ctab-studio-tests");
+}
+
+/// The view position of the centre of image pixel (x, y).
+inline QPoint viewPoint(const ImageCanvas* canvas, double x, double y) {
+  return canvas->transform()->toView(QPointF(x + 0.5, y + 0.5)).toPoint();
+}
+
+/// A move with buttons held (QTest::mouseMove sends none in Qt 5).
+inline void moveWithButton(QWidget* widget, QPoint pos, Qt::MouseButtons buttons = Qt::LeftButton,
+                           Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
+  QMouseEvent event(QEvent::MouseMove, pos, widget->mapToGlobal(pos), Qt::NoButton, buttons, modifiers);
+  QApplication::sendEvent(widget, &event);
+}
+
+/// Press at the first point, move through the others, release at the last.
+inline void drag(QWidget* widget, const std::vector<QPoint>& path,
+                 Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
+  QTest::mousePress(widget, Qt::LeftButton, modifiers, path.front());
+  for (std::size_t i = 1; i < path.size(); ++i)
+    moveWithButton(widget, path[i], Qt::LeftButton, modifiers);
+  QTest::mouseRelease(widget, Qt::LeftButton, modifiers, path.back());
+}
+
+inline void wheel(QWidget* widget, QPoint pos, int delta) {
+  QWheelEvent event(QPointF(pos), QPointF(widget->mapToGlobal(pos)), QPoint(), QPoint(0, delta),
+                    Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(widget, &event);
+}
+
+inline void dropFiles(QWidget* target, const QStringList& paths) {
+  auto* mime = new QMimeData;
+  QList<QUrl> urls;
+  for (const QString& p : paths)
+    urls << QUrl::fromLocalFile(p);
+  mime->setUrls(urls);
+  const QPoint at = target->rect().center();
+  QDragEnterEvent enter(at, Qt::CopyAction, mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(target, &enter);
+  QDropEvent drop(at, Qt::CopyAction, mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(target, &drop);
+  delete mime;
+}
+
+/// Runs `answer` on the next modal dialog as soon as it appears.
+inline void answerNextDialog(std::function<void(QWidget*)> answer) {
+  auto* timer = new QTimer;
+  timer->setInterval(10);
+  QObject::connect(timer, &QTimer::timeout, [timer, answer] {
+    if (QWidget* modal = QApplication::activeModalWidget()) {
+      timer->stop();
+      timer->deleteLater();
+      answer(modal);
+    }
+  });
+  timer->start();
+}
+
+/// Lets the preview catch up with every edit.
+inline void settle(MainWindow& window) {
+  QApplication::processEvents();
+  window.preview()->flush();
+  QApplication::processEvents();
+}
+
+}  // namespace studio::test

@@ -1,0 +1,100 @@
+// ctab-studio's command line as scripts use it: --screenshot in every view, and the
+// one-line errors with exit code 2 that leave no file behind.
+#include <gtest/gtest.h>
+
+#include "ctab/image_io.h"
+#include "cli/cli_runner.h"
+
+namespace ctab::test {
+namespace {
+
+CliRun runStudio(const ScratchDir& dir, const std::vector<std::string>& args) {
+  return runProgram(CTAB_STUDIO_BINARY, dir, args, "QT_QPA_PLATFORM=offscreen");
+}
+
+std::string source(const std::string& relative) {
+  return std::string(CTAB_SOURCE_DIR) + "/" + relative;
+}
+
+class StudioScreenshot : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(StudioScreenshot, WritesAPngOfTheWindowSizeWithTheFrameInIt) {
+  ScratchDir dir;
+  const std::string out = dir.file("shot.png");
+  const CliRun r = runStudio(dir, {"--screenshot", out, "--table", source("resources/default.ctab"),
+                                   "--view", GetParam(), "--window", "1280x800",
+                                   source("sample_images/scene_001.png")});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  auto shot = loadImageFile(out);
+  ASSERT_TRUE(shot.ok()) << shot.error().message;
+  EXPECT_EQ(shot->view.width, 1280);
+  EXPECT_EQ(shot->view.height, 800);
+  // The frame is in it: the field's green fills a good part of the window.
+  int green = 0;
+  for (int y = 0; y < 800; y += 4)
+    for (int x = 0; x < 1280; x += 4) {
+      std::uint8_t p[3];
+      pixelAt(shot->view, x, y, p);
+      green += p[1] < 110 && p[2] < 110 && p[0] > 40;  // low Cb and Cr: green
+    }
+  EXPECT_GT(green, 1280 * 800 / 16 / 10) << GetParam();
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryView, StudioScreenshot,
+                         ::testing::Values("original", "raw", "resolved", "blobs", "split"));
+
+TEST(StudioCommandLine, CorruptTableExitsTwoWithOneLineAndWritesNothing) {
+  ScratchDir dir;
+  const std::string bad = dir.file("bad.ctab"), out = dir.file("shot.png");
+  writeBytes(bad, Bytes{'C', 'T', 'A', 'B', 1, 2, 3});
+  const CliRun r = runStudio(dir, {"--screenshot", out, "--table", bad, source("sample_images/scene_001.png")});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find(bad + ": "), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(StudioCommandLine, CorruptImageExitsTwoAndWritesNothing) {
+  ScratchDir dir;
+  const std::string bad = dir.file("frame.png"), out = dir.file("shot.png");
+  writeBytes(bad, Bytes{0x89, 'P', 'N', 'G', 0, 0});
+  const CliRun r = runStudio(dir, {"--screenshot", out, "--table", source("resources/default.ctab"), bad});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find(bad), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(StudioCommandLine, RawFramesWithoutAFormatAreRefused) {
+  ScratchDir dir;
+  const std::string raw = dir.file("f.yuyv"), out = dir.file("shot.png");
+  writeBytes(raw, Bytes(64 * 48 * 2, 128));
+  const CliRun r = runStudio(dir, {"--screenshot", out, raw});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("--raw FORMAT --size WxH"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  const CliRun ok = runStudio(dir, {"--screenshot", out, "--raw", "yuyv", "--size", "64x48", raw});
+  EXPECT_EQ(ok.exitCode, 0) << ok.err;
+  EXPECT_TRUE(std::filesystem::exists(out));
+}
+
+TEST(StudioCommandLine, OpensTheRealNaoFramesAsMacroPixels) {
+  CTAB_REQUIRE_SHARED("data/bhuman2009-nao/frames");
+  ScratchDir dir;
+  const std::string out = dir.file("nao.png");
+  const CliRun r = runStudio(dir, {"--screenshot", out, "--table",
+                                   (sharedDir() / "data/bhuman2009-nao/coltable.c64").string(),
+                                   "--raw", "yuyv-macro", "--size", "320x240",
+                                   (sharedDir() / "data/bhuman2009-nao/frames").string()});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(out));
+}
+
+TEST(StudioCommandLine, BadViewIsAUsageError) {
+  ScratchDir dir;
+  const CliRun r = runStudio(dir, {"--screenshot", dir.file("x.png"), "--view", "sideways"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("--view"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("x.png")));
+}
+
+}  // namespace
+}  // namespace ctab::test
