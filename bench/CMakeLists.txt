@@ -12,3 +12,7 @@ target_link_libraries(ctab_bench_segmentation PRIVATE ctab_bench_scenes ctab_ope
 target_compile_definitions(ctab_bench_segmentation PRIVATE CTAB_SHARED_DIR="${CTAB_SHARED_DIR}")
 # It compares the internal row kernels one by one.
 target_include_directories(ctab_bench_segmentation PRIVATE ${CMAKE_SOURCE_DIR}/core/src)
+
+# The editor's live loop through its real widgets (offscreen platform).
+add_executable(ctab_bench_studio_live bench_studio_live.cpp)
+target_link_libraries(ctab_bench_studio_live PRIVATE ctab_ui ctab_bench_scenes benchmark::benchmark)

@@ -6,9 +6,13 @@
 namespace studio {
 namespace {
 
-// For every byte value, the member colours a stripe cycles through.
+// For every byte value, the member colours a stripe cycles through. Sets of one
+// member (and none) have a fixed colour, looked up without the stripe arithmetic:
+// the live preview draws two overlays of every frame after every edit.
 struct StripePalette {
   std::array<std::vector<QRgb>, 256> members;
+  std::array<QRgb, 256> solid{};
+  std::array<bool, 256> striped{};
   explicit StripePalette(const ctab::ClassSet& set) {
     for (int v = 1; v < 256; ++v)
       for (int c = 0; c < ctab::kMaxClasses; ++c)
@@ -16,11 +20,14 @@ struct StripePalette {
           const ctab::Rgb rgb = c < set.size() ? set.at(c).color : ctab::Rgb{255, 0, 255};
           members[static_cast<std::size_t>(v)].push_back(qRgb(rgb.r, rgb.g, rgb.b));
         }
+    for (std::size_t v = 0; v < 256; ++v) {
+      solid[v] = members[v].empty() ? qRgba(0, 0, 0, 0) : members[v][0];
+      striped[v] = members[v].size() > 1;
+    }
   }
   QRgb at(ctab::ClassBits bits, int x, int y, int stripe) const {
+    if (!striped[bits]) return solid[bits];
     const std::vector<QRgb>& m = members[bits];
-    if (m.empty()) return qRgba(0, 0, 0, 0);
-    if (m.size() == 1) return m[0];
     return m[static_cast<std::size_t>((x + y) / stripe) % m.size()];
   }
 };
@@ -41,10 +48,6 @@ QImage classOverlay(const ctab::ClassImage& classes, const ctab::ClassSet& set, 
       line[x] = palette.at(row[x], x, y, stripe);
   }
   return image;
-}
-
-QRgb overlayColour(ctab::ClassBits bits, const ctab::ClassSet& set, int x, int y, int stripe) {
-  return StripePalette(set).at(bits, x, y, stripe);
 }
 
 QImage classSwatch(ctab::ClassBits bits, const ctab::ClassSet& set, int size) {

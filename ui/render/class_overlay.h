@@ -16,9 +16,6 @@ QColor toQColor(ctab::Rgb rgb);
 /// ARGB32 image of the class image; `stripe` is the stripe width in pixels.
 QImage classOverlay(const ctab::ClassImage& classes, const ctab::ClassSet& set, int stripe = 2);
 
-/// The colour a pixel of class set `bits` has at (x, y) in classOverlay().
-QRgb overlayColour(ctab::ClassBits bits, const ctab::ClassSet& set, int x, int y, int stripe = 2);
-
 /// A swatch for a class set: its colour, or stripes for an ambiguous set.
 QImage classSwatch(ctab::ClassBits bits, const ctab::ClassSet& set, int size);
 

@@ -1,12 +1,14 @@
 #include "views/slice_canvas.h"
 
-#include <QMouseEvent>
-#include <QPainter>
-#include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
 
+#include <QMouseEvent>
+#include <QPainter>
+#include <QWheelEvent>
+
 #include "ctab/image_io.h"
+
 #include "document/editor_document.h"
 #include "render/class_overlay.h"
 #include "tools/brush_state.h"
@@ -98,13 +100,11 @@ void SliceCanvas::paintEvent(QPaintEvent*) {
   // True colours, flipped so that Cr grows upwards.
   painter.drawImage(g, trueColours_.mirrored(false, true));
   // Class colours over them; stripes make an ambiguous cell read as its members.
-  QImage classLayer(kSide, kSide, QImage::Format_ARGB32);
-  for (int cr = 0; cr < kSide; ++cr) {
-    auto* line = reinterpret_cast<QRgb*>(classLayer.scanLine(kSide - 1 - cr));
+  ctab::ClassImage slice(kSide, kSide);
+  for (int cr = 0; cr < kSide; ++cr)
     for (int cb = 0; cb < kSide; ++cb)
-      line[cb] = overlayColour(table.cell(ctab::CellCoord{level_, cb, cr}), classes, cb,
-                               kSide - 1 - cr, 1);
-  }
+      slice.at(cb, kSide - 1 - cr) = table.cell(ctab::CellCoord{level_, cb, cr});
+  const QImage classLayer = classOverlay(slice, classes, 1);
   painter.setOpacity(classOpacity_);
   painter.drawImage(g, classLayer);
   painter.setOpacity(1.0);
@@ -128,8 +128,10 @@ void SliceCanvas::paintEvent(QPaintEvent*) {
   // The brush's footprint under the cursor.
   if (hoverCell_) {
     const int rad = brush_->colourRadius();
-    const QRectF a = cellRect(std::max(0, hoverCell_->x() - rad), std::min(kSide - 1, hoverCell_->y() + rad));
-    const QRectF b = cellRect(std::min(kSide - 1, hoverCell_->x() + rad), std::max(0, hoverCell_->y() - rad));
+    const QRectF a =
+        cellRect(std::max(0, hoverCell_->x() - rad), std::min(kSide - 1, hoverCell_->y() + rad));
+    const QRectF b =
+        cellRect(std::min(kSide - 1, hoverCell_->x() + rad), std::max(0, hoverCell_->y() - rad));
     painter.setBrush(Qt::NoBrush);
     painter.setPen(QPen(Qt::black, 3));
     painter.drawRect(a.united(b));
