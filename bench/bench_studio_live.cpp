@@ -11,6 +11,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QMouseEvent>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 
 #include "ctab/table_io.h"
@@ -125,6 +126,7 @@ int main(int argc, char** argv) {
   // No display needed: the widgets render into the offscreen platform's buffers.
   if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
   QApplication app(argc, argv);
+  QStandardPaths::setTestModeEnabled(true);  // the user's settings stay untouched
   QApplication::setOrganizationName("ColortableStudioBench");
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

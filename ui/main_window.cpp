@@ -12,6 +12,7 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QStatusBar>
+#include <QTimer>
 
 #include "document/editor_document.h"
 #include "panels/class_palette.h"
@@ -60,7 +61,8 @@ MainWindow::MainWindow(QWidget* parent)
   imageRadius_->setToolTip(tr("Brush radius in image pixels  ([ and ])"));
   colourRadius_->setRange(0, BrushState::kMaxColourRadius);
   colourRadius_->setSuffix(tr(" cells"));
-  colourRadius_->setToolTip(tr("Brush radius in table cells around each colour  (Shift+[ and Shift+])"));
+  colourRadius_->setToolTip(
+      tr("Brush radius in table cells around each colour  (Shift+[ and Shift+])"));
   opacity_->setRange(0, 100);
   opacity_->setValue(85);
   opacity_->setMaximumWidth(120);
@@ -74,10 +76,14 @@ MainWindow::MainWindow(QWidget* parent)
   createActions();
   createMenusAndToolbars();
 
-  connect(imageRadius_, qOverload<int>(&QSpinBox::valueChanged), brush_, &BrushState::setImageRadius);
-  connect(colourRadius_, qOverload<int>(&QSpinBox::valueChanged), brush_, &BrushState::setColourRadius);
-  connect(opacity_, &QSlider::valueChanged, this, [this](int v) { imageArea_->setOverlayOpacity(v / 100.0); });
-  connect(minBlobArea_, qOverload<int>(&QSpinBox::valueChanged), imageArea_, &ImageViewArea::setMinBlobArea);
+  connect(imageRadius_, qOverload<int>(&QSpinBox::valueChanged), brush_,
+          &BrushState::setImageRadius);
+  connect(colourRadius_, qOverload<int>(&QSpinBox::valueChanged), brush_,
+          &BrushState::setColourRadius);
+  connect(opacity_, &QSlider::valueChanged, this,
+          [this](int v) { imageArea_->setOverlayOpacity(v / 100.0); });
+  connect(minBlobArea_, qOverload<int>(&QSpinBox::valueChanged), imageArea_,
+          &ImageViewArea::setMinBlobArea);
   connect(brush_, &BrushState::changed, this, &MainWindow::syncBrushControls);
   connect(document_, &EditorDocument::modifiedChanged, this, &MainWindow::updateTitle);
   connect(document_, &EditorDocument::pathChanged, this, &MainWindow::updateTitle);
@@ -90,11 +96,13 @@ MainWindow::MainWindow(QWidget* parent)
   connect(imageArea_, &ImageViewArea::hovered, this, &MainWindow::showHover);
   connect(slicePanel_, &SlicePanel::hovered, this, &MainWindow::showSliceHover);
   connect(imageTool_, &ImageBrushTool::picked, this, &MainWindow::pickColour);
-  connect(imageTool_, &ImageBrushTool::feedbackChanged, imageArea_->primary(), qOverload<>(&QWidget::update));
+  connect(imageTool_, &ImageBrushTool::feedbackChanged, imageArea_->primary(),
+          qOverload<>(&QWidget::update));
   connect(slicePanel_->tool(), &SliceBrushTool::picked, this,
           [this](ctab::ClassBits classes) { brush_->setClasses(classes); });
-  frames_->setRawFormatProvider(
-      [this](const QString& folder, const QString& sample) { return askRawFormat(folder, sample); });
+  frames_->setRawFormatProvider([this](const QString& folder, const QString& sample) {
+    return askRawFormat(folder, sample);
+  });
 
   palette_->setClasses(document_->classes());
   restoreSettings();
@@ -107,7 +115,8 @@ MainWindow::MainWindow(QWidget* parent)
 MainWindow::~MainWindow() = default;
 
 void MainWindow::createDocks() {
-  auto dock = [this](QWidget* content, const QString& title, const QString& name, Qt::DockWidgetArea area) {
+  auto dock = [this](QWidget* content, const QString& title, const QString& name,
+                     Qt::DockWidgetArea area) {
     auto* d = new QDockWidget(title, this);
     d->setObjectName(name);
     d->setWidget(content);
@@ -117,16 +126,28 @@ void MainWindow::createDocks() {
   // The right column runs to the bottom; frames and problems sit under the image.
   setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
   sliceDock_ = dock(slicePanel_, tr("Colour space"), "sliceDock", Qt::RightDockWidgetArea);
-  statisticsDock_ = dock(statistics_, tr("Segmentation time (ms)"), "statisticsDock", Qt::RightDockWidgetArea);
+  statisticsDock_ = dock(statistics_, tr("Statistics"), "statisticsDock", Qt::RightDockWidgetArea);
   framesDock_ = dock(strip_, tr("Frames"), "framesDock", Qt::BottomDockWidgetArea);
   problems_->setObjectName("problemsList");
   problemsDock_ = dock(problems_, tr("Problems"), "problemsDock", Qt::BottomDockWidgetArea);
   tabifyDockWidget(framesDock_, problemsDock_);
   framesDock_->raise();
+}
+
+void MainWindow::applyDefaultDockSizes() {
   // Room for the frame first: the statistics at their natural height, a low strip.
-  resizeDocks({statisticsDock_}, {statisticsDock_->minimumSizeHint().height()}, Qt::Vertical);
-  resizeDocks({framesDock_}, {150}, Qt::Vertical);
+  // Only meaningful once the window has its size, hence on the first show.
   resizeDocks({sliceDock_}, {360}, Qt::Horizontal);
+  resizeDocks({statisticsDock_}, {statistics_->sizeHint().height()}, Qt::Vertical);
+  resizeDocks({framesDock_}, {150}, Qt::Vertical);
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+  QMainWindow::showEvent(event);
+  if (!layoutRestored_ && !defaultDocksApplied_) {
+    defaultDocksApplied_ = true;
+    QTimer::singleShot(0, this, &MainWindow::applyDefaultDockSizes);
+  }
 }
 
 void MainWindow::updateTitle() {
@@ -164,13 +185,15 @@ void MainWindow::showHover(QPoint pixel) {
       QStringList votes;
       for (int c = 0; c < ctab::kMaxClasses; ++c)
         if (e.raw & (1u << c))
-          votes << QString("%1 %2").arg(QString::fromStdString(classes.describe(ctab::ClassBits(1u << c))))
+          votes << QString("%1 %2")
+                       .arg(QString::fromStdString(classes.describe(ctab::ClassBits(1u << c))))
                        .arg(e.votes[static_cast<std::size_t>(c)]);
       text += tr("   region of %1 runs, votes: %2 (threshold %3) \u2192 %4")
                   .arg(e.regionRuns)
                   .arg(votes.join(", "))
                   .arg(e.threshold)
-                  .arg(e.resolved ? QString::fromStdString(classes.describe(e.resolved)) : tr("deleted"));
+                  .arg(e.resolved ? QString::fromStdString(classes.describe(e.resolved))
+                                  : tr("deleted"));
     } else {
       text += tr("   \u2192 %1").arg(QString::fromStdString(classes.describe(e.resolved)));
     }
@@ -185,10 +208,15 @@ void MainWindow::showSliceHover(int level, int cb, int cr) {
   }
   const ctab::ClassBits cell = document_->table().cell(ctab::CellCoord{level, cb, cr});
   hoverLabel_->setText(tr("cell Y %1 Cb %2 Cr %3 (colours Y %4-%5, Cb %6-%7, Cr %8-%9)   %10")
-                           .arg(level).arg(cb).arg(cr)
-                           .arg(level * 4).arg(level * 4 + 3)
-                           .arg(cb * 4).arg(cb * 4 + 3)
-                           .arg(cr * 4).arg(cr * 4 + 3)
+                           .arg(level)
+                           .arg(cb)
+                           .arg(cr)
+                           .arg(level * 4)
+                           .arg(level * 4 + 3)
+                           .arg(cb * 4)
+                           .arg(cb * 4 + 3)
+                           .arg(cr * 4)
+                           .arg(cr * 4 + 3)
                            .arg(QString::fromStdString(document_->classes().describe(cell))));
 }
 
@@ -197,7 +225,9 @@ void MainWindow::pickColour(ctab::Ycbcr colour, ctab::ClassBits classes) {
   slicePanel_->setLevel(colour.y >> 2);
   statusBar()->showMessage(tr("Picked %1 at Y %2 Cb %3 Cr %4")
                                .arg(QString::fromStdString(document_->classes().describe(classes)))
-                               .arg(colour.y).arg(colour.cb).arg(colour.cr),
+                               .arg(colour.y)
+                               .arg(colour.cb)
+                               .arg(colour.cr),
                            4000);
 }
 
@@ -223,17 +253,21 @@ void MainWindow::refreshProblems() {
 bool MainWindow::setViewByName(const QString& name) {
   a_.viewSplit->setChecked(name == "split");
   a_.viewBlobs->setChecked(name == "blobs");
-  if (name == "original") a_.viewOriginal->trigger();
-  else if (name == "raw") a_.viewRaw->trigger();
-  else if (name == "resolved" || name == "blobs" || name == "split") a_.viewResolved->trigger();
-  else return false;
+  if (name == "original")
+    a_.viewOriginal->trigger();
+  else if (name == "raw")
+    a_.viewRaw->trigger();
+  else if (name == "resolved" || name == "blobs" || name == "split")
+    a_.viewResolved->trigger();
+  else
+    return false;
   return true;
 }
 
 void MainWindow::restoreSettings() {
   QSettings s;
   restoreGeometry(s.value("window/geometry").toByteArray());
-  restoreState(s.value("window/state").toByteArray());
+  layoutRestored_ = restoreState(s.value("window/state").toByteArray());
   brush_->setImageRadius(s.value("brush/imageRadius", brush_->imageRadius()).toInt());
   brush_->setColourRadius(s.value("brush/colourRadius", brush_->colourRadius()).toInt());
   rebuildRecentMenu();
@@ -273,7 +307,8 @@ void MainWindow::dropEvent(QDropEvent* event) {
     if (format == ctab::TableFormat::Ctab) {
       if (maybeSave()) openTable(path);
     } else if (!QFileInfo(path).isDir() && format) {
-      if (ctab::Status s = document_->importFrom(path); !s) showError(QString::fromStdString(s.error().message));
+      if (ctab::Status s = document_->importFrom(path); !s)
+        showError(QString::fromStdString(s.error().message));
     } else {
       frames << path;
     }

@@ -3,10 +3,12 @@
 // the core, every piece of the window in its own class.
 #pragma once
 
-#include <QMainWindow>
 #include <optional>
 
+#include <QMainWindow>
+
 #include "ctab/table_io.h"
+
 #include "document/frame_library.h"
 #include "views/image_view_area.h"
 
@@ -64,6 +66,7 @@ class MainWindow : public QMainWindow {
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
   void resizeEvent(QResizeEvent* event) override;
+  void showEvent(QShowEvent* event) override;
 
  private:
   // main_window_actions.cpp
@@ -84,6 +87,7 @@ class MainWindow : public QMainWindow {
   void showError(const QString& message);
   // main_window.cpp
   void createDocks();
+  void applyDefaultDockSizes();
   void updateTitle();
   void showHover(QPoint pixel);
   void showSliceHover(int level, int cb, int cr);
@@ -117,6 +121,7 @@ class MainWindow : public QMainWindow {
   QDockWidget* problemsDock_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   std::optional<RawFrameFormat> fixedRawFormat_;
+  bool layoutRestored_ = false, defaultDocksApplied_ = false;
 
   struct Actions {
     QAction *newTable, *open, *save, *saveAs, *importTable, *exportTable, *metadata, *quit;

@@ -24,8 +24,11 @@ StatisticsPanel::StatisticsPanel(SegmentationPreview* preview, QWidget* parent)
   stages_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   stages_->setSelectionMode(QAbstractItemView::NoSelection);
   stages_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-  stages_->horizontalHeader()->setMinimumSectionSize(stages_->fontMetrics().horizontalAdvance("00.000") + 8);
+  stages_->horizontalHeader()->setMinimumSectionSize(
+      stages_->fontMetrics().horizontalAdvance("00.000") + 8);
   stages_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+  // The style's minimum row height would otherwise win over the compact default.
+  stages_->verticalHeader()->setMinimumSectionSize(stages_->fontMetrics().height() + 2);
   stages_->verticalHeader()->setDefaultSectionSize(stages_->fontMetrics().height() + 2);
   stages_->setToolTip(tr("Milliseconds per stage of the live segmentation (Röfer 2007, Fig. 3)"));
   for (int r = 0; r < StageStatistics::kRows; ++r)
@@ -37,9 +40,11 @@ StatisticsPanel::StatisticsPanel(SegmentationPreview* preview, QWidget* parent)
   // Every row visible at once: the table is small and read at a glance.
   stages_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   stages_->setFixedHeight(stages_->horizontalHeader()->sizeHint().height() +
-                            StageStatistics::kRows * stages_->verticalHeader()->defaultSectionSize() + 4);
+                          StageStatistics::kRows * stages_->verticalHeader()->defaultSectionSize() +
+                          4);
   shares_->setObjectName("frameShares");
-  shares_->setWordWrap(true);
+  // Three lines, never wrapped: dock layouts size by the hint, not by height-for-width.
+  shares_->setWordWrap(false);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addWidget(shares_);
@@ -58,13 +63,14 @@ void StatisticsPanel::refresh() {
   }
   const ctab::SegmentationSummary& m = preview_->summary();
   if (m.pixels == 0) {
-    shares_->setText(tr("No frame"));
+    shares_->setText(tr("No frame\n\n"));
     return;
   }
   auto pct = [&](std::uint64_t n) { return QString::number(100.0 * n / m.pixels, 'f', 1) + " %"; };
-  shares_->setText(tr("Pixels: none %1, ambiguous %2 (resolved %3)\nBlobs: %4")
-                       .arg(pct(m.none), pct(m.ambiguous), pct(m.resolved))
-                       .arg(m.blobs));
+  shares_->setText(
+      tr("Pixels none %1, ambiguous %2\nof which resolved %3, deleted %4\nBlobs %5")
+          .arg(pct(m.none), pct(m.ambiguous), pct(m.resolved), pct(m.ambiguous - m.resolved))
+          .arg(m.blobs));
 }
 
 }  // namespace studio
