@@ -44,13 +44,23 @@ gtest_discover_tests(ctab_cli_tests DISCOVERY_TIMEOUT 60)
 
 # The editor, driven through its real window on Qt's offscreen platform.
 set(CMAKE_AUTOMOC ON)
-foreach(name test_editor_painting)
+find_program(XVFB_RUN xvfb-run)
+if(NOT XVFB_RUN)
+  message(STATUS "xvfb-run not found: the editor's tests run on the offscreen platform only")
+endif()
+foreach(name test_editor_painting test_editor_window)
   add_executable(${name} ui/${name}.cpp ui/studio_test_support.h)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/ui)
   target_link_libraries(${name} PRIVATE ctab_ui Qt5::Test)
   target_compile_definitions(${name} PRIVATE CTAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_test(NAME ui.${name} COMMAND ${name})
   set_tests_properties(ui.${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
+  # The same tests on a real X server, where window activation and focus are real.
+  if(XVFB_RUN)
+    add_test(NAME ui.xvfb.${name}
+             COMMAND ${XVFB_RUN} -a --server-args=-screen\ 0\ 1600x1000x24 $<TARGET_FILE:${name}>)
+    set_tests_properties(ui.xvfb.${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" TIMEOUT 300)
+  endif()
 endforeach()
 
 add_executable(ctab_studio_cli_tests ui/test_studio_command_line.cpp)

@@ -35,13 +35,16 @@ QAction* MainWindow::makeAction(const QString& text, const QList<QKeySequence>& 
 
 void MainWindow::createActions() {
   using K = QKeySequence;
-  a_.newTable = makeAction(tr("&New Table"), {K::New}, tr("An empty table with the default classes"));
+  a_.newTable =
+      makeAction(tr("&New Table"), {K::New}, tr("An empty table with the default classes"));
   a_.open = makeAction(tr("&Open Table..."), {K::Open}, tr("Open a .ctab table"));
   a_.save = makeAction(tr("&Save"), {K::Save}, tr("Save the table (.ctab)"));
-  a_.saveAs = makeAction(tr("Save &As..."), {K("Ctrl+Shift+S")}, tr("Save the table under another name"));
+  a_.saveAs =
+      makeAction(tr("Save &As..."), {K("Ctrl+Shift+S")}, tr("Save the table under another name"));
   a_.importTable = makeAction(tr("&Import..."), {K("Ctrl+I")},
                               tr("Replace the cells by a .c64, .raw or .cdt table (undoable)"));
-  a_.exportTable = makeAction(tr("&Export..."), {K("Ctrl+E")}, tr("Write the table as .c64, .raw or .cdt"));
+  a_.exportTable =
+      makeAction(tr("&Export..."), {K("Ctrl+E")}, tr("Write the table as .c64, .raw or .cdt"));
   a_.metadata = makeAction(tr("&Metadata..."), {}, tr("Venue, lighting, camera, author, notes"));
   a_.quit = makeAction(tr("&Quit"), {K::Quit}, {});
   a_.openFrames = makeAction(tr("Open &Frames..."), {K("Ctrl+Shift+O")},
@@ -53,7 +56,8 @@ void MainWindow::createActions() {
   QUndoStack* stack = document_->undoStack();
   a_.undo = stack->createUndoAction(this, tr("&Undo"));
   a_.undo->setShortcuts({K::Undo});
-  a_.undo->setToolTip(tr("Undo the last stroke or edit  (%1)").arg(K(K::Undo).toString(K::NativeText)));
+  a_.undo->setToolTip(
+      tr("Undo the last stroke or edit  (%1)").arg(K(K::Undo).toString(K::NativeText)));
   addAction(a_.undo);
   a_.redo = stack->createRedoAction(this, tr("&Redo"));
   a_.redo->setShortcuts({K("Ctrl+Shift+Z"), K("Ctrl+Y")});
@@ -69,8 +73,9 @@ void MainWindow::createActions() {
     connect(act, &QAction::triggered, this, [this, op] { brush_->setMode(op); });
     return act;
   };
-  a_.modeAdd = mode(tr("&Add"), "A", tr("Add the class: a cell with another class becomes ambiguous"),
-                    ctab::PaintOp::Add);
+  a_.modeAdd =
+      mode(tr("&Add"), "A", tr("Add the class: a cell with another class becomes ambiguous"),
+           ctab::PaintOp::Add);
   a_.modeReplace = mode(tr("&Replace"), "R", tr("Cells become exactly the chosen classes"),
                         ctab::PaintOp::SetExclusive);
   a_.modeRemove = mode(tr("Remove &Class"), "D", tr("Remove the chosen classes from the cells"),
@@ -78,16 +83,22 @@ void MainWindow::createActions() {
   a_.modeErase = mode(tr("&Erase"), "E", tr("Cells become none"), ctab::PaintOp::Clear);
   a_.modeAdd->setChecked(true);
 
-  a_.imageSmaller = makeAction(tr("Smaller Image Brush"), {K("[")}, tr("Brush radius in image pixels"));
-  a_.imageLarger = makeAction(tr("Larger Image Brush"), {K("]")}, tr("Brush radius in image pixels"));
+  a_.imageSmaller =
+      makeAction(tr("Smaller Image Brush"), {K("[")}, tr("Brush radius in image pixels"));
+  a_.imageLarger =
+      makeAction(tr("Larger Image Brush"), {K("]")}, tr("Brush radius in image pixels"));
   a_.colourSmaller = makeAction(tr("Smaller Colour Brush"), {K("Shift+["), K("{"), K("Shift+{")},
                                 tr("Brush radius in table cells"));
   a_.colourLarger = makeAction(tr("Larger Colour Brush"), {K("Shift+]"), K("}"), K("Shift+}")},
                                tr("Brush radius in table cells"));
-  connect(a_.imageSmaller, &QAction::triggered, this, [this] { brush_->setImageRadius(brush_->imageRadius() - 1); });
-  connect(a_.imageLarger, &QAction::triggered, this, [this] { brush_->setImageRadius(brush_->imageRadius() + 1); });
-  connect(a_.colourSmaller, &QAction::triggered, this, [this] { brush_->setColourRadius(brush_->colourRadius() - 1); });
-  connect(a_.colourLarger, &QAction::triggered, this, [this] { brush_->setColourRadius(brush_->colourRadius() + 1); });
+  connect(a_.imageSmaller, &QAction::triggered, this,
+          [this] { brush_->setImageRadius(brush_->imageRadius() - 1); });
+  connect(a_.imageLarger, &QAction::triggered, this,
+          [this] { brush_->setImageRadius(brush_->imageRadius() + 1); });
+  connect(a_.colourSmaller, &QAction::triggered, this,
+          [this] { brush_->setColourRadius(brush_->colourRadius() - 1); });
+  connect(a_.colourLarger, &QAction::triggered, this,
+          [this] { brush_->setColourRadius(brush_->colourRadius() + 1); });
 
   a_.overlays = new QActionGroup(this);
   auto overlay = [&](const QString& text, const QString& key, const QString& tip, Overlay o) {
@@ -98,13 +109,17 @@ void MainWindow::createActions() {
     return act;
   };
   a_.viewOriginal = overlay(tr("&Original"), "F2", tr("The camera frame alone"), Overlay::Original);
-  a_.viewRaw = overlay(tr("Ra&w Classes"), "F3", tr("The table's classes; ambiguous cells striped"), Overlay::Raw);
-  a_.viewResolved = overlay(tr("Re&solved"), "F4", tr("What the robot sees after resolution"), Overlay::Resolved);
+  a_.viewRaw = overlay(tr("Ra&w Classes"), "F3", tr("The table's classes; ambiguous cells striped"),
+                       Overlay::Raw);
+  a_.viewResolved =
+      overlay(tr("Re&solved"), "F4", tr("What the robot sees after resolution"), Overlay::Resolved);
   a_.viewResolved->setChecked(true);
-  a_.viewBlobs = makeAction(tr("&Blobs"), {K("B")}, tr("Bounding boxes, centroids and class names of the blobs"));
+  a_.viewBlobs = makeAction(tr("&Blobs"), {K("B")},
+                            tr("Bounding boxes, centroids and class names of the blobs"));
   a_.viewBlobs->setCheckable(true);
   connect(a_.viewBlobs, &QAction::toggled, imageArea_, &ImageViewArea::setBlobsShown);
-  a_.viewSplit = makeAction(tr("S&plit View"), {K("F5")}, tr("Original and resolved side by side, zoom in sync"));
+  a_.viewSplit = makeAction(tr("S&plit View"), {K("F5")},
+                            tr("Original and resolved side by side, zoom in sync"));
   a_.viewSplit->setCheckable(true);
   connect(a_.viewSplit, &QAction::toggled, imageArea_, &ImageViewArea::setSplit);
   a_.fit = makeAction(tr("&Fit"), {K("Ctrl+0")}, tr("The whole frame in the view"));
@@ -148,6 +163,7 @@ void MainWindow::createMenusAndToolbars() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addActions({a_.newTable, a_.open});
   recentMenu_ = file->addMenu(tr("Open &Recent"));
+  recentMenu_->setObjectName("recentMenu");
   file->addActions({a_.save, a_.saveAs});
   file->addSeparator();
   file->addActions({a_.importTable, a_.exportTable, a_.metadata});

@@ -2,17 +2,20 @@
 // with the button held, wheel turns, drops; and answers modal dialogs from a timer.
 #pragma once
 
+#include <functional>
+
 #include <QApplication>
 #include <QDir>
 #include <QMimeData>
+#include <QPointer>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
 #include <QWheelEvent>
-#include <functional>
 
 #include "ctab/image_io.h"
+
 #include "main_window.h"
 #include "preview/segmentation_preview.h"
 #include "views/image_canvas.h"
@@ -39,7 +42,8 @@ inline QPoint viewPoint(const ImageCanvas* canvas, double x, double y) {
 /// A move with buttons held (QTest::mouseMove sends none in Qt 5).
 inline void moveWithButton(QWidget* widget, QPoint pos, Qt::MouseButtons buttons = Qt::LeftButton,
                            Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
-  QMouseEvent event(QEvent::MouseMove, pos, widget->mapToGlobal(pos), Qt::NoButton, buttons, modifiers);
+  QMouseEvent event(QEvent::MouseMove, pos, widget->mapToGlobal(pos), Qt::NoButton, buttons,
+                    modifiers);
   QApplication::sendEvent(widget, &event);
 }
 
@@ -72,8 +76,9 @@ inline void dropFiles(QWidget* target, const QStringList& paths) {
   delete mime;
 }
 
-/// Runs `answer` on the next modal dialog as soon as it appears.
-inline void answerNextDialog(std::function<void(QWidget*)> answer) {
+/// Runs `answer` on the next modal dialog as soon as it appears. The watcher can be
+/// deleted to stop waiting (it deletes itself once it has answered).
+inline QPointer<QTimer> answerNextDialog(std::function<void(QWidget*)> answer) {
   auto* timer = new QTimer;
   timer->setInterval(10);
   QObject::connect(timer, &QTimer::timeout, [timer, answer] {
@@ -84,6 +89,7 @@ inline void answerNextDialog(std::function<void(QWidget*)> answer) {
     }
   });
   timer->start();
+  return timer;
 }
 
 /// Lets the preview catch up with every edit.

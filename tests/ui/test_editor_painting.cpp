@@ -1,13 +1,15 @@
 // The editor driven as a user drives it: paint on a frame, see the preview follow,
 // undo and redo, save and reopen, and be asked before losing work.
+#include <random>
+
 #include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QUndoStack>
-#include <random>
 
 #include "ctab/brush_sampling.h"
 #include "ctab/table_io.h"
+
 #include "document/editor_document.h"
 #include "render/class_overlay.h"
 #include "studio_test_support.h"
@@ -29,7 +31,8 @@ class TestEditorPainting : public QObject {
 
   // The ball of scene_001: the pixels its ground truth labels orange.
   std::vector<QPoint> ballPixels() const {
-    auto truth = ctab::loadLabelImage(sourcePath("sample_images/truth/scene_001.pgm").toStdString());
+    auto truth =
+        ctab::loadLabelImage(sourcePath("sample_images/truth/scene_001.pgm").toStdString());
     std::vector<QPoint> ball;
     for (int y = 0; y < truth->height; ++y)
       for (int x = 0; x < truth->width; ++x)
@@ -39,7 +42,8 @@ class TestEditorPainting : public QObject {
   QPoint ballCentre() const {
     const auto ball = ballPixels();
     long sx = 0, sy = 0;
-    for (const QPoint& p : ball) sx += p.x(), sy += p.y();
+    for (const QPoint& p : ball)
+      sx += p.x(), sy += p.y();
     return QPoint(int(sx / long(ball.size())), int(sy / long(ball.size())));
   }
   // A stroke across the ball, in view coordinates.
@@ -63,7 +67,8 @@ class TestEditorPainting : public QObject {
     window_ = std::make_unique<MainWindow>();
     window_->resize(1280, 800);
     window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    window_->activateWindow();  // what a window manager does; Xvfb has none
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
     QVERIFY(window_->openTable(tablePath_));
     window_->openFrames({sourcePath("sample_images/scene_001.png")});
     settle(*window_);
@@ -94,7 +99,8 @@ class TestEditorPainting : public QObject {
     const auto colours = ctab::coloursAlongStroke(frame->view(), c.x() - 3 + 0.5, c.y() + 0.5,
                                                   c.x() + 0.5, c.y() - 2 + 0.5, 0);
     QVERIFY(!colours.empty());
-    for (const ctab::Ycbcr& col : colours) QVERIFY(coreTable().classify(col.y, col.cb, col.cr) & 1);
+    for (const ctab::Ycbcr& col : colours)
+      QVERIFY(coreTable().classify(col.y, col.cb, col.cr) & 1);
     // And the resolved view shows orange there, in the overlay the canvas draws.
     QCOMPARE(window_->preview()->resolvedClasses().at(c.x(), c.y()), ctab::ClassBits{1});
     const ctab::Rgb orange = window_->document()->classes().at(0).color;
@@ -132,15 +138,19 @@ class TestEditorPainting : public QObject {
     std::mt19937 rng(7);
     const ctab::ColorTable original = coreTable();
     const Qt::Key modes[] = {Qt::Key_A, Qt::Key_R, Qt::Key_D, Qt::Key_E};
-    const Qt::Key classes[] = {Qt::Key_1, Qt::Key_2, Qt::Key_3, Qt::Key_4, Qt::Key_5, Qt::Key_6, Qt::Key_7};
-    const int w = window_->frames()->current()->view().width, h = window_->frames()->current()->view().height;
+    const Qt::Key classes[] = {Qt::Key_1, Qt::Key_2, Qt::Key_3, Qt::Key_4,
+                               Qt::Key_5, Qt::Key_6, Qt::Key_7};
+    const int w = window_->frames()->current()->view().width,
+              h = window_->frames()->current()->view().height;
     for (int s = 0; s < 30; ++s) {
       QTest::keyClick(window_.get(), modes[rng() % 4]);
       QTest::keyClick(window_.get(), classes[rng() % 7]);
-      for (int k = int(rng() % 3); k > 0; --k) QTest::keyClick(window_.get(), rng() % 2 ? Qt::Key_BracketRight : Qt::Key_BracketLeft);
+      for (int k = int(rng() % 3); k > 0; --k)
+        QTest::keyClick(window_.get(), rng() % 2 ? Qt::Key_BracketRight : Qt::Key_BracketLeft);
       if (rng() % 2) QTest::keyClick(window_.get(), Qt::Key_BraceRight, Qt::ShiftModifier);
       std::vector<QPoint> path;
-      for (int p = 0; p < 4; ++p) path.push_back(viewPoint(canvas(), rng() % w, rng() % h));
+      for (int p = 0; p < 4; ++p)
+        path.push_back(viewPoint(canvas(), rng() % w, rng() % h));
       drag(canvas(), path);
     }
     const ctab::ColorTable painted = coreTable();
@@ -148,9 +158,11 @@ class TestEditorPainting : public QObject {
     QUndoStack* stack = window_->document()->undoStack();
     const int steps = stack->count();
     QVERIFY(steps > 0 && steps <= 30);
-    for (int i = 0; i < steps; ++i) QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+    for (int i = 0; i < steps; ++i)
+      QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
     QVERIFY(coreTable() == original);
-    for (int i = 0; i < steps; ++i) QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    for (int i = 0; i < steps; ++i)
+      QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
     QVERIFY(coreTable() == painted);
   }
 
@@ -159,7 +171,8 @@ class TestEditorPainting : public QObject {
     QVERIFY(!window_->windowTitle().contains('*'));
     const QPoint c = ballCentre();
     for (int i = 0; i < 4; ++i)
-      drag(canvas(), {viewPoint(canvas(), c.x() - 8 + 4 * i, c.y() - 6), viewPoint(canvas(), c.x() - 8 + 4 * i, c.y() + 6)});
+      drag(canvas(), {viewPoint(canvas(), c.x() - 8 + 4 * i, c.y() - 6),
+                      viewPoint(canvas(), c.x() - 8 + 4 * i, c.y() + 6)});
     QVERIFY(window_->windowTitle().contains('*'));
     QTest::keyClick(window_.get(), Qt::Key_S, Qt::ControlModifier);
     QVERIFY(!window_->windowTitle().contains('*'));
@@ -167,7 +180,8 @@ class TestEditorPainting : public QObject {
     QVERIFY(saved.ok());
     QVERIFY(saved->table != original);
     QVERIFY(saved->table == coreTable());
-    for (int i = 0; i < 4; ++i) QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+    for (int i = 0; i < 4; ++i)
+      QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
     QVERIFY(window_->windowTitle().contains('*'));
     QTest::keyClick(window_.get(), Qt::Key_S, Qt::ControlModifier);
     auto again = ctab::loadTable(tablePath_.toStdString());
@@ -185,7 +199,9 @@ class TestEditorPainting : public QObject {
     window_->close();
     QCOMPARE(asked, QString("unsavedBox"));
     QVERIFY(window_->isVisible());
-    answerNextDialog([](QWidget* modal) { static_cast<QMessageBox*>(modal)->button(QMessageBox::Discard)->click(); });
+    answerNextDialog([](QWidget* modal) {
+      static_cast<QMessageBox*>(modal)->button(QMessageBox::Discard)->click();
+    });
     QVERIFY(window_->close());
     QVERIFY(!window_->isVisible());
   }
@@ -228,8 +244,10 @@ class TestEditorPainting : public QObject {
     QCOMPARE(t->scale(), 1.0 / canvas()->devicePixelRatioF());
     QTest::keyClick(window_.get(), Qt::Key_0, Qt::ControlModifier);
     const QRectF shown = t->imageToView().mapRect(QRectF(0, 0, 320, 240));
-    QVERIFY(shown.width() <= canvas()->width() + 1e-6 && shown.height() <= canvas()->height() + 1e-6);
-    QVERIFY(qAbs(shown.width() - canvas()->width()) < 1 || qAbs(shown.height() - canvas()->height()) < 1);
+    QVERIFY(shown.width() <= canvas()->width() + 1e-6 &&
+            shown.height() <= canvas()->height() + 1e-6);
+    QVERIFY(qAbs(shown.width() - canvas()->width()) < 1 ||
+            qAbs(shown.height() - canvas()->height()) < 1);
     QCOMPARE(shown.width() / shown.height(), 320.0 / 240.0);  // aspect kept
   }
 
@@ -240,7 +258,10 @@ class TestEditorPainting : public QObject {
     ctab::pixelAt(window_->frames()->current()->view(), 10, 200, p);
     QCOMPARE(window_->slicePanel()->level(), p[0] >> 2);
     QCOMPARE(window_->brush()->classes(), coreTable().classify(p[0], p[1], p[2]));
-    QVERIFY(window_->slicePanel()->findChild<QLabel*>("sliceLevelLabel")->text().contains(QString::number(p[0] >> 2)));
+    QVERIFY(window_->slicePanel()
+                ->findChild<QLabel*>("sliceLevelLabel")
+                ->text()
+                .contains(QString::number(p[0] >> 2)));
     // Paint white in the slice with a colour radius of 2 over cells that have no white.
     QTest::keyClick(window_.get(), Qt::Key_7);
     QTest::keyClick(window_.get(), Qt::Key_A);
@@ -248,13 +269,17 @@ class TestEditorPainting : public QObject {
     window_->slicePanel()->setLevel(5);
     SliceCanvas* slice = window_->slicePanel()->canvas();
     const ctab::ColorTable before = coreTable();
-    const QPoint from = slice->cellRect(10, 40).center().toPoint(), to = slice->cellRect(14, 40).center().toPoint();
+    const QPoint from = slice->cellRect(10, 40).center().toPoint(),
+                 to = slice->cellRect(14, 40).center().toPoint();
     drag(slice, {from, to});
     const ctab::ChangeList changed = ctab::diff(before, coreTable());
     std::vector<std::uint32_t> expected = ctab::sliceCellsAlong(5, 10, 40, 14, 40, 2);
     std::vector<std::uint32_t> got;
-    for (const auto& ch : changed) got.push_back(ch.index);
-    expected.erase(std::remove_if(expected.begin(), expected.end(), [&](std::uint32_t i) { return before.cell(i) & 64; }), expected.end());
+    for (const auto& ch : changed)
+      got.push_back(ch.index);
+    expected.erase(std::remove_if(expected.begin(), expected.end(),
+                                  [&](std::uint32_t i) { return before.cell(i) & 64; }),
+                   expected.end());
     QCOMPARE(got, expected);
     QCOMPARE(got.size(), std::size_t(5 * 9));
   }

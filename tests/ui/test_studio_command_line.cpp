@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "ctab/image_io.h"
+
 #include "cli/cli_runner.h"
 
 namespace ctab::test {
@@ -21,9 +22,9 @@ class StudioScreenshot : public ::testing::TestWithParam<std::string> {};
 TEST_P(StudioScreenshot, WritesAPngOfTheWindowSizeWithTheFrameInIt) {
   ScratchDir dir;
   const std::string out = dir.file("shot.png");
-  const CliRun r = runStudio(dir, {"--screenshot", out, "--table", source("resources/default.ctab"),
-                                   "--view", GetParam(), "--window", "1280x800",
-                                   source("sample_images/scene_001.png")});
+  const CliRun r =
+      runStudio(dir, {"--screenshot", out, "--table", source("resources/default.ctab"), "--view",
+                      GetParam(), "--window", "1280x800", source("sample_images/scene_001.png")});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   auto shot = loadImageFile(out);
   ASSERT_TRUE(shot.ok()) << shot.error().message;
@@ -47,7 +48,8 @@ TEST(StudioCommandLine, CorruptTableExitsTwoWithOneLineAndWritesNothing) {
   ScratchDir dir;
   const std::string bad = dir.file("bad.ctab"), out = dir.file("shot.png");
   writeBytes(bad, Bytes{'C', 'T', 'A', 'B', 1, 2, 3});
-  const CliRun r = runStudio(dir, {"--screenshot", out, "--table", bad, source("sample_images/scene_001.png")});
+  const CliRun r =
+      runStudio(dir, {"--screenshot", out, "--table", bad, source("sample_images/scene_001.png")});
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.err.find(bad + ": "), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(out));
@@ -57,7 +59,8 @@ TEST(StudioCommandLine, CorruptImageExitsTwoAndWritesNothing) {
   ScratchDir dir;
   const std::string bad = dir.file("frame.png"), out = dir.file("shot.png");
   writeBytes(bad, Bytes{0x89, 'P', 'N', 'G', 0, 0});
-  const CliRun r = runStudio(dir, {"--screenshot", out, "--table", source("resources/default.ctab"), bad});
+  const CliRun r =
+      runStudio(dir, {"--screenshot", out, "--table", source("resources/default.ctab"), bad});
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.err.find(bad), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(out));
@@ -80,10 +83,10 @@ TEST(StudioCommandLine, OpensTheRealNaoFramesAsMacroPixels) {
   CTAB_REQUIRE_SHARED("data/bhuman2009-nao/frames");
   ScratchDir dir;
   const std::string out = dir.file("nao.png");
-  const CliRun r = runStudio(dir, {"--screenshot", out, "--table",
-                                   (sharedDir() / "data/bhuman2009-nao/coltable.c64").string(),
-                                   "--raw", "yuyv-macro", "--size", "320x240",
-                                   (sharedDir() / "data/bhuman2009-nao/frames").string()});
+  const CliRun r = runStudio(
+      dir, {"--screenshot", out, "--table",
+            (sharedDir() / "data/bhuman2009-nao/coltable.c64").string(), "--raw", "yuyv-macro",
+            "--size", "320x240", (sharedDir() / "data/bhuman2009-nao/frames").string()});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(out));
 }

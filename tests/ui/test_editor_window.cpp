@@ -1,0 +1,244 @@
+// The editor's window as a user meets it beyond painting: keys that work as soon as
+// the window has focus, the F1 list of bindings, tooltips, panning, frames and their
+// problems, raw frames asked about once per folder, settings kept between sessions,
+// and undoable metadata.
+#include <random>
+
+#include <QDialogButtonBox>
+#include <QFile>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QMenu>
+#include <QPushButton>
+#include <QSettings>
+#include <QUndoStack>
+
+#include "document/editor_document.h"
+#include "panels/help_overlay.h"
+#include "studio_test_support.h"
+#include "tools/brush_state.h"
+#include "views/image_view_area.h"
+
+using namespace studio;
+using namespace studio::test;
+
+namespace {
+
+// Where the platform delivers a key press: the focus widget, else the window.
+void pressKey(QWidget* window, Qt::Key key, Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
+  QWidget* target = QApplication::focusWidget() ? QApplication::focusWidget() : window;
+  QTest::keyClick(target, key, modifiers);
+}
+
+void writeBytes(const QString& path, const QByteArray& bytes) {
+  QFile f(path);
+  QVERIFY(f.open(QIODevice::WriteOnly));
+  QCOMPARE(f.write(bytes), qint64(bytes.size()));
+}
+
+// A Nao-sized raw frame (320x240 macro-pixels, 307,200 bytes) of noise.
+QByteArray rawNaoFrame(unsigned seed) {
+  std::mt19937 rng(seed);
+  QByteArray bytes(320 * 240 * 4, '\0');
+  for (char& b : bytes)
+    b = static_cast<char>(rng() & 0xFF);
+  return bytes;
+}
+
+}  // namespace
+
+class TestEditorWindow : public QObject {
+  Q_OBJECT
+ private:
+  QTemporaryDir dir_;
+  std::unique_ptr<MainWindow> window_;
+
+  void openWindow() {
+    window_ = std::make_unique<MainWindow>();
+    window_->resize(1280, 800);
+    window_->show();
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+  }
+  void closeWindow() {
+    window_->document()->undoStack()->setClean();
+    window_->close();  // saves the settings as a user's close does
+    window_.reset();
+  }
+
+ private slots:
+  void init() {
+    isolateSettings();
+    QSettings().clear();
+    QVERIFY(dir_.isValid());
+    openWindow();
+  }
+  void cleanup() {
+    if (window_) closeWindow();
+  }
+
+  void keysWorkAsSoonAsTheWindowHasFocus() {
+    // No click first: the keys a user presses right after the window opens.
+    window_->openFrames(
+        {sourcePath("sample_images/scene_001.png"), sourcePath("sample_images/scene_002.png")});
+    settle(*window_);
+    const int image = window_->brush()->imageRadius(), colour = window_->brush()->colourRadius();
+    pressKey(window_.get(), Qt::Key_3);
+    QCOMPARE(window_->brush()->classes(), ctab::ClassBits{1 << 2});
+    pressKey(window_.get(), Qt::Key_BracketRight);
+    QCOMPARE(window_->brush()->imageRadius(), image + 1);
+    pressKey(window_.get(), Qt::Key_BraceRight, Qt::ShiftModifier);
+    QCOMPARE(window_->brush()->colourRadius(), colour + 1);
+    pressKey(window_.get(), Qt::Key_E);
+    QCOMPARE(window_->brush()->mode(), ctab::PaintOp::Clear);
+    pressKey(window_.get(), Qt::Key_F3);
+    QCOMPARE(window_->imageArea()->overlay(), Overlay::Raw);
+    pressKey(window_.get(), Qt::Key_PageDown);
+    QCOMPARE(window_->frames()->currentIndex(), 1);
+    pressKey(window_.get(), Qt::Key_PageUp);
+    QCOMPARE(window_->frames()->currentIndex(), 0);
+  }
+
+  void f1ListsEveryKeyAndMouseBinding() {
+    pressKey(window_.get(), Qt::Key_F1);
+    QVERIFY(window_->helpOverlay()->isVisible());
+    const QString text = window_->helpOverlay()->bindings().join('\n');
+    // Every action with a shortcut appears with it, so the list cannot drift.
+    int withKeys = 0;
+    for (const QAction* action : window_->actions()) {
+      if (action->shortcut().isEmpty()) continue;
+      ++withKeys;
+      QVERIFY2(text.contains(action->shortcut().toString(QKeySequence::NativeText)),
+               qPrintable(action->text()));
+    }
+    QVERIFY(withKeys >= 30);
+    for (const char* gesture : {"Shift+Drag", "Alt+Click", "Ctrl+Click", "Wheel", "Space+Drag"})
+      QVERIFY2(text.contains(gesture), gesture);
+    // The overlay covers the window and closes with F1 or Escape.
+    QCOMPARE(window_->helpOverlay()->geometry(), window_->rect());
+    QTest::keyClick(window_->helpOverlay(), Qt::Key_Escape);
+    QVERIFY(!window_->helpOverlay()->isVisible());
+  }
+
+  void everyShortcutIsInItsTooltip() {
+    for (const QAction* action : window_->actions()) {
+      if (action->shortcut().isEmpty()) continue;
+      QVERIFY2(action->toolTip().contains(action->shortcut().toString(QKeySequence::NativeText)),
+               qPrintable(action->text() + ": " + action->toolTip()));
+    }
+  }
+
+  void spaceDragAndMiddleDragPanWithoutPainting() {
+    window_->openFrames({sourcePath("sample_images/scene_001.png")});
+    settle(*window_);
+    ImageCanvas* canvas = window_->imageArea()->primary();
+    const ctab::ColorTable before = window_->document()->table();
+    const QPointF offset = canvas->transform()->offset();
+    QTest::keyPress(canvas, Qt::Key_Space);
+    drag(canvas, {QPoint(300, 300), QPoint(330, 310), QPoint(350, 320)});
+    QTest::keyRelease(canvas, Qt::Key_Space);
+    QCOMPARE(canvas->transform()->offset(), offset + QPointF(50, 20));
+    QTest::mousePress(canvas, Qt::MiddleButton, Qt::NoModifier, QPoint(350, 320));
+    moveWithButton(canvas, QPoint(340, 300), Qt::MiddleButton);
+    QTest::mouseRelease(canvas, Qt::MiddleButton, Qt::NoModifier, QPoint(340, 300));
+    QCOMPARE(canvas->transform()->offset(), offset + QPointF(40, 0));
+    QVERIFY(window_->document()->table() == before);
+    QCOMPARE(window_->document()->undoStack()->count(), 0);
+  }
+
+  void unreadableFramesAreListedAndTheRestOpen() {
+    QDir folder(dir_.filePath("frames"));
+    QVERIFY(folder.mkpath("."));
+    QVERIFY(QFile::copy(sourcePath("sample_images/scene_001.png"), folder.filePath("a.png")));
+    writeBytes(folder.filePath("b.png"), "not a png at all");
+    QVERIFY(QFile::copy(sourcePath("sample_images/scene_002.png"), folder.filePath("c.png")));
+    window_->openFrames({folder.path()});
+    settle(*window_);
+    QCOMPARE(window_->frames()->count(), 2);
+    QCOMPARE(int(window_->frames()->problems().size()), 1);
+    auto* problems = window_->findChild<QListWidget*>("problemsList");
+    QVERIFY(problems);
+    QCOMPARE(problems->count(), 1);
+    QVERIFY(problems->item(0)->text().contains("b.png"));
+    // The reason is the core's one line, not a bare "failed".
+    QVERIFY(problems->item(0)->text().length() > QString("b.png").length() + 10);
+  }
+
+  void rawFramesAreAskedAboutOncePerFolder() {
+    QDir folder(dir_.filePath("raw"));
+    QVERIFY(folder.mkpath("."));
+    writeBytes(folder.filePath("f1.yuyv"), rawNaoFrame(1));
+    writeBytes(folder.filePath("f2.yuyv"), rawNaoFrame(2));
+    int asked = 0;
+    answerNextDialog([&](QWidget* dialog) {
+      ++asked;
+      // The guess from the file size is the Nao's layout: accept it.
+      dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+    });
+    window_->openFrames({folder.path()});
+    settle(*window_);
+    QCOMPARE(asked, 1);
+    QCOMPARE(window_->frames()->count(), 2);
+    QCOMPARE(window_->frames()->at(0).view().width, 320);
+    QCOMPARE(window_->frames()->at(0).view().format, ctab::PixelFormat::YuyvMacroPixel);
+    // A later session opens the same folder without asking.
+    closeWindow();
+    openWindow();
+    bool dialogShown = false;
+    QPointer<QTimer> watcher = answerNextDialog([&](QWidget* dialog) {
+      dialogShown = true;
+      dialog->close();
+    });
+    window_->openFrames({folder.path()});
+    settle(*window_);
+    delete watcher.data();
+    QVERIFY(!dialogShown);
+    QCOMPARE(window_->frames()->count(), 2);
+  }
+
+  void brushSizesAndRecentFilesSurviveARestart() {
+    const QString table = dir_.filePath("recent.ctab");
+    QVERIFY(QFile::copy(sourcePath("resources/default.ctab"), table));
+    QVERIFY(window_->openTable(table));
+    window_->brush()->setImageRadius(9);
+    window_->brush()->setColourRadius(4);
+    closeWindow();
+    openWindow();
+    QCOMPARE(window_->brush()->imageRadius(), 9);
+    QCOMPARE(window_->brush()->colourRadius(), 4);
+    auto* recent = window_->findChild<QMenu*>("recentMenu");
+    QVERIFY(recent);
+    QVERIFY(!recent->actions().isEmpty());
+    QCOMPARE(recent->actions().first()->toolTip(), QFileInfo(table).absoluteFilePath());
+    // Choosing it opens the table.
+    recent->actions().first()->trigger();
+    QCOMPARE(window_->document()->path(), QFileInfo(table).absoluteFilePath());
+  }
+
+  void metadataEditsAreUndoable() {
+    answerNextDialog([](QWidget* dialog) {
+      auto* venue = dialog->findChild<QLineEdit*>("metadata_venue");
+      QVERIFY(venue);
+      venue->setText("RoboCup 2027, field C");
+      dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+    });
+    QAction* metadata = nullptr;
+    for (QAction* a : window_->actions())
+      if (QString(a->text()).remove('&').startsWith("Metadata")) metadata = a;
+    QVERIFY(metadata);
+    metadata->trigger();
+    QCOMPARE(QString::fromStdString(window_->document()->metadata().at("venue")),
+             QString("RoboCup 2027, field C"));
+    QVERIFY(window_->windowTitle().contains('*'));
+    // The window manager gives the window back its focus when the dialog closes.
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    pressKey(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+    QVERIFY(window_->document()->metadata().count("venue") == 0 ||
+            window_->document()->metadata().at("venue").empty());
+    QVERIFY(!window_->windowTitle().contains('*'));
+  }
+};
+
+QTEST_MAIN(TestEditorWindow)
+#include "test_editor_window.moc"
