@@ -92,24 +92,12 @@ ChangeList ColorTable::paint(Ycbcr colour, int radius, PaintOp op, ClassBits cla
 ChangeList ColorTable::paint(const std::vector<Ycbcr>& colours, int radius, PaintOp op,
                              ClassBits classes) {
   radius = std::clamp(radius, 0, kTableSide);
-  ChangeList changes;
-  // Every op is idempotent, so a cell covered by several cubes changes only on the
-  // first visit and is recorded once.
+  std::vector<std::uint32_t> cells;
   for (const Ycbcr& colour : colours) {
     const CellCoord centre = cellCoord(cellIndex(colour.y, colour.cb, colour.cr));
-    forEachCellInCube(centre, radius, [&](std::uint32_t index) {
-      const ClassBits before = cells_[index];
-      const ClassBits after = applyOp(before, op, classes);
-      if (after != before) {
-        cells_[index] = after;
-        changes.push_back({index, before, after});
-      }
-    });
+    forEachCellInCube(centre, radius, [&](std::uint32_t index) { cells.push_back(index); });
   }
-  std::sort(changes.begin(), changes.end(),
-            [](const CellChange& a, const CellChange& b) { return a.index < b.index; });
-  if (!changes.empty()) revision_ = freshRevision();
-  return changes;
+  return paintCells(cells, op, classes);
 }
 
 ChangeList ColorTable::paintCells(const std::vector<std::uint32_t>& cells, PaintOp op,

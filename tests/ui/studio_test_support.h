@@ -8,6 +8,7 @@
 #include <QDir>
 #include <QMimeData>
 #include <QPointer>
+#include <QSettings>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
@@ -27,9 +28,15 @@ inline QString sourcePath(const QString& relative) {
   return QDir(QStringLiteral(CTAB_SOURCE_DIR)).filePath(relative);
 }
 
-/// Settings and data of the tests stay out of the user's.
+/// Settings and data of the tests stay out of the user's, and out of each other's:
+/// ctest runs the same program on two platforms at once, so each process gets its
+/// own folder for settings and application data.
 inline void isolateSettings() {
-  QStandardPaths::setTestModeEnabled(true);
+  static QTemporaryDir home;
+  for (const char* kind : {"XDG_CONFIG_HOME", "XDG_DATA_HOME", "XDG_CACHE_HOME"})
+    qputenv(kind, QDir(home.path()).filePath(QString::fromLatin1(kind)).toLocal8Bit());
+  QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope,
+                     QDir(home.path()).filePath("settings"));
   QApplication::setOrganizationName("ColortableStudioTests");
   QApplication::setApplicationName("ctab-studio-tests");
 }

@@ -6,12 +6,17 @@
 
 #include <QDialogButtonBox>
 #include <QFile>
+#include <QFileDialog>
+#include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMenu>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSettings>
 #include <QUndoStack>
+
+#include "ctab/table_io.h"
 
 #include "document/editor_document.h"
 #include "panels/help_overlay.h"
@@ -34,6 +39,22 @@ void writeBytes(const QString& path, const QByteArray& bytes) {
   QFile f(path);
   QVERIFY(f.open(QIODevice::WriteOnly));
   QCOMPARE(f.write(bytes), qint64(bytes.size()));
+}
+
+// Answers a file dialog with a path, as a user typing it and pressing Enter; then
+// the message box that may follow (an export's report of what it could not keep).
+void answerFileDialog(const QString& path, QString* report = nullptr) {
+  answerNextDialog([path, report](QWidget* modal) {
+    auto* dialog = qobject_cast<QFileDialog*>(modal);
+    QVERIFY(dialog);
+    dialog->selectFile(path);
+    if (report)
+      answerNextDialog([report](QWidget* box) {
+        *report = qobject_cast<QMessageBox*>(box) ? qobject_cast<QMessageBox*>(box)->text() : "?";
+        box->close();
+      });
+    static_cast<QDialog*>(dialog)->accept();  // QFileDialog::accept, as Enter does
+  });
 }
 
 // A Nao-sized raw frame (320x240 macro-pixels, 307,200 bytes) of noise.
@@ -213,6 +234,76 @@ class TestEditorWindow : public QObject {
     // Choosing it opens the table.
     recent->actions().first()->trigger();
     QCOMPARE(window_->document()->path(), QFileInfo(table).absoluteFilePath());
+  }
+
+  void theStatusBarExplainsThePixelUnderTheCursor() {
+    QVERIFY(window_->openTable(sourcePath("resources/default.ctab")));
+    window_->openFrames({sourcePath("sample_images/scene_001.png")});
+    settle(*window_);
+    // The expected explanation from the core itself, on its own segmentation.
+    const ctab::ImageView view = window_->frames()->current()->view();
+    ctab::Segmenter segmenter;
+    ctab::Segmentation seg;
+    QVERIFY(segmenter.segment(view, window_->document()->table(), seg).ok());
+    std::optional<QPoint> voted;
+    for (int y = 0; y < view.height && !voted; y += 3)
+      for (int x = 0; x < view.width && !voted; x += 3)
+        if (segmenter.explain(seg, x, y).votedRegion) voted = QPoint(x, y);
+    QVERIFY2(voted, "the default table leaves ambiguous regions on scene_001");
+    const ctab::PixelExplanation e = segmenter.explain(seg, voted->x(), voted->y());
+    ImageCanvas* canvas = window_->imageArea()->primary();
+    // A hover as mouse tracking delivers it (QTest::mouseMove warps the real pointer
+    // on X11, which arrives later).
+    moveWithButton(canvas, viewPoint(canvas, voted->x(), voted->y()), Qt::NoButton);
+    const QString text = window_->hoverLabel()->text();
+    std::uint8_t p[3];
+    ctab::pixelAt(view, voted->x(), voted->y(), p);
+    const ctab::ClassSet& classes = window_->document()->classes();
+    QVERIFY2(text.contains(QString("x %1  y %2").arg(voted->x()).arg(voted->y())),
+             qPrintable(text));
+    QVERIFY2(text.contains(QString("Y %1 Cb %2 Cr %3").arg(p[0]).arg(p[1]).arg(p[2])),
+             qPrintable(text));
+    QVERIFY2(text.contains(QString::fromStdString(classes.describe(e.raw))), qPrintable(text));
+    for (int c = 0; c < ctab::kMaxClasses; ++c)
+      if (e.raw & (1u << c)) {
+        const QString vote =
+            QString("%1 %2")
+                .arg(QString::fromStdString(classes.describe(ctab::ClassBits(1u << c))))
+                .arg(e.votes[std::size_t(c)]);
+        QVERIFY2(text.contains(vote), qPrintable(text + " lacks " + vote));
+      }
+    const QString outcome =
+        e.resolved ? QString::fromStdString(classes.describe(e.resolved)) : QString("deleted");
+    QVERIFY2(text.endsWith("\u2192 " + outcome), qPrintable(text));
+  }
+
+  void exportAndImportThroughTheFileDialogs() {
+    QVERIFY(window_->openTable(sourcePath("resources/default.ctab")));
+    const ctab::ColorTable painted = window_->document()->table();
+    const QString exported = dir_.filePath("exported.c64");
+    QString report;
+    answerFileDialog(exported, &report);
+    pressKey(window_.get(), Qt::Key_E, Qt::ControlModifier);
+    // B-Human's format keeps no class names or metadata: the export says so.
+    QVERIFY2(report.contains(exported), qPrintable(report));
+    auto written = ctab::loadTable(exported.toStdString());
+    QVERIFY2(written.ok(), written.ok() ? "" : written.error().message.c_str());
+    QVERIFY(written->table == painted);
+    // Into a new table: one undoable command.
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    pressKey(window_.get(), Qt::Key_N, Qt::ControlModifier);
+    QCOMPARE(ctab::computeStats(window_->document()->table()).none,
+             std::uint32_t(ctab::kTableCells));
+    answerFileDialog(exported);
+    pressKey(window_.get(), Qt::Key_I, Qt::ControlModifier);
+    QVERIFY(window_->document()->table() == painted);
+    QVERIFY(window_->windowTitle().contains('*'));
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    pressKey(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(ctab::computeStats(window_->document()->table()).none,
+             std::uint32_t(ctab::kTableCells));
   }
 
   void metadataEditsAreUndoable() {
