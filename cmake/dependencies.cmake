@@ -6,6 +6,7 @@ find_package(JPEG REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Qt5 5.12 REQUIRED COMPONENTS Widgets)
 
 # OpenCV: only core, imgproc and imgcodecs. Debian's per-module -dev packages carry no

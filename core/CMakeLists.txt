@@ -25,9 +25,11 @@ add_library(ctab_core STATIC
   src/segmentation/segmentation_summary.cpp
   src/brush_sampling.cpp
   src/cell_histogram.cpp
+  src/compensation/rotation.cpp
+  src/compensation/rolling_shutter_motion.cpp
 )
 target_include_directories(ctab_core PUBLIC include PRIVATE src)
 target_link_libraries(ctab_core
-  PUBLIC ctab_warnings
+  PUBLIC ctab_warnings Eigen3::Eigen
   PRIVATE ZLIB::ZLIB PNG::PNG JPEG::JPEG nlohmann_json::nlohmann_json ctab_opencv)
 set_target_properties(ctab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
