@@ -27,6 +27,8 @@ add_library(ctab_core STATIC
   src/cell_histogram.cpp
   src/compensation/rotation.cpp
   src/compensation/rolling_shutter_motion.cpp
+  src/circle_fit.cpp
+  src/ball_measurement.cpp
 )
 target_include_directories(ctab_core PUBLIC include PRIVATE src)
 target_link_libraries(ctab_core

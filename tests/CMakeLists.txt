@@ -6,6 +6,7 @@ add_executable(ctab_core_tests
   core/test_class_set.cpp
   core/test_color_table.cpp
   core/test_compensation.cpp
+  core/test_circle_fit.cpp
   core/test_color_detection_table.cpp
   core/test_cdt_format.cpp
   core/test_ctab_format.cpp
