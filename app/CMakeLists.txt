@@ -8,6 +8,9 @@ add_library(ctab_cli STATIC
   cli/command_render.cpp
   cli/command_eval.cpp
   cli/command_learn.cpp
+  cli/command_experiment.cpp
+  cli/command_compensate.cpp
+  cli/number_list.cpp
   cli/truth_input.cpp
   cli/frame_input.cpp
   cli/segment_options.cpp

@@ -10,7 +10,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "ctab 0.1.0");
   const std::vector<Command> commands = {
       addInfoCommand(app),   addConvertCommand(app), addSegmentCommand(app), addBenchCommand(app),
-      addRenderCommand(app), addEvalCommand(app),    addLearnCommand(app), addDiffCommand(app)};
+      addRenderCommand(app), addEvalCommand(app),    addLearnCommand(app), addDiffCommand(app), addExperimentCommand(app),
+      addCompensateCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version

@@ -29,6 +29,9 @@ add_library(ctab_core STATIC
   src/compensation/rolling_shutter_motion.cpp
   src/circle_fit.cpp
   src/ball_measurement.cpp
+  src/experiment/rolling_shutter_scene.cpp
+  src/experiment/rolling_shutter_experiment.cpp
+  src/experiment/rolling_shutter_report.cpp
 )
 target_include_directories(ctab_core PUBLIC include PRIVATE src)
 target_link_libraries(ctab_core

@@ -7,6 +7,7 @@ add_executable(ctab_core_tests
   core/test_color_table.cpp
   core/test_compensation.cpp
   core/test_circle_fit.cpp
+  core/test_rolling_shutter_experiment.cpp
   core/test_color_detection_table.cpp
   core/test_cdt_format.cpp
   core/test_ctab_format.cpp
@@ -34,7 +35,8 @@ target_compile_definitions(ctab_core_tests PRIVATE
   CTAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(ctab_core_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(ctab_cli_tests cli/test_cli.cpp cli/test_cli_segment.cpp cli/test_cli_quality.cpp)
+add_executable(ctab_cli_tests cli/test_cli.cpp cli/test_cli_segment.cpp cli/test_cli_quality.cpp
+  cli/test_cli_compensation.cpp)
 target_include_directories(ctab_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ctab_cli_tests PRIVATE ctab_core GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(ctab_cli_tests PRIVATE

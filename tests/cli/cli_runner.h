@@ -30,14 +30,16 @@ inline std::string shellQuote(const std::string& s) {
   return q + "'";
 }
 
-/// Runs a program with arguments (and optional VAR=value settings before it).
+/// Runs a program with arguments (and optional VAR=value settings before it), its
+/// standard input read from a file.
 inline CliRun runProgram(const std::string& program, const ScratchDir& dir,
-                         const std::vector<std::string>& args, const std::string& env = {}) {
+                         const std::vector<std::string>& args, const std::string& env = {},
+                         const std::string& stdinPath = "/dev/null") {
   std::string cmd = (env.empty() ? "" : env + " ") + shellQuote(program);
   for (const auto& a : args)
     cmd += " " + shellQuote(a);
   cmd += " >" + shellQuote(dir.file("stdout.txt")) + " 2>" + shellQuote(dir.file("stderr.txt")) +
-         " </dev/null";
+         " <" + shellQuote(stdinPath);
   const int status = std::system(cmd.c_str());
   CliRun r;
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -51,6 +53,15 @@ inline CliRun runProgram(const std::string& program, const ScratchDir& dir,
 #ifdef CTAB_BINARY
 inline CliRun runCtab(const ScratchDir& dir, const std::vector<std::string>& args) {
   return runProgram(CTAB_BINARY, dir, args);
+}
+/// Runs ctab with `input` on its standard input.
+inline CliRun runCtabWithInput(const ScratchDir& dir, const std::vector<std::string>& args,
+                               const std::string& input) {
+  const std::string path = dir.file("stdin.txt");
+  std::ofstream(path, std::ios::binary) << input;
+  CliRun r = runProgram(CTAB_BINARY, dir, args, {}, path);
+  std::filesystem::remove(path);
+  return r;
 }
 #endif
 
