@@ -27,6 +27,8 @@ add_library(ctab_core STATIC
   src/cell_histogram.cpp
   src/compensation/rotation.cpp
   src/compensation/rolling_shutter_motion.cpp
+  src/compensation/recorded_grid.cpp
+  src/compensation/correction_warp.cpp
   src/circle_fit.cpp
   src/ball_measurement.cpp
   src/experiment/rolling_shutter_scene.cpp

@@ -87,4 +87,15 @@ void pixelAt(const ImageView& view, int x, int y, std::uint8_t out[3]) {
   }
 }
 
+YcbcrImage toYcbcr444(const ImageView& view) {
+  YcbcrImage out;
+  out.width = view.width;
+  out.height = view.height;
+  out.pixels.resize(static_cast<std::size_t>(view.width) * view.height * 3);
+  for (int y = 0; y < view.height; ++y)
+    for (int x = 0; x < view.width; ++x)
+      pixelAt(view, x, y, &out.pixels[(static_cast<std::size_t>(y) * view.width + x) * 3]);
+  return out;
+}
+
 }  // namespace ctab

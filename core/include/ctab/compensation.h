@@ -81,6 +81,12 @@ class RollingShutterMotion {
 
   static constexpr int kMaxInverseSteps = 50;
 
+  /// For every pixel (u, v) of the corrected image, the recorded position it comes
+  /// from (row-major, width x height of the camera), to 1e-4 px: the remap of a
+  /// whole frame. Pixels without one get -1 (outside every image). Rows reuse their
+  /// neighbour's solution as the start, so a frame costs a few iterations per pixel.
+  void recordedGrid(CompensationModel model, std::vector<float>& xs, std::vector<float>& ys) const;
+
   // The same without an error message, for loops (false where the Result fails).
   bool correctPoint(Point2 recorded, CompensationModel model, Point2& out) const;
   bool uncorrectPoint(Point2 corrected, CompensationModel model, Point2& out) const;

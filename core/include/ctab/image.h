@@ -69,4 +69,7 @@ void rgbToYcbcr(std::uint8_t r, std::uint8_t g, std::uint8_t b, std::uint8_t out
 /// @brief Reads one pixel's (Y, Cb, Cr) from a view; slow, for references and tools.
 void pixelAt(const ImageView& view, int x, int y, std::uint8_t out[3]);
 
+/// @brief A packed 4:4:4 copy of any view (YUYV's chroma repeated for both pixels).
+YcbcrImage toYcbcr444(const ImageView& view);
+
 }  // namespace ctab

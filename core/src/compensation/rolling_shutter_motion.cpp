@@ -6,6 +6,7 @@
 #include "ctab/compensation.h"
 
 #include "compensation/rotation_checks.h"
+#include "compensation/row_solver.h"
 
 namespace ctab {
 namespace {
@@ -108,38 +109,26 @@ bool RollingShutterMotion::uncorrectPoint(Point2 corrected, CompensationModel mo
                                           Point2& out) const {
   if (!std::isfinite(corrected.x) || !std::isfinite(corrected.y)) return false;
   const PinholeCamera& cam = spec_.camera;
-  // The recorded row decides d, so iterate on it, starting from the corrected row.
-  double y = corrected.y;
-  if (model == CompensationModel::Paper) {
-    // y' depends on y alone: solve y = cy + f tan(atan((y' - cy) / f) + d(y) beta).
-    const double ay = (corrected.y - cam.cy) / cam.f;
-    for (int step = 0;; ++step) {
-      double t;
-      if (step == kMaxInverseSteps || !tanOfAtanMinus(ay, -rowOffset(y) * beta_, t)) return false;
-      const double next = cam.cy + cam.f * t;
-      const bool converged = std::abs(next - y) < kInverseTolerance;
-      y = next;
-      if (converged) break;
-    }
-    double tx;
-    if (!tanOfAtanMinus((cam.cx - corrected.x) / cam.f, -rowOffset(y) * alpha_, tx)) return false;
-    out = {cam.cx - cam.f * tx, y};
-    return true;
-  }
-  const Eigen::Vector3d ray(1, (cam.cx - corrected.x) / cam.f, (cam.cy - corrected.y) / cam.f);
-  for (int step = 0; step < kMaxInverseSteps; ++step) {
-    const Eigen::Vector3d v = rotateBy(rowOffset(y), ray);
-    if (!(v.x() > 1e-12 * v.norm())) return false;
-    const Point2 p{cam.cx - cam.f * v.y() / v.x(), cam.cy - cam.f * v.z() / v.x()};
-    if (!std::isfinite(p.x) || !std::isfinite(p.y)) return false;
-    const bool converged = std::abs(p.y - y) < kInverseTolerance;
-    y = p.y;
-    if (converged) {
-      out = p;
+  // The recorded point if the recorded row were y; the answer is its fixed point.
+  const double ax = (cam.cx - corrected.x) / cam.f, ay = (corrected.y - cam.cy) / cam.f;
+  const Eigen::Vector3d ray(1, ax, -ay);
+  auto recordedIfRow = [&](double y, Point2& p) {
+    if (model == CompensationModel::Paper) {
+      // Equation (1) solved for the recorded pixel: atan((y - cy) / f) = atan(ay) + d beta.
+      double tx, ty;
+      if (!tanOfAtanMinus(ay, -rowOffset(y) * beta_, ty) ||
+          !tanOfAtanMinus(ax, -rowOffset(y) * alpha_, tx))
+        return false;
+      p = {cam.cx - cam.f * tx, cam.cy + cam.f * ty};
       return true;
     }
-  }
-  return false;
+    const Eigen::Vector3d v = rotateBy(rowOffset(y), ray);
+    if (!(v.x() > 1e-12 * v.norm())) return false;
+    p = {cam.cx - cam.f * v.y() / v.x(), cam.cy - cam.f * v.z() / v.x()};
+    return std::isfinite(p.x) && std::isfinite(p.y);
+  };
+  return detail::solveRecordedRow(recordedIfRow, corrected.y, kInverseTolerance, kMaxInverseSteps,
+                                  out);
 }
 
 Result<Point2> RollingShutterMotion::correct(Point2 recorded, CompensationModel model) const {
