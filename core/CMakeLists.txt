@@ -31,6 +31,7 @@ add_library(ctab_core STATIC
   src/compensation/correction_warp.cpp
   src/circle_fit.cpp
   src/ball_measurement.cpp
+  src/motion_file.cpp
   src/experiment/rolling_shutter_scene.cpp
   src/experiment/rolling_shutter_experiment.cpp
   src/experiment/rolling_shutter_report.cpp

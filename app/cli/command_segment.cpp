@@ -1,13 +1,16 @@
 // ctab segment: segment frames with a table and write, per input S, S.labels.pgm,
 // S.raw.pgm, S.blobs.json and S.png into --out. Inputs run on all cores.
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <unistd.h>
 
+#include "ctab/motion_file.h"
 #include "ctab/segmentation_io.h"
 #include "ctab/table_io.h"
 
@@ -26,7 +29,25 @@ struct SegmentCommandOptions {
   FrameOptions frames;
   bool timings = false;
   unsigned jobs = 0;
+  std::string motion;  ///< --motion FILE.json: adds corrected centroids
 };
+
+// The blob centroids of a frame corrected with its motion (nullopt: no motion known).
+Result<std::vector<Point2>> correctedCentroids(const Segmentation& seg,
+                                               const RollingShutterMotion& motion,
+                                               CompensationModel model, const std::string& input) {
+  const PinholeCamera& cam = motion.spec().camera;
+  if (seg.width != cam.width || seg.height != cam.height)
+    return Error{input + ": the frame is " + std::to_string(seg.width) + "x" +
+                 std::to_string(seg.height) + ", the motion file's camera " +
+                 std::to_string(cam.width) + "x" + std::to_string(cam.height)};
+  std::vector<Point2> centroids;
+  for (const Blob& b : seg.blobs)
+    centroids.push_back({b.cx, b.cy});
+  if (Status s = motion.correctAll(centroids, model); !s)
+    return Error{input + ": " + s.error().message};
+  return centroids;
+}
 
 // One line on stderr that counts finished inputs, redrawn in place on a terminal.
 class Progress {
@@ -73,6 +94,14 @@ int runSegment(const SegmentCommandOptions& options) {
     return fail(options.out + ": cannot create the output directory" +
                 (ec ? ": " + ec.message() : std::string()));
 
+  std::optional<MotionFile> motions;
+  if (!options.motion.empty()) {
+    auto file = loadMotionFile(options.motion);
+    if (!file) return fail(file.error().message);
+    motions = std::move(file.value());
+  }
+  std::mutex missingMutex;
+  std::vector<std::string> missing;  // inputs the motion file has no entry for
   const SegmenterOptions segOptions = toOptions(options.flags);
   const TableDocument& table = doc.value();
   Progress progress(options.inputs.size());
@@ -86,7 +115,22 @@ int runSegment(const SegmentCommandOptions& options) {
       auto frame = loadFrame(input, format.value());
       if (!frame) status = frame.error();
       if (status) status = segmenter.segment(frame->view, table.table, seg);
-      if (status) status = writeSegmentationFiles(options.out, stemOf(input), seg, table.classes);
+      std::optional<std::vector<Point2>> corrected;
+      if (status && motions) {
+        if (const RollingShutterMotion* motion = motions->find(input)) {
+          auto c = correctedCentroids(seg, *motion, motions->model, input);
+          if (c)
+            corrected = std::move(c.value());
+          else
+            status = c.error();
+        } else {
+          std::lock_guard<std::mutex> lock(missingMutex);
+          missing.push_back(input);
+        }
+      }
+      if (status)
+        status = writeSegmentationFiles(options.out, stemOf(input), seg, table.classes,
+                                        corrected ? &*corrected : nullptr);
       if (!status) {
         ++failed;
         progress.line("ctab: " + status.error().message);
@@ -110,6 +154,15 @@ int runSegment(const SegmentCommandOptions& options) {
   worker();
   for (auto& t : threads)
     t.join();
+  if (!missing.empty()) {
+    std::sort(missing.begin(), missing.end());
+    std::string names;
+    for (const std::string& m : missing)
+      names += (names.empty() ? "" : ", ") + m;
+    progress.line("ctab: warning: " + options.motion + " has no motion for " +
+                  std::to_string(missing.size()) +
+                  " frame(s), segmented without ccx, ccy: " + names);
+  }
   progress.finish(failed);
   return failed ? kExitFailure : kExitOk;
 }
@@ -127,6 +180,10 @@ Command addSegmentCommand(CLI::App& app) {
   addSegmentFlags(*sub, options->flags, true);
   addFrameOptions(*sub, options->frames);
   sub->add_flag("--timings", options->timings, "Print each input's stage timings on stderr");
+  sub->add_option(
+      "--motion", options->motion,
+      "Camera motion per frame (JSON, see docs/COMPENSATION.md): adds the blobs' centroids "
+      "corrected for the rolling shutter, ccx and ccy, to S.blobs.json");
   sub->add_option("--jobs", options->jobs, "Threads (default: all cores)");
   sub->add_option("INPUT", options->inputs, "Frames: PNG, JPEG, BMP, or raw with --raw")
       ->required();

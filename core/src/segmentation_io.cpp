@@ -6,9 +6,11 @@
 
 namespace ctab {
 
-std::string blobsToJson(const std::vector<Blob>& blobs, const ClassSet& classes) {
+std::string blobsToJson(const std::vector<Blob>& blobs, const ClassSet& classes,
+                        const std::vector<Point2>* corrected) {
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
-  for (const Blob& b : blobs)
+  for (std::size_t i = 0; i < blobs.size(); ++i) {
+    const Blob& b = blobs[i];
     out.push_back({{"class", classes.describe(b.cls)},
                    {"bits", b.cls},
                    {"area", b.area},
@@ -19,17 +21,23 @@ std::string blobsToJson(const std::vector<Blob>& blobs, const ClassSet& classes)
                    {"cx", b.cx},
                    {"cy", b.cy},
                    {"runs", b.runs}});
+    if (corrected && i < corrected->size()) {
+      out.back()["ccx"] = (*corrected)[i].x;
+      out.back()["ccy"] = (*corrected)[i].y;
+    }
+  }
   return out.dump(1) + "\n";
 }
 
 Status writeSegmentationFiles(const std::string& dir, const std::string& stem,
-                              const Segmentation& seg, const ClassSet& classes) {
+                              const Segmentation& seg, const ClassSet& classes,
+                              const std::vector<Point2>* correctedCentroids) {
   const std::string base = dir + "/" + stem;
   ClassImage resolved;
   renderRuns(seg.runs, seg.width, seg.height, resolved);
   if (Status s = writePgm(base + ".labels.pgm", resolved); !s) return s;
   if (Status s = writePgm(base + ".raw.pgm", seg.rawClasses); !s) return s;
-  const std::string json = blobsToJson(seg.blobs, classes);
+  const std::string json = blobsToJson(seg.blobs, classes, correctedCentroids);
   if (Status s = writeFileAtomically(base + ".blobs.json", Bytes(json.begin(), json.end())); !s)
     return s;
   return writeClassPng(base + ".png", resolved, classes);

@@ -1,6 +1,7 @@
 // ctab compensate and ctab experiment rolling-shutter, run as scripts run them.
 #include <cmath>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 
@@ -137,6 +138,77 @@ TEST(CliCompensate, BadParametersAreExitTwoWithOneLine) {
   auto ref = nodding().args("paper");
   ref.insert(ref.end(), {"--ref-fraction", "1.5"});
   EXPECT_EQ(runCtabWithInput(dir, ref, "1 2\n").exitCode, 2);
+}
+
+std::string sourceFile(const std::string& relative) {
+  return std::string(CTAB_SOURCE_DIR) + "/" + relative;
+}
+
+std::string motionJson(const Case& c, const std::string& frameName, const std::string& model) {
+  nlohmann::json j;
+  j["camera"] = {{"f", c.spec.camera.f},
+                 {"cx", c.spec.camera.cx},
+                 {"cy", c.spec.camera.cy},
+                 {"width", c.spec.camera.width},
+                 {"height", c.spec.camera.height}};
+  j["model"] = model;
+  auto flat = [](const Eigen::Matrix3d& m) {
+    std::vector<double> v;
+    for (int i = 0; i < 9; ++i)
+      v.push_back(m(i / 3, i % 3));
+    return v;
+  };
+  j["frames"][frameName] = {
+      {"r_prev", flat(c.spec.rPrev)}, {"r_cur", flat(c.spec.rCur)}, {"dt", c.spec.dt}};
+  return j.dump(1);
+}
+
+TEST(CliSegment, MotionAddsCorrectedCentroidsAndNamesFramesWithout) {
+  ScratchDir dir;
+  const Case c = nodding();
+  const auto motion = RollingShutterMotion::create(c.spec).value();
+  std::ofstream(dir.file("motion.json")) << motionJson(c, "scene_001.png", "exact");
+  auto r = runCtab(
+      dir, {"segment", "--table", sourceFile("resources/default.ctab"), "--out", dir.file("out"),
+            "--motion", dir.file("motion.json"), sourceFile("sample_images/scene_001.png"),
+            sourceFile("sample_images/scene_002.png")});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("warning"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("scene_002.png"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("scene_001.png"), std::string::npos) << r.err;
+  const auto with = nlohmann::json::parse(readText(dir.file("out/scene_001.blobs.json")));
+  ASSERT_FALSE(with.empty());
+  for (const auto& b : with) {
+    ASSERT_TRUE(b.contains("ccx") && b.contains("ccy")) << b.dump();
+    const Point2 expected =
+        motion.correct({b["cx"].get<double>(), b["cy"].get<double>()}, CompensationModel::Exact)
+            .value();
+    EXPECT_DOUBLE_EQ(b["ccx"].get<double>(), expected.x);
+    EXPECT_DOUBLE_EQ(b["ccy"].get<double>(), expected.y);
+  }
+  for (const auto& b : nlohmann::json::parse(readText(dir.file("out/scene_002.blobs.json"))))
+    EXPECT_FALSE(b.contains("ccx"));
+}
+
+TEST(CliSegment, ABadMotionFileIsExitTwoNamingIt) {
+  ScratchDir dir;
+  const Case c = nodding();
+  std::string bad = motionJson(c, "scene_001.png", "paper");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"{not json", "not valid JSON"},
+      {"{\"frames\": {}}", "camera"},
+      {std::string(bad).replace(bad.find("\"paper\""), 7, "\"cubic\""), "model"},
+      {std::string(bad).replace(bad.find("\"dt\""), 4, "\"dx\""), "scene_001.png"},
+  };
+  for (const auto& [text, mentions] : cases) {
+    std::ofstream(dir.file("motion.json")) << text;
+    auto r = runCtab(
+        dir, {"segment", "--table", sourceFile("resources/default.ctab"), "--out", dir.file("out"),
+              "--motion", dir.file("motion.json"), sourceFile("sample_images/scene_001.png")});
+    EXPECT_EQ(r.exitCode, 2) << text;
+    EXPECT_NE(r.err.find("motion.json"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(mentions), std::string::npos) << r.err;
+  }
 }
 
 TEST(CliExperiment, RollingShutterWritesItsFilesAndOneLinePerMethod) {
