@@ -8,6 +8,8 @@ add_library(ctab_ui STATIC
   document/frame_library.cpp
   preview/segmentation_preview.cpp
   preview/stage_statistics.cpp
+  preview/motion_preview.cpp
+  panels/motion_panel.cpp
   render/class_overlay.cpp
   tools/brush_state.cpp
   tools/image_brush_tool.cpp
@@ -31,6 +33,8 @@ add_library(ctab_ui STATIC
   document/editor_document.h
   document/frame_library.h
   preview/segmentation_preview.h
+  preview/motion_preview.h
+  panels/motion_panel.h
   tools/brush_state.h
   tools/image_brush_tool.h
   tools/slice_brush_tool.h

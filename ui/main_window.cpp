@@ -18,7 +18,9 @@
 #include "panels/class_palette.h"
 #include "panels/frame_strip.h"
 #include "panels/help_overlay.h"
+#include "panels/motion_panel.h"
 #include "panels/statistics_panel.h"
+#include "preview/motion_preview.h"
 #include "preview/segmentation_preview.h"
 #include "tools/brush_state.h"
 #include "tools/image_brush_tool.h"
@@ -38,6 +40,8 @@ MainWindow::MainWindow(QWidget* parent)
       imageArea_(new ImageViewArea(preview_, this)),
       slicePanel_(new SlicePanel(document_, brush_, this)),
       statistics_(new StatisticsPanel(preview_, this)),
+      motion_(new MotionPreview(preview_, this)),
+      motionPanel_(new MotionPanel(motion_, this)),
       strip_(new FrameStrip(frames_, this)),
       problems_(new QListWidget(this)),
       palette_(new ClassPalette(brush_, this)),
@@ -104,6 +108,13 @@ MainWindow::MainWindow(QWidget* parent)
     return askRawFormat(folder, sample);
   });
 
+  imageArea_->setMotion(motion_);
+  connect(motion_, &MotionPreview::changed, imageArea_, &ImageViewArea::refresh);
+  connect(motion_, &MotionPreview::changed, this, [this] {
+    // The corrected frame is shown beside the recorded one.
+    if (motion_->showCorrectedImage() && !a_.viewSplit->isChecked()) a_.viewSplit->setChecked(true);
+  });
+
   palette_->setClasses(document_->classes());
   restoreSettings();
   syncBrushControls();
@@ -127,6 +138,9 @@ void MainWindow::createDocks() {
   setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
   sliceDock_ = dock(slicePanel_, tr("Colour space"), "sliceDock", Qt::RightDockWidgetArea);
   statisticsDock_ = dock(statistics_, tr("Statistics"), "statisticsDock", Qt::RightDockWidgetArea);
+  motionDock_ = dock(motionPanel_, tr("Motion"), "motionDock", Qt::RightDockWidgetArea);
+  tabifyDockWidget(statisticsDock_, motionDock_);
+  statisticsDock_->raise();
   framesDock_ = dock(strip_, tr("Frames"), "framesDock", Qt::BottomDockWidgetArea);
   problems_->setObjectName("problemsList");
   problemsDock_ = dock(problems_, tr("Problems"), "problemsDock", Qt::BottomDockWidgetArea);
@@ -157,6 +171,7 @@ void MainWindow::updateTitle() {
 
 void MainWindow::frameChanged() {
   const Frame* frame = frames_->current();
+  if (frame) motion_->lookBeside(frame->path);  // a motion.json beside the frames
   preview_->setFrame(frame);
   slicePanel_->setFrame(frame);
   imageArea_->refresh();

@@ -29,6 +29,8 @@ class EditorDocument;
 class FrameStrip;
 class HelpOverlay;
 class ImageBrushTool;
+class MotionPanel;
+class MotionPreview;
 class SegmentationPreview;
 class SlicePanel;
 class StatisticsPanel;
@@ -42,6 +44,7 @@ class MainWindow : public QMainWindow {
   EditorDocument* document() const { return document_; }
   FrameLibrary* frames() const { return frames_; }
   SegmentationPreview* preview() const { return preview_; }
+  MotionPreview* motion() const { return motion_; }
   BrushState* brush() const { return brush_; }
   ImageViewArea* imageArea() const { return imageArea_; }
   SlicePanel* slicePanel() const { return slicePanel_; }
@@ -106,6 +109,8 @@ class MainWindow : public QMainWindow {
   ImageViewArea* imageArea_;
   SlicePanel* slicePanel_;
   StatisticsPanel* statistics_;
+  MotionPreview* motion_;
+  MotionPanel* motionPanel_;
   FrameStrip* strip_;
   QListWidget* problems_;
   ClassPalette* palette_;
@@ -117,6 +122,7 @@ class MainWindow : public QMainWindow {
   QSpinBox* minBlobArea_;
   QDockWidget* sliceDock_ = nullptr;
   QDockWidget* statisticsDock_ = nullptr;
+  QDockWidget* motionDock_ = nullptr;
   QDockWidget* framesDock_ = nullptr;
   QDockWidget* problemsDock_ = nullptr;
   QMenu* recentMenu_ = nullptr;

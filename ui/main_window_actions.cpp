@@ -185,7 +185,7 @@ void MainWindow::createMenusAndToolbars() {
   view->addSeparator();
   view->addActions({a_.fit, a_.actualSize, a_.zoomIn, a_.zoomOut});
   QMenu* panels = view->addMenu(tr("&Panels"));
-  for (QDockWidget* dock : {sliceDock_, statisticsDock_, framesDock_, problemsDock_})
+  for (QDockWidget* dock : {sliceDock_, statisticsDock_, motionDock_, framesDock_, problemsDock_})
     panels->addAction(dock->toggleViewAction());
   menuBar()->addMenu(tr("&Help"))->addAction(a_.help);
 

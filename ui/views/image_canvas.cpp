@@ -1,10 +1,11 @@
 #include "views/image_canvas.h"
 
+#include <cmath>
+
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QWheelEvent>
-#include <cmath>
 
 #include "render/class_overlay.h"
 #include "tools/canvas_tool.h"
@@ -83,6 +84,7 @@ void ImageCanvas::paintEvent(QPaintEvent*) {
   painter.resetTransform();
   painter.setRenderHint(QPainter::Antialiasing, true);
   if (blobs_ && classes_) paintBlobs(painter);
+  if (shifts_) paintCentroidShifts(painter);
   if (tool_) tool_->paintFeedback(painter, transform_->imageToView());
   if (mouse_ && cursorRadius_ >= 0) {
     const QPointF centre = *mouse_;
@@ -92,6 +94,28 @@ void ImageCanvas::paintEvent(QPaintEvent*) {
     painter.drawEllipse(centre, r, r);
     painter.setPen(QPen(Qt::white, 1));
     painter.drawEllipse(centre, r, r);
+  }
+}
+
+void ImageCanvas::setCentroidShifts(const std::vector<CentroidShift>* shifts, int minArea) {
+  shifts_ = shifts;
+  minShiftArea_ = minArea;
+  update();
+}
+
+void ImageCanvas::paintCentroidShifts(QPainter& painter) const {
+  const QTransform t = transform_->imageToView();
+  painter.setRenderHint(QPainter::Antialiasing, true);
+  for (const CentroidShift& s : *shifts_) {
+    if (s.area < static_cast<std::uint32_t>(minShiftArea_)) continue;
+    const QPointF from = t.map(s.recorded + QPointF(0.5, 0.5)),
+                  to = t.map(s.corrected + QPointF(0.5, 0.5));
+    painter.setPen(QPen(QColor(0, 0, 0, 200), 3));
+    painter.drawLine(from, to);
+    painter.setPen(QPen(QColor(255, 230, 0), 1.5));
+    painter.drawLine(from, to);
+    painter.setBrush(Qt::NoBrush);
+    painter.drawEllipse(to, 4, 4);
   }
 }
 

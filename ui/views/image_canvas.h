@@ -4,13 +4,16 @@
 // current tool; the brush's image radius is drawn as the cursor's outline.
 #pragma once
 
-#include <QImage>
-#include <QWidget>
 #include <optional>
 #include <vector>
 
+#include <QImage>
+#include <QWidget>
+
 #include "ctab/class_set.h"
 #include "ctab/segmentation.h"
+
+#include "preview/motion_preview.h"
 
 namespace studio {
 
@@ -26,6 +29,8 @@ class ImageCanvas : public QWidget {
   void setOverlay(const QImage& overlay);  ///< a null image shows none
   void setOverlayOpacity(double opacity);
   void setBlobs(const std::vector<ctab::Blob>* blobs, const ctab::ClassSet* classes, int minArea);
+  /// Lines from recorded to corrected blob centroids (null: none), drawn over the frame.
+  void setCentroidShifts(const std::vector<CentroidShift>* shifts, int minArea);
   void setTool(CanvasTool* tool) { tool_ = tool; }
   void setCursorRadius(int imagePixels);
 
@@ -52,6 +57,7 @@ class ImageCanvas : public QWidget {
 
  private:
   void paintBlobs(QPainter& painter) const;
+  void paintCentroidShifts(QPainter& painter) const;
   void reportHover(QPointF viewPos);
 
   ViewTransform* transform_;
@@ -60,6 +66,8 @@ class ImageCanvas : public QWidget {
   const std::vector<ctab::Blob>* blobs_ = nullptr;
   const ctab::ClassSet* classes_ = nullptr;
   int minBlobArea_ = 1;
+  const std::vector<CentroidShift>* shifts_ = nullptr;
+  int minShiftArea_ = 1;
   CanvasTool* tool_ = nullptr;
   int cursorRadius_ = -1;
   std::optional<QPointF> mouse_;

@@ -4,6 +4,7 @@
 #include <QVBoxLayout>
 
 #include "document/frame_library.h"
+#include "preview/motion_preview.h"
 #include "preview/segmentation_preview.h"
 #include "views/image_canvas.h"
 #include "views/view_transform.h"
@@ -85,6 +86,19 @@ void ImageViewArea::refresh() {
   const QImage& resolved = preview_->resolvedOverlay();
   const auto* blobs = blobs_ && frame ? &preview_->segmentation().blobs : nullptr;
   primary_->setImage(image);
+  const bool shifts = motion_ && motion_->showCorrectedCentroids() && frame;
+  primary_->setCentroidShifts(shifts ? &motion_->centroidShifts() : nullptr, minBlobArea_);
+  if (split_ && motion_ && motion_->showCorrectedImage() && !motion_->correctedImage().isNull()) {
+    // Left as recorded, right as if the whole frame had been taken at once.
+    primary_->setOverlay(overlay_ == Overlay::Raw        ? raw
+                         : overlay_ == Overlay::Resolved ? resolved
+                                                         : QImage());
+    primary_->setBlobs(blobs, classes_, minBlobArea_);
+    secondary_->setImage(motion_->correctedImage());
+    secondary_->setOverlay(QImage());
+    secondary_->setBlobs(nullptr, classes_, minBlobArea_);
+    return;
+  }
   if (split_) {
     // Left the camera's view, right the robot's: the classes it resolves.
     primary_->setOverlay(QImage());

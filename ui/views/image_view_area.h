@@ -13,6 +13,7 @@ namespace studio {
 
 class CanvasTool;
 class ImageCanvas;
+class MotionPreview;
 class SegmentationPreview;
 class ViewTransform;
 struct Frame;
@@ -36,6 +37,9 @@ class ImageViewArea : public QWidget {
   void setSplit(bool split);
   void setOverlayOpacity(double opacity);
   void setMinBlobArea(int pixels);
+  /// The rolling-shutter view: its corrected frame replaces the split view's right
+  /// side, its centroid shifts are drawn over the recorded frame.
+  void setMotion(const MotionPreview* motion) { motion_ = motion; }
 
   void fit();
   void actualSize();
@@ -53,6 +57,7 @@ class ImageViewArea : public QWidget {
 
  private:
   SegmentationPreview* preview_;
+  const MotionPreview* motion_ = nullptr;
   const ctab::ClassSet* classes_ = nullptr;
   ViewTransform* transform_;
   QSplitter* splitter_;
