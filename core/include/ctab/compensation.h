@@ -82,9 +82,12 @@ class RollingShutterMotion {
   static constexpr int kMaxInverseSteps = 50;
 
   /// For every pixel (u, v) of the corrected image, the recorded position it comes
-  /// from (row-major, width x height of the camera), to 1e-4 px: the remap of a
-  /// whole frame. Pixels without one get -1 (outside every image). Rows reuse their
-  /// neighbour's solution as the start, so a frame costs a few iterations per pixel.
+  /// from (row-major, width x height of the camera): the remap of a whole frame. To
+  /// 5e-3 px where that position lies in the image or within two pixels of it (remap
+  /// rounds to 1/32 px anyway); farther out it is outside too, which is all a remap
+  /// needs to know there. Pixels without one get -1 (outside
+  /// every image). Every other row and column is solved, starting from the rows
+  /// above; the rest are means of their neighbours.
   void recordedGrid(CompensationModel model, std::vector<float>& xs, std::vector<float>& ys) const;
 
   // The same without an error message, for loops (false where the Result fails).

@@ -85,37 +85,68 @@ void RollingShutterMotion::recordedGrid(CompensationModel model, std::vector<flo
   // extrapolated (the map is smooth: that lands within ~1e-4 px), and takes one
   // Newton step, whose derivative comes from Rodrigues' formula; the pixels of a row
   // are independent, so the processor overlaps them. Pixels without a prediction
-  // (the first rows, and after a gap) are solved one by one.
+  // (the first rows, and after a gap) are solved one by one. Only every other row
+  // and column is solved; the rest are means of their neighbours.
   const RowAngles angles(-spec_.refFraction * rowScale_ * angle_, rowScale_ * invHeight_ * angle_,
                          h);
   const double phi0 = -spec_.refFraction * rowScale_ * angle_, dphi = angles.step();
   // Every angle the grid can meet is below 0.5 rad for real motions: then a Taylor
   // series gives cos and sin to 1e-15 without a table.
   const bool smallAngles = std::abs(phi0) + 3 * h * std::abs(dphi) < 0.5;
-  const double kx = axis_.x(), ky = axis_.y(), kz = axis_.z();
+  const double kx = axis_.x(), ky = axis_.y(), kz = axis_.z(), invF = 1 / cam.f;
   std::vector<double> above(std::size_t(w), NAN), twoAbove(std::size_t(w), NAN);
   std::vector<unsigned char> solved(static_cast<std::size_t>(w), 0);
-  for (int v = 0; v < h; ++v) {
-    const double rz = (cam.cy - v) / cam.f;
+  // One pixel solved on its own, from a start (the fall-back of the fast path).
+  auto solvePixel = [&](int u, int v, double start, Point2& p) {
+    const Eigen::Vector3d ray(1, (cam.cx - u) * invF, (cam.cy - v) * invF);
+    const Eigen::Vector3d across = axis_.cross(ray), along = axis_ * axis_.dot(ray);
+    auto recordedIfRow = [&](double row, Point2& q) {
+      double cc, ss;
+      angles.at(row, cc, ss);
+      const Eigen::Vector3d r = ray * cc + across * ss + along * (1 - cc);
+      if (!(r.x() > 1e-9)) return false;
+      const double inv = 1 / r.x();
+      q = {cam.cx - cam.f * r.y() * inv, cam.cy - cam.f * r.z() * inv};
+      return std::isfinite(q.x) && std::isfinite(q.y);
+    };
+    return detail::solveRecordedRow(recordedIfRow, start, kGridTolerance, kGridMaxSteps, p);
+  };
+  // Even rows (and the last) are solved, extrapolating from the solved rows above;
+  // an odd row between two solved ones is their mean, like the odd columns.
+  auto nextSolvedRow = [h](int v) { return v + 2 < h ? v + 2 : v == h - 1 ? h : h - 1; };
+  for (int v = 0; v < h; v = nextSolvedRow(v)) {
+    const double rz = (cam.cy - v) * invF;
     float* rowX = &xs[std::size_t(v) * w];
     float* rowY = &ys[std::size_t(v) * w];
-    for (int u = 0; u < w; ++u) {
+    std::fill(solved.begin(), solved.end(), 0);
+    // Even columns (and the last) are solved; an odd one between two solved ones is
+    // their mean. With the odd rows' means below, that is off by at most a few
+    // thousandths of a pixel for the fastest motions tested (the map's curvature is
+    // about twice the turn over the focal length), a tenth of the 1/32 px to which
+    // remap's fixed-point maps round anyway.
+    for (int u = 0; u < w; u += (u + 2 < w || u == w - 1) ? 2 : w - 1 - u) {
       const std::size_t k = std::size_t(u);
       const double a1 = above[k], a2 = twoAbove[k];
-      solved[k] = 0;
       if (!(std::isfinite(a1) && std::isfinite(a2))) continue;
       const double y0 = v + 2 * a1 - a2;
-      const double ry = (cam.cx - u) / cam.f;  // the corrected ray (1, ry, rz)
+      const double ry = (cam.cx - u) * invF;  // the corrected ray (1, ry, rz)
       double c, sn;
       const double phi = phi0 + y0 * dphi;
       if (smallAngles) {
         const double p2 = phi * phi;
+        // Multiplications by constant reciprocals: a division each would cost more
+        // than the rest of the pixel. The series' error is below 1e-15 for |phi| < 0.5.
+        constexpr double i2 = 1.0 / 2, i12 = 1.0 / 12, i30 = 1.0 / 30, i56 = 1.0 / 56,
+                         i90 = 1.0 / 90, i132 = 1.0 / 132, i6 = 1.0 / 6, i20 = 1.0 / 20,
+                         i42 = 1.0 / 42, i72 = 1.0 / 72, i110 = 1.0 / 110, i156 = 1.0 / 156;
         c = 1 -
-            p2 / 2 * (1 - p2 / 12 * (1 - p2 / 30 * (1 - p2 / 56 * (1 - p2 / 90 * (1 - p2 / 132)))));
-        sn = phi *
-             (1 -
-              p2 / 6 *
-                  (1 - p2 / 20 * (1 - p2 / 42 * (1 - p2 / 72 * (1 - p2 / 110 * (1 - p2 / 156))))));
+            p2 * i2 *
+                (1 - p2 * i12 * (1 - p2 * i30 * (1 - p2 * i56 * (1 - p2 * i90 * (1 - p2 * i132)))));
+        sn =
+            phi *
+            (1 - p2 * i6 *
+                     (1 - p2 * i20 *
+                              (1 - p2 * i42 * (1 - p2 * i72 * (1 - p2 * i110 * (1 - p2 * i156))))));
       } else {
         angles.at(y0, c, sn);
       }
@@ -144,6 +175,15 @@ void RollingShutterMotion::recordedGrid(CompensationModel model, std::vector<flo
       twoAbove[k] = a1;
       above[k] = py - v;
     }
+    for (int u = 1; u + 1 < w; u += 2) {
+      const std::size_t k = std::size_t(u);
+      if (!solved[k - 1] || !solved[k + 1]) continue;
+      rowX[u] = 0.5f * (rowX[u - 1] + rowX[u + 1]);
+      rowY[u] = 0.5f * (rowY[u - 1] + rowY[u + 1]);
+      solved[k] = 1;
+      twoAbove[k] = above[k];
+      above[k] = rowY[u] - v;
+    }
     // The rest, one by one, each from its left neighbour's solution.
     double left = v;
     for (int u = 0; u < w; ++u) {
@@ -152,21 +192,10 @@ void RollingShutterMotion::recordedGrid(CompensationModel model, std::vector<flo
         left = rowY[u];
         continue;
       }
-      const Eigen::Vector3d ray(1, (cam.cx - u) / cam.f, rz);
-      const Eigen::Vector3d across = axis_.cross(ray), along = axis_ * axis_.dot(ray);
-      auto recordedIfRow = [&](double row, Point2& p) {
-        double cc, ss;
-        angles.at(row, cc, ss);
-        const Eigen::Vector3d r = ray * cc + across * ss + along * (1 - cc);
-        if (!(r.x() > 1e-9)) return false;
-        const double inv = 1 / r.x();
-        p = {cam.cx - cam.f * r.y() * inv, cam.cy - cam.f * r.z() * inv};
-        return std::isfinite(p.x) && std::isfinite(p.y);
-      };
       const double start = std::isfinite(above[k]) ? v + above[k] : left;
       Point2 p;
       twoAbove[k] = above[k];
-      if (!detail::solveRecordedRow(recordedIfRow, start, kGridTolerance, kGridMaxSteps, p)) {
+      if (!solvePixel(u, v, start, p)) {
         above[k] = NAN;
         continue;
       }
@@ -174,6 +203,27 @@ void RollingShutterMotion::recordedGrid(CompensationModel model, std::vector<flo
       left = p.y;
       rowX[u] = static_cast<float>(p.x);
       rowY[u] = static_cast<float>(p.y);
+    }
+  }
+  for (int v = 1; v + 1 < h; v += 2) {
+    const float *upX = &xs[std::size_t(v - 1) * w], *downX = &xs[std::size_t(v + 1) * w];
+    const float *upY = &ys[std::size_t(v - 1) * w], *downY = &ys[std::size_t(v + 1) * w];
+    float* rowX = &xs[std::size_t(v) * w];
+    float* rowY = &ys[std::size_t(v) * w];
+    for (int u = 0; u < w; ++u) {
+      if (upX[u] != kUnmapped && downX[u] != kUnmapped) {
+        rowX[u] = 0.5f * (upX[u] + downX[u]);
+        rowY[u] = 0.5f * (upY[u] + downY[u]);
+        continue;
+      }
+      Point2 p;
+      const double start = upX[u] != kUnmapped     ? upY[u] + 1.0
+                           : downX[u] != kUnmapped ? downY[u] - 1.0
+                                                   : v;
+      if (solvePixel(u, v, start, p)) {
+        rowX[u] = static_cast<float>(p.x);
+        rowY[u] = static_cast<float>(p.y);
+      }
     }
   }
 }
