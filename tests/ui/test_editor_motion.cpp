@@ -137,6 +137,11 @@ class TestEditorMotion : public QObject {
     QVERIFY(window_->motion()->motion().has_value());
     // 300 deg/s to the left over one frame of 30 Hz: alpha = -10 degrees.
     QVERIFY(std::abs(window_->motion()->motion()->alpha() + 10 * M_PI / 180) < 1e-9);
+    // The optical centre defaults to the frame's and can be typed in.
+    QCOMPARE(window_->motion()->motion()->spec().camera.cx, (208 - 1) / 2.0);
+    window_->findChild<QDoubleSpinBox*>("motionCx")->setValue(90);
+    settle(*window_);
+    QCOMPARE(window_->motion()->motion()->spec().camera.cx, 90.0);
     child<QComboBox>("motionSource")->setCurrentIndex(int(MotionSource::None));
     settle(*window_);
     QVERIFY(!window_->motion()->motion().has_value());

@@ -41,6 +41,10 @@ MotionPanel::MotionPanel(MotionPreview* motion, QWidget* parent)
       roll_(spin(this, -2000, 2000, 0, tr(" °/s"), 1, tr("The camera's roll rate"))),
       focal_(spin(this, 0, 10000, 0, tr(" px"), 1,
                   tr("Focal length in pixels; 0 guesses a 58-degree lens"))),
+      cx_(spin(this, -1, 100000, -1, tr(" px"), 1,
+               tr("Optical centre x in pixels; -1 is the frame's centre"))),
+      cy_(spin(this, -1, 100000, -1, tr(" px"), 1,
+               tr("Optical centre y in pixels; -1 is the frame's centre"))),
       rate_(spin(this, 1, 1000, 30, tr(" Hz"), 1,
                  tr("Frames per second: one frame's rows take 1/rate"))),
       reference_(spin(this, 0, 1, 0.75, QString(), 2,
@@ -58,6 +62,8 @@ MotionPanel::MotionPanel(MotionPreview* motion, QWidget* parent)
       tr("Röfer's first-order model, or each row's own orientation (roll included)"));
   pan_->setObjectName("motionPan");
   tilt_->setObjectName("motionTilt");
+  cx_->setObjectName("motionCx");
+  cy_->setObjectName("motionCy");
   image_->setObjectName("motionShowImage");
   centroids_->setObjectName("motionShowCentroids");
   status_->setObjectName("motionStatus");
@@ -82,6 +88,7 @@ MotionPanel::MotionPanel(MotionPreview* motion, QWidget* parent)
   form->addRow(tr("Motion"), row({{QString(), source_}, {QString(), load_}}));
   form->addRow(tr("Pan"), row({{QString(), pan_}, {tr("Tilt"), tilt_}}));
   form->addRow(tr("Roll"), row({{QString(), roll_}, {tr("f"), focal_}}));
+  form->addRow(tr("cx"), row({{QString(), cx_}, {tr("cy"), cy_}}));
   form->addRow(tr("Rate"), row({{QString(), rate_}, {tr("Ref."), reference_}}));
   form->addRow(tr("Model"), model_);
   form->addRow(image_);
@@ -92,7 +99,9 @@ MotionPanel::MotionPanel(MotionPreview* motion, QWidget* parent)
   connect(model_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int i) {
     motion_->setModel(i == 0 ? ctab::CompensationModel::Paper : ctab::CompensationModel::Exact);
   });
-  for (QDoubleSpinBox* s : {pan_, tilt_, roll_, focal_, rate_, reference_})
+  cx_->setSpecialValueText(tr("centre"));
+  cy_->setSpecialValueText(tr("centre"));
+  for (QDoubleSpinBox* s : {pan_, tilt_, roll_, focal_, cx_, cy_, rate_, reference_})
     connect(s, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &MotionPanel::pushManual);
   connect(image_, &QCheckBox::toggled, motion_, &MotionPreview::setShowCorrectedImage);
   connect(centroids_, &QCheckBox::toggled, motion_, &MotionPreview::setShowCorrectedCentroids);
@@ -111,6 +120,8 @@ void MotionPanel::pushManual() {
   m.tiltRateDegPerS = tilt_->value();
   m.rollRateDegPerS = roll_->value();
   m.f = focal_->value();
+  m.cx = cx_->value();
+  m.cy = cy_->value();
   m.frameRate = rate_->value();
   m.refFraction = reference_->value();
   motion_->setManual(m);

@@ -27,7 +27,7 @@ class MotionPanel : public QWidget {
   MotionPreview* motion_;
   QComboBox* source_;
   QComboBox* model_;
-  QDoubleSpinBox *pan_, *tilt_, *roll_, *focal_, *rate_, *reference_;
+  QDoubleSpinBox *pan_, *tilt_, *roll_, *focal_, *cx_, *cy_, *rate_, *reference_;
   QPushButton* load_;
   QLabel* status_;
   QCheckBox *image_, *centroids_;

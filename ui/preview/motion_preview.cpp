@@ -85,7 +85,9 @@ void MotionPreview::recompute() {
   } else if (frame && source_ == MotionSource::Manual) {
     ctab::MotionSpec spec;
     const int w = frame->view().width, h = frame->view().height;
-    spec.camera = {manual_.f > 0 ? manual_.f : 0.9 * w, (w - 1) / 2.0, (h - 1) / 2.0, w, h};
+    spec.camera = {manual_.f > 0 ? manual_.f : 0.9 * w,
+                   manual_.cx >= 0 ? manual_.cx : (w - 1) / 2.0,
+                   manual_.cy >= 0 ? manual_.cy : (h - 1) / 2.0, w, h};
     spec.frameRate = manual_.frameRate;
     spec.refFraction = manual_.refFraction;
     spec.dt = 1 / manual_.frameRate;

@@ -24,7 +24,8 @@ struct Frame;
 /// A motion typed in by the user: the head's rates over one frame and the camera.
 struct ManualMotion {
   double panRateDegPerS = 0, tiltRateDegPerS = 0, rollRateDegPerS = 0;
-  double f = 0;  ///< 0: from the frame's width (a 58-degree lens)
+  double f = 0;             ///< 0: from the frame's width (a 58-degree lens)
+  double cx = -1, cy = -1;  ///< the optical centre; negative: the frame's centre
   double frameRate = 30;
   double refFraction = 0.75;
 };
