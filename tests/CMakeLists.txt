@@ -53,7 +53,7 @@ find_program(XVFB_RUN xvfb-run)
 if(NOT XVFB_RUN)
   message(STATUS "xvfb-run not found: the editor's tests run on the offscreen platform only")
 endif()
-foreach(name test_editor_painting test_editor_window test_editor_motion)
+foreach(name test_editor_painting test_editor_window test_editor_motion test_editor_autosave)
   add_executable(${name} ui/${name}.cpp ui/studio_test_support.h)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/ui)
   target_link_libraries(${name} PRIVATE ctab_ui Qt5::Test nlohmann_json::nlohmann_json)
@@ -77,3 +77,16 @@ target_compile_definitions(ctab_studio_cli_tests PRIVATE
   CTAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(ctab_studio_cli_tests ctab-studio)
 gtest_discover_tests(ctab_studio_cli_tests DISCOVERY_TIMEOUT 60)
+
+# Crash recovery across processes: the editor as a child, killed and restarted.
+add_executable(studio_recovery_helper ui/studio_recovery_helper.cpp)
+target_link_libraries(studio_recovery_helper PRIVATE ctab_ui)
+add_executable(ctab_studio_recovery_tests ui/test_studio_recovery.cpp)
+target_include_directories(ctab_studio_recovery_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ctab_studio_recovery_tests PRIVATE ctab_core GTest::gtest_main)
+target_compile_definitions(ctab_studio_recovery_tests PRIVATE
+  CTAB_RECOVERY_HELPER="$<TARGET_FILE:studio_recovery_helper>"
+  CTAB_SHARED_DIR="${CTAB_SHARED_DIR}"
+  CTAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(ctab_studio_recovery_tests studio_recovery_helper)
+gtest_discover_tests(ctab_studio_recovery_tests DISCOVERY_TIMEOUT 60)

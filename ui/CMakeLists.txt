@@ -6,6 +6,7 @@ add_library(ctab_ui STATIC
   document/editor_document.cpp
   document/table_edit_command.cpp
   document/frame_library.cpp
+  document/autosave.cpp
   preview/segmentation_preview.cpp
   preview/stage_statistics.cpp
   preview/motion_preview.cpp
@@ -32,6 +33,7 @@ add_library(ctab_ui STATIC
   # Headers with Q_OBJECT are listed so AUTOMOC finds them beside their sources.
   document/editor_document.h
   document/frame_library.h
+  document/autosave.h
   preview/segmentation_preview.h
   preview/motion_preview.h
   panels/motion_panel.h

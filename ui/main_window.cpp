@@ -14,6 +14,7 @@
 #include <QStatusBar>
 #include <QTimer>
 
+#include "document/autosave.h"
 #include "document/editor_document.h"
 #include "panels/class_palette.h"
 #include "panels/frame_strip.h"
@@ -33,6 +34,7 @@ namespace studio {
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
       document_(new EditorDocument(this)),
+      autosave_(new Autosave(document_, this)),
       frames_(new FrameLibrary(this)),
       preview_(new SegmentationPreview(document_, this)),
       brush_(new BrushState(this)),
@@ -302,6 +304,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     return;
   }
   saveSettings();
+  autosave_->discard();  // closed on purpose: saved, or the work given up
   event->accept();
 }
 

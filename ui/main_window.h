@@ -23,6 +23,7 @@ class QSpinBox;
 
 namespace studio {
 
+class Autosave;
 class BrushState;
 class ClassPalette;
 class EditorDocument;
@@ -61,6 +62,10 @@ class MainWindow : public QMainWindow {
   bool setViewByName(const QString& name);
   bool save();
   bool saveAs();
+  /// Offers back the work of an editor that crashed: each recovery file newer than
+  /// its document (recover, discard or later); a damaged one is reported and kept.
+  void offerRecovery();
+  Autosave* autosave() const { return autosave_; }
   /// Asks to save, discard or cancel when there is unsaved work; true to go on.
   bool maybeSave();
 
@@ -102,6 +107,7 @@ class MainWindow : public QMainWindow {
   void refreshProblems();
 
   EditorDocument* document_;
+  Autosave* autosave_;
   FrameLibrary* frames_;
   SegmentationPreview* preview_;
   BrushState* brush_;

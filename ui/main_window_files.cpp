@@ -1,16 +1,20 @@
 // The window's file operations: tables (new, open, save, import, export, recent),
 // frames, metadata, and the questions they ask.
 #include <QAction>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QInputDialog>
+#include <QLocale>
 #include <QMenu>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
 
 #include "dialogs/metadata_dialog.h"
 #include "dialogs/raw_format_dialog.h"
+#include "document/autosave.h"
 #include "document/editor_document.h"
 #include "main_window.h"
 
@@ -18,8 +22,8 @@ namespace studio {
 namespace {
 constexpr int kRecentFiles = 8;
 const char* const kTableFilter = QT_TRANSLATE_NOOP("MainWindow", "Colour tables (*.ctab)");
-const char* const kForeignFilter =
-    QT_TRANSLATE_NOOP("MainWindow", "B-Human run-length (*.c64);;Raw cells (*.raw);;Colour Detection Table (*.cdt)");
+const char* const kForeignFilter = QT_TRANSLATE_NOOP(
+    "MainWindow", "B-Human run-length (*.c64);;Raw cells (*.raw);;Colour Detection Table (*.cdt)");
 }  // namespace
 
 void MainWindow::showError(const QString& message) {
@@ -51,13 +55,15 @@ void MainWindow::newTable() {
 
 void MainWindow::openTableDialog() {
   if (!maybeSave()) return;
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open table"), QString(), tr(kTableFilter));
+  const QString path =
+      QFileDialog::getOpenFileName(this, tr("Open table"), QString(), tr(kTableFilter));
   if (!path.isEmpty()) openTable(path);
 }
 
 void MainWindow::openFramesDialog() {
   const QString filter = tr("Camera frames (*.png *.jpg *.jpeg *.bmp *.yuyv *.yuv)");
-  const QStringList paths = QFileDialog::getOpenFileNames(this, tr("Open frames"), QString(), filter);
+  const QStringList paths =
+      QFileDialog::getOpenFileNames(this, tr("Open frames"), QString(), filter);
   if (!paths.isEmpty()) openFrames(paths);
 }
 
@@ -78,7 +84,8 @@ bool MainWindow::save() {
 }
 
 bool MainWindow::saveAs() {
-  QString path = QFileDialog::getSaveFileName(this, tr("Save table"), document_->path(), tr(kTableFilter));
+  QString path =
+      QFileDialog::getSaveFileName(this, tr("Save table"), document_->path(), tr(kTableFilter));
   if (path.isEmpty()) return false;
   if (QFileInfo(path).suffix().isEmpty()) path += ".ctab";
   const auto saved = document_->saveAs(path);
@@ -135,8 +142,8 @@ void MainWindow::importTable() {
 
 void MainWindow::exportTable() {
   QString selected;
-  const QString path =
-      QFileDialog::getSaveFileName(this, tr("Export table"), QString(), tr(kForeignFilter), &selected);
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export table"), QString(),
+                                                    tr(kForeignFilter), &selected);
   if (path.isEmpty()) return;
   const auto saved = document_->exportTo(path);
   if (!saved) {
@@ -147,8 +154,9 @@ void MainWindow::exportTable() {
   for (const std::string& w : saved.value())
     lost << QString::fromStdString(w);
   if (!lost.isEmpty())
-    QMessageBox::information(this, tr("Exported with losses"),
-                             tr("%1 was written; the format could not keep:\n%2").arg(path, lost.join('\n')));
+    QMessageBox::information(
+        this, tr("Exported with losses"),
+        tr("%1 was written; the format could not keep:\n%2").arg(path, lost.join('\n')));
   else
     statusBar()->showMessage(tr("Exported %1").arg(path), 4000);
 }
@@ -184,13 +192,15 @@ void MainWindow::rebuildRecentMenu() {
   recentMenu_->setEnabled(!recent.isEmpty());
 }
 
-std::optional<RawFrameFormat> MainWindow::askRawFormat(const QString& folder, const QString& sample) {
+std::optional<RawFrameFormat> MainWindow::askRawFormat(const QString& folder,
+                                                       const QString& sample) {
   if (fixedRawFormat_) return fixedRawFormat_;
   // Remembered per folder: a team's log folder is asked about once, ever.
   QSettings s;
   const QString key = "rawFormats/" + QString(folder).replace('/', '|');
   if (s.contains(key + "/format")) {
-    if (auto known = parseRawFrameFormat(s.value(key + "/format").toString(), s.value(key + "/size").toString()))
+    if (auto known = parseRawFrameFormat(s.value(key + "/format").toString(),
+                                         s.value(key + "/size").toString()))
       return known;
   }
   RawFormatDialog dialog(folder, guessRawFormat(QFileInfo(sample).size()), this);
@@ -199,6 +209,45 @@ std::optional<RawFrameFormat> MainWindow::askRawFormat(const QString& folder, co
   s.setValue(key + "/format", rawFormatName(f.format));
   s.setValue(key + "/size", QString("%1x%2").arg(f.width).arg(f.height));
   return f;
+}
+
+void MainWindow::offerRecovery() {
+  for (const RecoveryCandidate& c : Autosave::pending()) {
+    QString original;
+    auto doc = Autosave::load(c.file, &original);
+    if (!doc) {
+      QMessageBox box(QMessageBox::Warning, tr("Damaged recovery file"),
+                      tr("The recovery file %1 cannot be read and is kept as it is:\n%2")
+                          .arg(c.file, QString::fromStdString(doc.error().message)),
+                      QMessageBox::Ok, this);
+      box.setObjectName("recoveryDamagedBox");
+      box.exec();
+      continue;
+    }
+    const QString name = original.isEmpty() ? tr("an untitled table") : original;
+    QMessageBox box(QMessageBox::Question, tr("Recover unsaved work"),
+                    tr("Colortable Studio did not close properly. Unsaved work on %1 was kept "
+                       "(%2). Recover it?")
+                        .arg(name, QLocale().toString(c.saved, QLocale::ShortFormat)),
+                    QMessageBox::NoButton, this);
+    box.setObjectName("recoveryBox");
+    QPushButton* recover = box.addButton(tr("Recover"), QMessageBox::AcceptRole);
+    QPushButton* discard = box.addButton(tr("Discard"), QMessageBox::DestructiveRole);
+    box.addButton(tr("Later"), QMessageBox::RejectRole);
+    recover->setObjectName("recoverButton");
+    discard->setObjectName("discardButton");
+    box.setDefaultButton(recover);
+    box.exec();
+    if (box.clickedButton() == recover) {
+      if (!maybeSave()) return;
+      document_->recover(doc.value(), original);
+      QFile::remove(c.file);
+      autosave_->saveNow();  // under this session's name, at once
+      statusBar()->showMessage(tr("Recovered %1").arg(name), 6000);
+      return;  // one document at a time; the others are offered next start
+    }
+    if (box.clickedButton() == discard) QFile::remove(c.file);
+  }
 }
 
 }  // namespace studio

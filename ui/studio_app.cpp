@@ -1,12 +1,13 @@
 #include "studio_app.h"
 
+#include <cstdio>
+#include <cstring>
+
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QFileInfo>
 #include <QSaveFile>
 #include <QTimer>
-#include <cstdio>
-#include <cstring>
 
 #include "document/editor_document.h"
 #include "main_window.h"
@@ -21,7 +22,8 @@ bool hasDisplay() {
 
 bool wantsScreenshot(int argc, char** argv) {
   for (int i = 1; i < argc; ++i)
-    if (std::strcmp(argv[i], "--screenshot") == 0 || std::strncmp(argv[i], "--screenshot=", 13) == 0)
+    if (std::strcmp(argv[i], "--screenshot") == 0 ||
+        std::strncmp(argv[i], "--screenshot=", 13) == 0)
       return true;
   return false;
 }
@@ -76,9 +78,11 @@ int runStudio(int argc, char** argv) {
   parser.addHelpOption();
   parser.addVersionOption();
   const QCommandLineOption table("table", "The colour table to open (else a new one).", "T");
-  const QCommandLineOption shotOption("screenshot", "Render the window once to OUT.png and exit.", "OUT.png");
-  const QCommandLineOption view("view", "The view of the screenshot: original, raw, resolved, blobs or split.",
-                                "VIEW", "resolved");
+  const QCommandLineOption shotOption("screenshot", "Render the window once to OUT.png and exit.",
+                                      "OUT.png");
+  const QCommandLineOption view(
+      "view", "The view of the screenshot: original, raw, resolved, blobs or split.", "VIEW",
+      "resolved");
   const QCommandLineOption raw("raw", "Raw frames' format: yuv444, yuyv or yuyv-macro.", "FORMAT");
   const QCommandLineOption frameSize("size", "Raw frames' size.", "WxH");
   const QCommandLineOption window("window", "The screenshot's window size.", "WxH", "1280x800");
@@ -90,13 +94,18 @@ int runStudio(int argc, char** argv) {
   if (parser.isSet(raw) || parser.isSet(frameSize)) {
     rawFormat = parseRawFrameFormat(parser.value(raw), parser.value(frameSize));
     if (!rawFormat)
-      return fail(QString("--raw FORMAT --size WxH wanted (yuv444|yuyv|yuyv-macro, e.g. 320x240), not '%1' '%2'")
+      return fail(QString("--raw FORMAT --size WxH wanted (yuv444|yuyv|yuyv-macro, e.g. 320x240), "
+                          "not '%1' '%2'")
                       .arg(parser.value(raw), parser.value(frameSize)));
   }
   const std::optional<QSize> windowSize = parseSize(parser.value(window));
-  if (!windowSize) return fail(QString("--window WxH wanted (64 to 16384 each), not '%1'").arg(parser.value(window)));
-  if (shot && !QStringList{"original", "raw", "resolved", "blobs", "split"}.contains(parser.value(view)))
-    return fail(QString("--view must be original, raw, resolved, blobs or split, not '%1'").arg(parser.value(view)));
+  if (!windowSize)
+    return fail(
+        QString("--window WxH wanted (64 to 16384 each), not '%1'").arg(parser.value(window)));
+  if (shot &&
+      !QStringList{"original", "raw", "resolved", "blobs", "split"}.contains(parser.value(view)))
+    return fail(QString("--view must be original, raw, resolved, blobs or split, not '%1'")
+                    .arg(parser.value(view)));
 
   MainWindow mainWindow;
   mainWindow.setFixedRawFormat(rawFormat);
@@ -111,8 +120,9 @@ int runStudio(int argc, char** argv) {
     mainWindow.openFrames(parser.positionalArguments());
     if (!mainWindow.frames()->problems().empty()) {
       const FrameProblem& p = mainWindow.frames()->problems().front();
-      return fail(p.reason.contains("no format given") ? p.path + ": a raw frame needs --raw FORMAT --size WxH"
-                                                       : p.reason);
+      return fail(p.reason.contains("no format given")
+                      ? p.path + ": a raw frame needs --raw FORMAT --size WxH"
+                      : p.reason);
     }
     mainWindow.setViewByName(parser.value(view));
     return screenshot(mainWindow, parser.value(shotOption), *windowSize);
@@ -123,6 +133,8 @@ int runStudio(int argc, char** argv) {
   if (parser.isSet(table) && !mainWindow.openTable(parser.value(table)))
     std::fprintf(stderr, "ctab-studio: started with a new table instead\n");
   mainWindow.openFrames(parser.positionalArguments());
+  // Last, so that recovered work is what the window shows.
+  QTimer::singleShot(0, &mainWindow, &MainWindow::offerRecovery);
   return app.exec();
 }
 

@@ -99,7 +99,15 @@ void EditorDocument::applyFromCommand(const ctab::ChangeList& changes, bool forw
     doc_.table.apply(changes);
   else
     doc_.table.revert(changes);
+  emit cellsChanged(static_cast<int>(changes.size()));
   emit tableChanged();
+}
+
+void EditorDocument::recover(ctab::TableDocument content, const QString& path) {
+  reset(std::move(content), path);
+  // Recovered work is unsaved work: the stack stays dirty until the next save.
+  undo_.resetClean();
+  emit modifiedChanged(true);
 }
 
 void EditorDocument::setClassesFromCommand(const ctab::ClassSet& classes) {

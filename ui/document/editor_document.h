@@ -4,10 +4,11 @@
 // table themselves.
 #pragma once
 
+#include <vector>
+
 #include <QObject>
 #include <QString>
 #include <QUndoStack>
-#include <vector>
 
 #include "ctab/table_document.h"
 #include "ctab/table_io.h"
@@ -32,6 +33,8 @@ class EditorDocument : public QObject {
 
   /// Starts an empty table with the default classes (no undo history).
   void reset(ctab::TableDocument content = {}, const QString& path = QString());
+  /// A document recovered after a crash: as reset(), but unsaved until saved.
+  void recover(ctab::TableDocument content, const QString& path);
   /// Opens a table file; on failure the current document stays as it was.
   ctab::Status open(const QString& path, const ctab::LoadOptions& options = {});
   /// Saves to path (atomically) and makes it the document's file.
@@ -56,6 +59,8 @@ class EditorDocument : public QObject {
 
  signals:
   void tableChanged();
+  /// How many cells one edit (or its undo) changed, before tableChanged.
+  void cellsChanged(int cells);
   void classesChanged();
   void metadataChanged();
   /// A new, opened or saved-as document: path, history and everything else new.
