@@ -171,6 +171,20 @@ void MainWindow::updateTitle() {
                      .arg(document_->displayName(), document_->isModified() ? "*" : ""));
 }
 
+void MainWindow::runTableOperation(const QString& what, int (EditorDocument::*operation)(int)) {
+  // The brush's class; of an ambiguous set, its first member.
+  const ctab::ClassBits classes = brush_->classes();
+  int bit = 0;
+  while (bit < ctab::kMaxClasses && !(classes & (1u << bit)))
+    ++bit;
+  if (bit >= document_->classes().size()) return;
+  const int n = (document_->*operation)(bit);
+  statusBar()->showMessage(
+      tr("%1 %2: %n cell(s) changed", "", n)
+          .arg(what, QString::fromStdString(document_->classes().describe(1u << bit))),
+      6000);
+}
+
 void MainWindow::frameChanged() {
   const Frame* frame = frames_->current();
   if (frame) motion_->lookBeside(frame->path);  // a motion.json beside the frames

@@ -105,6 +105,8 @@ class MainWindow : public QMainWindow {
   void restoreSettings();
   void saveSettings() const;
   void refreshProblems();
+  /// Runs a whole-table operation on the brush's class and says how many cells changed.
+  void runTableOperation(const QString& what, int (EditorDocument::*operation)(int));
 
   EditorDocument* document_;
   Autosave* autosave_;
@@ -139,6 +141,7 @@ class MainWindow : public QMainWindow {
     QAction *newTable, *open, *save, *saveAs, *importTable, *exportTable, *metadata, *quit;
     QAction *openFrames, *openFolder, *nextFrame, *previousFrame;
     QAction *undo, *redo;
+    QAction *growClass, *shrinkClass, *clearClass, *clearAll;
     QAction *modeAdd, *modeReplace, *modeRemove, *modeErase;
     QAction *imageSmaller, *imageLarger, *colourSmaller, *colourLarger;
     QAction *viewOriginal, *viewRaw, *viewResolved, *viewBlobs, *viewSplit;

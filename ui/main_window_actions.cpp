@@ -8,6 +8,7 @@
 #include <QMenuBar>
 #include <QSlider>
 #include <QSpinBox>
+#include <QStatusBar>
 #include <QToolBar>
 #include <QUndoStack>
 
@@ -63,6 +64,24 @@ void MainWindow::createActions() {
   a_.redo->setShortcuts({K("Ctrl+Shift+Z"), K("Ctrl+Y")});
   a_.redo->setToolTip(tr("Redo  (Ctrl+Shift+Z)"));
   addAction(a_.redo);
+
+  a_.growClass = makeAction(tr("&Grow Class"), {},
+                            tr("Add the brush's class to every cell next to one of it"));
+  a_.shrinkClass = makeAction(tr("&Shrink Class"), {},
+                              tr("Remove the brush's class from its cells at the border"));
+  a_.clearClass =
+      makeAction(tr("&Clear Class"), {}, tr("Remove the brush's class from every cell"));
+  a_.clearAll = makeAction(tr("Clear &All"), {}, tr("Make every cell none"));
+  connect(a_.growClass, &QAction::triggered, this,
+          [this] { runTableOperation(tr("Grew"), &EditorDocument::growClass); });
+  connect(a_.shrinkClass, &QAction::triggered, this,
+          [this] { runTableOperation(tr("Shrank"), &EditorDocument::shrinkClass); });
+  connect(a_.clearClass, &QAction::triggered, this,
+          [this] { runTableOperation(tr("Cleared"), &EditorDocument::clearClass); });
+  connect(a_.clearAll, &QAction::triggered, this, [this] {
+    const int n = document_->clearAll();
+    statusBar()->showMessage(tr("Cleared all: %n cell(s) changed", "", n), 6000);
+  });
 
   a_.modes = new QActionGroup(this);
   auto mode = [&](const QString& text, const QString& key, const QString& tip, ctab::PaintOp op) {
@@ -173,6 +192,10 @@ void MainWindow::createMenusAndToolbars() {
   file->addAction(a_.quit);
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   edit->addActions({a_.undo, a_.redo});
+  QMenu* table = menuBar()->addMenu(tr("&Table"));
+  table->addActions({a_.growClass, a_.shrinkClass, a_.clearClass});
+  table->addSeparator();
+  table->addAction(a_.clearAll);
   QMenu* brush = menuBar()->addMenu(tr("&Brush"));
   brush->addActions(a_.modes->actions());
   brush->addSeparator();

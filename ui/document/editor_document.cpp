@@ -84,6 +84,51 @@ void EditorDocument::paintCells(int stroke, const std::vector<std::uint32_t>& ce
   pushEdit(std::move(changes), paintOpName(op) + tr(" in slice"), stroke);
 }
 
+namespace {
+// Runs a table operation of the core on a copy and returns its changes, so that the
+// document itself only ever changes through a command.
+template <typename Operation>
+ctab::ChangeList changesOf(const ctab::ColorTable& table, Operation&& operation) {
+  ctab::ColorTable copy = table;
+  return operation(copy);
+}
+}  // namespace
+
+int EditorDocument::growClass(int bit) {
+  ctab::ChangeList changes =
+      changesOf(doc_.table, [bit](ctab::ColorTable& t) { return t.grow(bit); });
+  const int n = static_cast<int>(changes.size());
+  pushEdit(std::move(changes),
+           tr("Grow %1").arg(QString::fromStdString(doc_.classes.describe(1u << bit))), 0);
+  return n;
+}
+
+int EditorDocument::shrinkClass(int bit) {
+  ctab::ChangeList changes =
+      changesOf(doc_.table, [bit](ctab::ColorTable& t) { return t.shrink(bit); });
+  const int n = static_cast<int>(changes.size());
+  pushEdit(std::move(changes),
+           tr("Shrink %1").arg(QString::fromStdString(doc_.classes.describe(1u << bit))), 0);
+  return n;
+}
+
+int EditorDocument::clearClass(int bit) {
+  ctab::ChangeList changes = changesOf(doc_.table, [bit](ctab::ColorTable& t) {
+    return t.clearEverywhere(ctab::ClassBits(1u << bit));
+  });
+  const int n = static_cast<int>(changes.size());
+  pushEdit(std::move(changes),
+           tr("Clear %1").arg(QString::fromStdString(doc_.classes.describe(1u << bit))), 0);
+  return n;
+}
+
+int EditorDocument::clearAll() {
+  ctab::ChangeList changes = ctab::diff(doc_.table, ctab::ColorTable());
+  const int n = static_cast<int>(changes.size());
+  pushEdit(std::move(changes), tr("Clear all"), 0);
+  return n;
+}
+
 void EditorDocument::pushEdit(ctab::ChangeList changes, const QString& text, int stroke) {
   if (changes.empty()) return;  // nothing changed: no empty step in the history
   undo_.push(new TableEditCommand(this, std::move(changes), text, stroke));

@@ -52,6 +52,13 @@ class EditorDocument : public QObject {
                   ctab::ClassBits classes);
   void setMetadata(const ctab::Metadata& metadata);
 
+  // Whole-table operations, each one undoable command; they return how many cells
+  // changed (0: nothing to do, no command).
+  int growClass(int bit);    ///< the core's dilation by one cell
+  int shrinkClass(int bit);  ///< the core's erosion by one cell
+  int clearClass(int bit);   ///< the class removed from every cell
+  int clearAll();            ///< every cell none
+
   // For the commands only: the document's state as redo and undo leave it.
   void applyFromCommand(const ctab::ChangeList& changes, bool forward);
   void setClassesFromCommand(const ctab::ClassSet& classes);

@@ -1,0 +1,101 @@
+// Whole-table operations from the Table menu: grow, shrink and clear the brush's
+// class, clear all; each equals the core's operation, says how many cells it
+// changed, and undoes in one step.
+#include <QMenuBar>
+#include <QStatusBar>
+#include <QUndoStack>
+
+#include "ctab/table_io.h"
+
+#include "document/editor_document.h"
+#include "studio_test_support.h"
+#include "tools/brush_state.h"
+
+using namespace studio;
+using namespace studio::test;
+
+class TestEditorTableOperations : public QObject {
+  Q_OBJECT
+ private:
+  std::unique_ptr<MainWindow> window_;
+
+  QAction* action(const QString& text) const {
+    for (QAction* a : window_->actions())
+      if (QString(a->text()).remove('&') == text) return a;
+    qFatal("no action %s", qPrintable(text));
+  }
+  // Triggers a menu action and checks it against the core's operation on a copy.
+  void check(const QString& text, const std::function<ctab::ChangeList(ctab::ColorTable&)>& core) {
+    const ctab::ColorTable before = window_->document()->table();
+    ctab::ColorTable expected = before;
+    const std::size_t changed = core(expected).size();
+    QVERIFY2(changed > 0, qPrintable(text));
+    action(text)->trigger();
+    QVERIFY2(window_->document()->table() == expected, qPrintable(text));
+    // The status bar says how many cells changed.
+    QVERIFY2(window_->statusBar()->currentMessage().contains(QString::number(changed)),
+             qPrintable(window_->statusBar()->currentMessage()));
+    // One step back restores every cell.
+    QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+    QVERIFY2(window_->document()->table() == before, qPrintable(text));
+    QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    QVERIFY2(window_->document()->table() == expected, qPrintable(text));
+  }
+
+ private slots:
+  void init() {
+    isolateSettings();
+    window_ = std::make_unique<MainWindow>();
+    window_->resize(1280, 800);
+    window_->show();
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    QVERIFY(window_->openTable(sourcePath("resources/default.ctab")));
+  }
+  void cleanup() {
+    window_->document()->undoStack()->setClean();
+    window_.reset();
+  }
+
+  void growShrinkAndClearTheBrushsClassAsTheCoreDoes() {
+    QTest::keyClick(window_.get(), Qt::Key_6);  // green
+    QCOMPARE(window_->brush()->classes(), ctab::ClassBits{1 << 5});
+    check("Grow Class", [](ctab::ColorTable& t) { return t.grow(5); });
+    check("Shrink Class", [](ctab::ColorTable& t) { return t.shrink(5); });
+    check("Clear Class", [](ctab::ColorTable& t) { return t.clearEverywhere(1 << 5); });
+    QTest::keyClick(window_.get(), Qt::Key_1);  // orange, which has ambiguous cells
+    check("Grow Class", [](ctab::ColorTable& t) { return t.grow(0); });
+    check("Clear Class", [](ctab::ColorTable& t) { return t.clearEverywhere(1); });
+  }
+
+  void clearAllMakesEveryCellNoneAndUndoes() {
+    check("Clear All", [](ctab::ColorTable& t) {
+      ctab::ChangeList c = ctab::diff(t, ctab::ColorTable());
+      t.apply(c);
+      return c;
+    });
+    action("Clear All")->trigger();
+    QCOMPARE(ctab::computeStats(window_->document()->table()).none,
+             std::uint32_t(ctab::kTableCells));
+    // Clearing an empty table is no step in the history.
+    const int steps = window_->document()->undoStack()->count();
+    action("Clear All")->trigger();
+    QCOMPARE(window_->document()->undoStack()->count(), steps);
+  }
+
+  void theTableMenuListsTheOperations() {
+    QMenu* table = nullptr;
+    for (QAction* m : window_->menuBar()->actions())
+      if (QString(m->text()).remove('&') == "Table") table = m->menu();
+    QVERIFY(table);
+    QStringList names;
+    for (QAction* a : table->actions())
+      if (!a->isSeparator()) names << QString(a->text()).remove('&');
+    QCOMPARE(names, QStringList({"Grow Class", "Shrink Class", "Clear Class", "Clear All"}));
+    for (QAction* a : table->actions())
+      if (!a->isSeparator()) QVERIFY(!a->toolTip().isEmpty());
+  }
+};
+
+QTEST_MAIN(TestEditorTableOperations)
+#include "test_editor_table_operations.moc"
