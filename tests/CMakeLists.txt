@@ -7,6 +7,7 @@ add_executable(ctab_core_tests
   core/test_color_table.cpp
   core/test_compensation.cpp
   core/test_circle_fit.cpp
+  core/test_class_copy.cpp
   core/test_correction_warp.cpp
   core/test_rolling_shutter_experiment.cpp
   core/test_color_detection_table.cpp

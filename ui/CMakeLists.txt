@@ -26,6 +26,7 @@ add_library(ctab_ui STATIC
   panels/help_overlay.cpp
   dialogs/metadata_dialog.cpp
   dialogs/raw_format_dialog.cpp
+  dialogs/copy_classes_dialog.cpp
   main_window.cpp
   main_window_actions.cpp
   main_window_files.cpp
@@ -51,6 +52,7 @@ add_library(ctab_ui STATIC
   panels/help_overlay.h
   dialogs/metadata_dialog.h
   dialogs/raw_format_dialog.h
+  dialogs/copy_classes_dialog.h
   main_window.h
 )
 target_include_directories(ctab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

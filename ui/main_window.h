@@ -89,6 +89,7 @@ class MainWindow : public QMainWindow {
   void importTable();
   void exportTable();
   void editMetadata();
+  void copyClassesDialog();
   void addRecentFile(const QString& path);
   void rebuildRecentMenu();
   std::optional<RawFrameFormat> askRawFormat(const QString& folder, const QString& sample);
@@ -141,7 +142,7 @@ class MainWindow : public QMainWindow {
     QAction *newTable, *open, *save, *saveAs, *importTable, *exportTable, *metadata, *quit;
     QAction *openFrames, *openFolder, *nextFrame, *previousFrame;
     QAction *undo, *redo;
-    QAction *growClass, *shrinkClass, *clearClass, *clearAll;
+    QAction *growClass, *shrinkClass, *clearClass, *clearAll, *copyClasses;
     QAction *modeAdd, *modeReplace, *modeRemove, *modeErase;
     QAction *imageSmaller, *imageLarger, *colourSmaller, *colourLarger;
     QAction *viewOriginal, *viewRaw, *viewResolved, *viewBlobs, *viewSplit;

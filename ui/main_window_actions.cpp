@@ -72,6 +72,10 @@ void MainWindow::createActions() {
   a_.clearClass =
       makeAction(tr("&Clear Class"), {}, tr("Remove the brush's class from every cell"));
   a_.clearAll = makeAction(tr("Clear &All"), {}, tr("Make every cell none"));
+  a_.copyClasses =
+      makeAction(tr("Copy Classes &From..."), {},
+                 tr("Copy classes by name from another table (e.g. another camera's)"));
+  connect(a_.copyClasses, &QAction::triggered, this, &MainWindow::copyClassesDialog);
   connect(a_.growClass, &QAction::triggered, this,
           [this] { runTableOperation(tr("Grew"), &EditorDocument::growClass); });
   connect(a_.shrinkClass, &QAction::triggered, this,
@@ -196,6 +200,8 @@ void MainWindow::createMenusAndToolbars() {
   table->addActions({a_.growClass, a_.shrinkClass, a_.clearClass});
   table->addSeparator();
   table->addAction(a_.clearAll);
+  table->addSeparator();
+  table->addAction(a_.copyClasses);
   QMenu* brush = menuBar()->addMenu(tr("&Brush"));
   brush->addActions(a_.modes->actions());
   brush->addSeparator();

@@ -12,6 +12,7 @@
 #include <QSettings>
 #include <QStatusBar>
 
+#include "dialogs/copy_classes_dialog.h"
 #include "dialogs/metadata_dialog.h"
 #include "dialogs/raw_format_dialog.h"
 #include "document/autosave.h"
@@ -164,6 +165,32 @@ void MainWindow::exportTable() {
 void MainWindow::editMetadata() {
   MetadataDialog dialog(document_->metadata(), this);
   if (dialog.exec() == QDialog::Accepted) document_->setMetadata(dialog.metadata());
+}
+
+void MainWindow::copyClassesDialog() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Copy classes from"), QString(),
+                                                    tr("Colour tables (*.ctab *.c64 *.cdt)"));
+  if (path.isEmpty()) return;
+  auto source = ctab::loadTable(path.toStdString());
+  if (!source) {
+    showError(QString::fromStdString(source.error().message));
+    return;
+  }
+  const auto shared = ctab::sharedClassNames(document_->classes(), source->classes);
+  const QString name = QFileInfo(path).fileName();
+  if (shared.empty()) {
+    showError(tr("%1 has no class of this table's names").arg(path));
+    return;
+  }
+  CopyClassesDialog dialog(name, shared, this);
+  if (dialog.exec() != QDialog::Accepted || dialog.chosen().empty()) return;
+  auto changed = document_->copyClassesFrom(source.value(), name, dialog.chosen(), dialog.mode());
+  if (!changed) {
+    showError(QString::fromStdString(changed.error().message));
+    return;
+  }
+  statusBar()->showMessage(tr("Copied from %1: %n cell(s) changed", "", changed.value()).arg(name),
+                           6000);
 }
 
 void MainWindow::addRecentFile(const QString& path) {

@@ -1,10 +1,16 @@
 // Whole-table operations from the Table menu: grow, shrink and clear the brush's
 // class, clear all; each equals the core's operation, says how many cells it
 // changed, and undoes in one step.
+#include <QCheckBox>
+#include <QDialogButtonBox>
+#include <QFileDialog>
 #include <QMenuBar>
+#include <QPushButton>
+#include <QRadioButton>
 #include <QStatusBar>
 #include <QUndoStack>
 
+#include "ctab/class_copy.h"
 #include "ctab/table_io.h"
 
 #include "document/editor_document.h"
@@ -83,6 +89,47 @@ class TestEditorTableOperations : public QObject {
     QCOMPARE(window_->document()->undoStack()->count(), steps);
   }
 
+  void copyClassesFromAnotherTableByName() {
+    // Another camera's table: the default with orange grown twice and green cleared.
+    QTemporaryDir dir;
+    auto other = ctab::loadTable(sourcePath("resources/default.ctab").toStdString());
+    QVERIFY(other.ok());
+    (void)other->table.grow(0);
+    (void)other->table.grow(0);
+    (void)other->table.clearEverywhere(1 << 5);
+    const QString otherPath = dir.filePath("bottom.ctab");
+    QVERIFY(ctab::saveTable(otherPath.toStdString(), other.value()).ok());
+    const ctab::TableDocument before = window_->document()->content();
+    auto expected =
+        ctab::copyClasses(before, other.value(), {"orange"}, ctab::ClassCopyMode::Replace);
+    QVERIFY(expected.ok());
+    ctab::ColorTable want = before.table;
+    want.apply(expected.value());
+    // The file dialog, then the class dialog: orange only, replacing.
+    answerNextDialog([otherPath](QWidget* modal) {
+      auto* files = qobject_cast<QFileDialog*>(modal);
+      QVERIFY(files);
+      files->selectFile(otherPath);
+      answerNextDialog([](QWidget* d) {
+        for (QCheckBox* box : d->findChildren<QCheckBox*>())
+          box->setChecked(box->objectName() == "copy_orange");
+        d->findChild<QRadioButton*>("copyReplace")->setChecked(true);
+        d->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+      });
+      static_cast<QDialog*>(files)->accept();
+    });
+    action("Copy Classes From...")->trigger();
+    QVERIFY(window_->document()->table() == want);
+    QVERIFY(window_->statusBar()->currentMessage().contains(QString::number(expected->size())));
+    // Green was not chosen: this table's green is untouched.
+    for (std::uint32_t i = 0; i < std::uint32_t(ctab::kTableCells); i += 97)
+      QCOMPARE(window_->document()->table().cell(i) & (1 << 5), before.table.cell(i) & (1 << 5));
+    window_->activateWindow();  // as the window manager does when the dialogs close
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+    QVERIFY(window_->document()->table() == before.table);
+  }
+
   void theTableMenuListsTheOperations() {
     QMenu* table = nullptr;
     for (QAction* m : window_->menuBar()->actions())
@@ -91,7 +138,8 @@ class TestEditorTableOperations : public QObject {
     QStringList names;
     for (QAction* a : table->actions())
       if (!a->isSeparator()) names << QString(a->text()).remove('&');
-    QCOMPARE(names, QStringList({"Grow Class", "Shrink Class", "Clear Class", "Clear All"}));
+    QCOMPARE(names, QStringList({"Grow Class", "Shrink Class", "Clear Class", "Clear All",
+                                 "Copy Classes From..."}));
     for (QAction* a : table->actions())
       if (!a->isSeparator()) QVERIFY(!a->toolTip().isEmpty());
   }

@@ -129,6 +129,20 @@ int EditorDocument::clearAll() {
   return n;
 }
 
+ctab::Result<int> EditorDocument::copyClassesFrom(const ctab::TableDocument& source,
+                                                  const QString& sourceName,
+                                                  const std::vector<std::string>& names,
+                                                  ctab::ClassCopyMode mode) {
+  auto changes = ctab::copyClasses(doc_, source, names, mode);
+  if (!changes) return changes.error();
+  QStringList list;
+  for (const std::string& n : names)
+    list << QString::fromStdString(n);
+  const int n = static_cast<int>(changes->size());
+  pushEdit(std::move(changes.value()), tr("Copy %1 from %2").arg(list.join(", "), sourceName), 0);
+  return n;
+}
+
 void EditorDocument::pushEdit(ctab::ChangeList changes, const QString& text, int stroke) {
   if (changes.empty()) return;  // nothing changed: no empty step in the history
   undo_.push(new TableEditCommand(this, std::move(changes), text, stroke));

@@ -10,6 +10,7 @@
 #include <QString>
 #include <QUndoStack>
 
+#include "ctab/class_copy.h"
 #include "ctab/table_document.h"
 #include "ctab/table_io.h"
 
@@ -58,6 +59,10 @@ class EditorDocument : public QObject {
   int shrinkClass(int bit);  ///< the core's erosion by one cell
   int clearClass(int bit);   ///< the class removed from every cell
   int clearAll();            ///< every cell none
+  /// Classes copied by name from another table (the core's copyClasses).
+  ctab::Result<int> copyClassesFrom(const ctab::TableDocument& source, const QString& sourceName,
+                                    const std::vector<std::string>& names,
+                                    ctab::ClassCopyMode mode);
 
   // For the commands only: the document's state as redo and undo leave it.
   void applyFromCommand(const ctab::ChangeList& changes, bool forward);

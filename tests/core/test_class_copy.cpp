@@ -1,0 +1,73 @@
+// Copying classes between tables, against a slow reference that works on the names
+// of each cell's classes.
+#include <gtest/gtest.h>
+#include <random>
+#include <set>
+
+#include "ctab/class_copy.h"
+
+namespace ctab {
+namespace {
+
+TableDocument randomDocument(const std::string& classList, std::uint32_t seed) {
+  TableDocument doc;
+  doc.classes = ClassSet::fromList(classList).value();
+  std::mt19937 rng(seed);
+  const ClassBits mask = ClassBits((1u << doc.classes.size()) - 1);
+  for (std::uint32_t i = 0; i < std::uint32_t(kTableCells); i += 1 + rng() % 7) {
+    ClassBits v = ClassBits(rng() & mask);
+    if (rng() % 3) v &= ClassBits(v & -v);  // mostly single classes, some ambiguous
+    (void)doc.table.setCell(i, v);
+  }
+  return doc;
+}
+
+std::set<std::string> names(ClassBits bits, const ClassSet& set) {
+  std::set<std::string> out;
+  for (int i = 0; i < set.size(); ++i)
+    if (bits & (1u << i)) out.insert(set.at(i).name);
+  return out;
+}
+
+TEST(ClassCopy, MatchesANameByNameReferenceInBothModes) {
+  // The same classes in another order, and one the target lacks.
+  const TableDocument target = randomDocument("orange,yellow,green,white", 1);
+  const TableDocument source = randomDocument("white,green,pink,orange", 2);
+  EXPECT_EQ(sharedClassNames(target.classes, source.classes),
+            (std::vector<std::string>{"white", "green", "orange"}));
+  const std::vector<std::string> copied{"orange", "white"};
+  for (ClassCopyMode mode : {ClassCopyMode::Replace, ClassCopyMode::Add}) {
+    auto changes = copyClasses(target, source, copied, mode);
+    ASSERT_TRUE(changes.ok()) << changes.error().message;
+    ColorTable result = target.table;
+    result.apply(changes.value());
+    for (std::uint32_t i = 0; i < std::uint32_t(kTableCells); ++i) {
+      std::set<std::string> expected = names(target.table.cell(i), target.classes);
+      const std::set<std::string> from = names(source.table.cell(i), source.classes);
+      for (const std::string& n : copied) {
+        if (mode == ClassCopyMode::Replace) expected.erase(n);
+        if (from.count(n)) expected.insert(n);
+      }
+      ASSERT_EQ(names(result.cell(i), target.classes), expected) << "cell " << i;
+    }
+    // Changes list only cells that changed, so undoing restores the target exactly.
+    for (const CellChange& c : changes.value())
+      EXPECT_NE(c.before, c.after);
+    result.revert(changes.value());
+    EXPECT_TRUE(result == target.table);
+  }
+}
+
+TEST(ClassCopy, ANameMissingFromEitherTableIsAnError) {
+  const TableDocument target = randomDocument("orange,green", 3),
+                      source = randomDocument("orange,pink", 4);
+  auto missingInTarget = copyClasses(target, source, {"pink"}, ClassCopyMode::Replace);
+  ASSERT_FALSE(missingInTarget.ok());
+  EXPECT_NE(missingInTarget.error().message.find("'pink'"), std::string::npos);
+  auto missingInSource = copyClasses(target, source, {"green"}, ClassCopyMode::Add);
+  ASSERT_FALSE(missingInSource.ok());
+  EXPECT_NE(missingInSource.error().message.find("source"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ctab
