@@ -8,6 +8,7 @@ add_executable(ctab_core_tests
   core/test_compensation.cpp
   core/test_circle_fit.cpp
   core/test_class_copy.cpp
+  core/test_table_comparison.cpp
   core/test_correction_warp.cpp
   core/test_rolling_shutter_experiment.cpp
   core/test_color_detection_table.cpp
@@ -59,7 +60,9 @@ foreach(name test_editor_painting test_editor_window test_editor_motion test_edi
   add_executable(${name} ui/${name}.cpp ui/studio_test_support.h)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/ui)
   target_link_libraries(${name} PRIVATE ctab_ui Qt5::Test nlohmann_json::nlohmann_json)
-  target_compile_definitions(${name} PRIVATE CTAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_compile_definitions(${name} PRIVATE CTAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                             CTAB_BINARY="$<TARGET_FILE:ctab>")
+  add_dependencies(${name} ctab)
   add_test(NAME ui.${name} COMMAND ${name})
   set_tests_properties(ui.${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
   # The same tests on a real X server, where window activation and focus are real.

@@ -10,6 +10,7 @@ add_library(ctab_ui STATIC
   preview/segmentation_preview.cpp
   preview/stage_statistics.cpp
   preview/motion_preview.cpp
+  preview/comparison_preview.cpp
   panels/motion_panel.cpp
   render/class_overlay.cpp
   tools/brush_state.cpp
@@ -37,6 +38,7 @@ add_library(ctab_ui STATIC
   document/autosave.h
   preview/segmentation_preview.h
   preview/motion_preview.h
+  preview/comparison_preview.h
   panels/motion_panel.h
   tools/brush_state.h
   tools/image_brush_tool.h

@@ -21,12 +21,14 @@
 #include "panels/help_overlay.h"
 #include "panels/motion_panel.h"
 #include "panels/statistics_panel.h"
+#include "preview/comparison_preview.h"
 #include "preview/motion_preview.h"
 #include "preview/segmentation_preview.h"
 #include "tools/brush_state.h"
 #include "tools/image_brush_tool.h"
 #include "tools/slice_brush_tool.h"
 #include "views/image_canvas.h"
+#include "views/slice_canvas.h"
 #include "views/slice_panel.h"
 
 namespace studio {
@@ -43,6 +45,7 @@ MainWindow::MainWindow(QWidget* parent)
       slicePanel_(new SlicePanel(document_, brush_, this)),
       statistics_(new StatisticsPanel(preview_, this)),
       motion_(new MotionPreview(preview_, this)),
+      comparison_(new ComparisonPreview(document_, preview_, this)),
       motionPanel_(new MotionPanel(motion_, this)),
       strip_(new FrameStrip(frames_, this)),
       problems_(new QListWidget(this)),
@@ -111,6 +114,12 @@ MainWindow::MainWindow(QWidget* parent)
   });
 
   imageArea_->setMotion(motion_);
+  connect(comparison_, &ComparisonPreview::changed, this, [this] {
+    imageArea_->primary()->setMarks(comparison_->pixelOverlay());
+    slicePanel_->canvas()->setHighlighted(comparison_->active() ? &comparison_->differingCells()
+                                                                : nullptr);
+    a_.endCompare->setEnabled(comparison_->active());
+  });
   connect(motion_, &MotionPreview::changed, imageArea_, &ImageViewArea::refresh);
   connect(motion_, &MotionPreview::changed, this, [this] {
     // The corrected frame is shown beside the recorded one.

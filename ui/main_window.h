@@ -25,6 +25,7 @@ namespace studio {
 
 class Autosave;
 class BrushState;
+class ComparisonPreview;
 class ClassPalette;
 class EditorDocument;
 class FrameStrip;
@@ -46,6 +47,7 @@ class MainWindow : public QMainWindow {
   FrameLibrary* frames() const { return frames_; }
   SegmentationPreview* preview() const { return preview_; }
   MotionPreview* motion() const { return motion_; }
+  ComparisonPreview* comparison() const { return comparison_; }
   BrushState* brush() const { return brush_; }
   ImageViewArea* imageArea() const { return imageArea_; }
   SlicePanel* slicePanel() const { return slicePanel_; }
@@ -90,6 +92,7 @@ class MainWindow : public QMainWindow {
   void exportTable();
   void editMetadata();
   void copyClassesDialog();
+  void compareDialog();
   void addRecentFile(const QString& path);
   void rebuildRecentMenu();
   std::optional<RawFrameFormat> askRawFormat(const QString& folder, const QString& sample);
@@ -119,6 +122,7 @@ class MainWindow : public QMainWindow {
   SlicePanel* slicePanel_;
   StatisticsPanel* statistics_;
   MotionPreview* motion_;
+  ComparisonPreview* comparison_;
   MotionPanel* motionPanel_;
   FrameStrip* strip_;
   QListWidget* problems_;
@@ -142,7 +146,7 @@ class MainWindow : public QMainWindow {
     QAction *newTable, *open, *save, *saveAs, *importTable, *exportTable, *metadata, *quit;
     QAction *openFrames, *openFolder, *nextFrame, *previousFrame;
     QAction *undo, *redo;
-    QAction *growClass, *shrinkClass, *clearClass, *clearAll, *copyClasses;
+    QAction *growClass, *shrinkClass, *clearClass, *clearAll, *copyClasses, *compare, *endCompare;
     QAction *modeAdd, *modeReplace, *modeRemove, *modeErase;
     QAction *imageSmaller, *imageLarger, *colourSmaller, *colourLarger;
     QAction *viewOriginal, *viewRaw, *viewResolved, *viewBlobs, *viewSplit;

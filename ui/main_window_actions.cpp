@@ -16,6 +16,7 @@
 #include "main_window.h"
 #include "panels/class_palette.h"
 #include "panels/help_overlay.h"
+#include "preview/comparison_preview.h"
 #include "tools/brush_state.h"
 #include "views/image_canvas.h"
 #include "views/view_transform.h"
@@ -76,6 +77,12 @@ void MainWindow::createActions() {
       makeAction(tr("Copy Classes &From..."), {},
                  tr("Copy classes by name from another table (e.g. another camera's)"));
   connect(a_.copyClasses, &QAction::triggered, this, &MainWindow::copyClassesDialog);
+  a_.compare = makeAction(tr("Com&pare With..."), {},
+                          tr("Show the cells and pixels another table classifies differently"));
+  a_.endCompare = makeAction(tr("&End Comparison"), {}, tr("Hide the comparison"));
+  a_.endCompare->setEnabled(false);
+  connect(a_.compare, &QAction::triggered, this, &MainWindow::compareDialog);
+  connect(a_.endCompare, &QAction::triggered, comparison_, &ComparisonPreview::clear);
   connect(a_.growClass, &QAction::triggered, this,
           [this] { runTableOperation(tr("Grew"), &EditorDocument::growClass); });
   connect(a_.shrinkClass, &QAction::triggered, this,
@@ -202,6 +209,7 @@ void MainWindow::createMenusAndToolbars() {
   table->addAction(a_.clearAll);
   table->addSeparator();
   table->addAction(a_.copyClasses);
+  table->addActions({a_.compare, a_.endCompare});
   QMenu* brush = menuBar()->addMenu(tr("&Brush"));
   brush->addActions(a_.modes->actions());
   brush->addSeparator();

@@ -18,6 +18,7 @@
 #include "document/autosave.h"
 #include "document/editor_document.h"
 #include "main_window.h"
+#include "preview/comparison_preview.h"
 
 namespace studio {
 namespace {
@@ -191,6 +192,25 @@ void MainWindow::copyClassesDialog() {
   }
   statusBar()->showMessage(tr("Copied from %1: %n cell(s) changed", "", changed.value()).arg(name),
                            6000);
+}
+
+void MainWindow::compareDialog() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Compare with"), QString(),
+                                                    tr("Colour tables (*.ctab *.c64 *.cdt)"));
+  if (path.isEmpty()) return;
+  auto other = ctab::loadTable(path.toStdString());
+  if (!other) {
+    showError(QString::fromStdString(other.error().message));
+    return;
+  }
+  comparison_->compareWith(other.value(), QFileInfo(path).fileName());
+  QMessageBox box(QMessageBox::Information, tr("Compared with %1").arg(QFileInfo(path).fileName()),
+                  comparison_->summary(), QMessageBox::Ok, this);
+  box.setObjectName("comparisonBox");
+  box.setInformativeText(
+      tr("Differing cells are outlined in magenta in the colour space, and the "
+         "frame's pixels whose class would change are magenta."));
+  box.exec();
 }
 
 void MainWindow::addRecentFile(const QString& path) {

@@ -3,6 +3,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "ctab/table_comparison.h"
 #include "ctab/table_io.h"
 
 #include "command.h"
@@ -22,20 +23,17 @@ int runDiff(const DiffOptions& options) {
   if (!a) return fail(a.error().message);
   auto b = loadTable(options.b);
   if (!b) return fail(b.error().message);
-  const ChangeList changes = diff(a->table, b->table);
-  // Per class bit: cells that gain it and cells that lose it from A to B.
-  std::uint32_t gained[kMaxClasses] = {}, lost[kMaxClasses] = {};
-  for (const CellChange& c : changes)
-    for (int k = 0; k < kMaxClasses; ++k) {
-      const bool before = c.before & (1u << k), after = c.after & (1u << k);
-      gained[k] += after && !before;
-      lost[k] += before && !after;
-    }
+  const TableComparison comparison = compareTables(a->table, b->table);
+  const ChangeList& changes = comparison.changes;
+  const auto& gained = comparison.gained;
+  const auto& lost = comparison.lost;
   const ClassSet& names = b->classes.size() >= a->classes.size() ? b->classes : a->classes;
   if (options.json) {
     nlohmann::ordered_json classes = nlohmann::ordered_json::array();
     for (int k = 0; k < names.size(); ++k)
-      classes.push_back({{"class", names.at(k).name}, {"gained", gained[k]}, {"lost", lost[k]}});
+      classes.push_back({{"class", names.at(k).name},
+                         {"gained", gained[std::size_t(k)]},
+                         {"lost", lost[std::size_t(k)]}});
     nlohmann::ordered_json out = {{"a", options.a},
                                   {"b", options.b},
                                   {"changed_cells", changes.size()},
@@ -43,14 +41,14 @@ int runDiff(const DiffOptions& options) {
                                   {"classes", classes}};
     std::printf("%s\n", out.dump(2).c_str());
   } else {
-    std::printf("%zu of %d cells differ\n", changes.size(), kTableCells);
+    const std::string text = describeComparison(comparison, names);
+    const std::size_t firstLine = text.find('\n') + 1;
+    std::printf("%s", text.substr(0, firstLine).c_str());
     if (a->classes != b->classes)
       std::printf("class sets differ: %s / %s\n",
                   a->classes.describe(a->classes.validBits()).c_str(),
                   b->classes.describe(b->classes.validBits()).c_str());
-    for (int k = 0; k < names.size(); ++k)
-      if (gained[k] || lost[k])
-        std::printf("  %-12s +%u -%u cells\n", names.at(k).name.c_str(), gained[k], lost[k]);
+    std::printf("%s", text.substr(firstLine).c_str());
   }
   return changes.empty() && a->classes == b->classes ? kExitOk : kExitDiffer;
 }

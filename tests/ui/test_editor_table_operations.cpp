@@ -5,17 +5,23 @@
 #include <QDialogButtonBox>
 #include <QFileDialog>
 #include <QMenuBar>
+#include <QMessageBox>
+#include <QProcess>
 #include <QPushButton>
 #include <QRadioButton>
 #include <QStatusBar>
 #include <QUndoStack>
 
 #include "ctab/class_copy.h"
+#include "ctab/table_comparison.h"
 #include "ctab/table_io.h"
 
 #include "document/editor_document.h"
+#include "preview/comparison_preview.h"
 #include "studio_test_support.h"
 #include "tools/brush_state.h"
+#include "views/image_canvas.h"
+#include "views/image_view_area.h"
 
 using namespace studio;
 using namespace studio::test;
@@ -130,6 +136,60 @@ class TestEditorTableOperations : public QObject {
     QVERIFY(window_->document()->table() == before.table);
   }
 
+  void compareWithAnotherTableAsCtabDiffDoes() {
+    QTemporaryDir dir;
+    auto other = ctab::loadTable(sourcePath("resources/default.ctab").toStdString());
+    QVERIFY(other.ok());
+    (void)other->table.grow(0);
+    (void)other->table.clearEverywhere(1 << 5);
+    const QString otherPath = dir.filePath("other.ctab"), minePath = dir.filePath("mine.ctab");
+    QVERIFY(ctab::saveTable(otherPath.toStdString(), other.value()).ok());
+    QVERIFY(ctab::saveTable(minePath.toStdString(), window_->document()->content()).ok());
+    window_->openFrames({sourcePath("sample_images/scene_001.png")});
+    settle(*window_);
+    QString summary;
+    answerNextDialog([otherPath, &summary](QWidget* modal) {
+      auto* files = qobject_cast<QFileDialog*>(modal);
+      QVERIFY(files);
+      files->selectFile(otherPath);
+      answerNextDialog([&summary](QWidget* box) {
+        summary = qobject_cast<QMessageBox*>(box)->text();
+        box->close();
+      });
+      static_cast<QDialog*>(files)->accept();
+    });
+    action("Compare With...")->trigger();
+    // The same report as ctab diff gives for the two files.
+    QProcess diff;
+    diff.start(QStringLiteral(CTAB_BINARY), {"diff", minePath, otherPath});
+    QVERIFY(diff.waitForFinished(30000));
+    QCOMPARE(diff.exitCode(), 1);
+    QCOMPARE(summary, QString::fromUtf8(diff.readAllStandardOutput()));
+    // The differing cells outlined in the slice, the changing pixels marked.
+    const auto comparison = ctab::compareTables(window_->document()->table(), other->table);
+    const auto& cells = window_->comparison()->differingCells();
+    std::size_t outlined = 0;
+    for (std::uint8_t c : cells)
+      outlined += c;
+    QCOMPARE(outlined, comparison.changes.size());
+    const ctab::ClassImage mask = ctab::differingPixels(window_->frames()->current()->view(),
+                                                        window_->document()->table(), other->table);
+    const QImage marks = window_->imageArea()->primary()->marks();
+    QCOMPARE(marks.size(), QSize(mask.width, mask.height));
+    int marked = 0;
+    for (int y = 0; y < mask.height; ++y)
+      for (int x = 0; x < mask.width; ++x) {
+        QCOMPARE(qAlpha(marks.pixel(x, y)) > 0, mask.at(x, y) != 0);
+        marked += mask.at(x, y);
+      }
+    QVERIFY(marked > 100);  // the field's green differs
+    // It follows edits, and ends.
+    action("Clear All")->trigger();
+    QVERIFY(window_->comparison()->summary() != summary);
+    action("End Comparison")->trigger();
+    QVERIFY(window_->imageArea()->primary()->marks().isNull());
+  }
+
   void theTableMenuListsTheOperations() {
     QMenu* table = nullptr;
     for (QAction* m : window_->menuBar()->actions())
@@ -139,7 +199,7 @@ class TestEditorTableOperations : public QObject {
     for (QAction* a : table->actions())
       if (!a->isSeparator()) names << QString(a->text()).remove('&');
     QCOMPARE(names, QStringList({"Grow Class", "Shrink Class", "Clear Class", "Clear All",
-                                 "Copy Classes From..."}));
+                                 "Copy Classes From...", "Compare With...", "End Comparison"}));
     for (QAction* a : table->actions())
       if (!a->isSeparator()) QVERIFY(!a->toolTip().isEmpty());
   }

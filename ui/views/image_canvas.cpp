@@ -81,6 +81,7 @@ void ImageCanvas::paintEvent(QPaintEvent*) {
     painter.drawImage(QPointF(0, 0), overlay_);
     painter.setOpacity(1.0);
   }
+  if (!marks_.isNull()) painter.drawImage(QPointF(0, 0), marks_);
   painter.resetTransform();
   painter.setRenderHint(QPainter::Antialiasing, true);
   if (blobs_ && classes_) paintBlobs(painter);
@@ -95,6 +96,11 @@ void ImageCanvas::paintEvent(QPaintEvent*) {
     painter.setPen(QPen(Qt::white, 1));
     painter.drawEllipse(centre, r, r);
   }
+}
+
+void ImageCanvas::setMarks(const QImage& marks) {
+  marks_ = marks;
+  update();
 }
 
 void ImageCanvas::setCentroidShifts(const std::vector<CentroidShift>* shifts, int minArea) {

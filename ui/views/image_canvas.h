@@ -28,6 +28,9 @@ class ImageCanvas : public QWidget {
   void setImage(const QImage& image);
   void setOverlay(const QImage& overlay);  ///< a null image shows none
   void setOverlayOpacity(double opacity);
+  /// A layer over the overlay, always opaque where set (a comparison's changed pixels).
+  void setMarks(const QImage& marks);
+  const QImage& marks() const { return marks_; }
   void setBlobs(const std::vector<ctab::Blob>* blobs, const ctab::ClassSet* classes, int minArea);
   /// Lines from recorded to corrected blob centroids (null: none), drawn over the frame.
   void setCentroidShifts(const std::vector<CentroidShift>* shifts, int minArea);
@@ -61,7 +64,7 @@ class ImageCanvas : public QWidget {
   void reportHover(QPointF viewPos);
 
   ViewTransform* transform_;
-  QImage image_, overlay_;
+  QImage image_, overlay_, marks_;
   double overlayOpacity_ = 0.85;
   const std::vector<ctab::Blob>* blobs_ = nullptr;
   const ctab::ClassSet* classes_ = nullptr;

@@ -49,6 +49,11 @@ void SliceCanvas::setHistogram(const std::vector<std::uint32_t>* counts) {
   update();
 }
 
+void SliceCanvas::setHighlighted(const std::vector<std::uint8_t>* cells) {
+  highlighted_ = cells;
+  update();
+}
+
 void SliceCanvas::rebuildTrueColours() {
   // The colour at each cell's centre, converted by the core's BT.601 equations.
   std::vector<std::uint8_t> ycbcr(static_cast<std::size_t>(kSide) * kSide * 3);
@@ -124,6 +129,15 @@ void SliceCanvas::paintEvent(QPaintEvent*) {
         painter.setPen(QPen(QColor(255, 255, 255, 230), std::max(0.6, cell * 0.05)));
         painter.drawEllipse(r.center(), radius, radius);
       }
+  }
+  // Cells a compared table classifies differently.
+  if (highlighted_ && !highlighted_->empty()) {
+    painter.setBrush(Qt::NoBrush);
+    painter.setPen(QPen(QColor(255, 0, 255), std::max(1.0, cell * 0.15)));
+    for (int cb = 0; cb < kSide; ++cb)
+      for (int cr = 0; cr < kSide; ++cr)
+        if ((*highlighted_)[ctab::cellIndex(ctab::CellCoord{level_, cb, cr})])
+          painter.drawRect(cellRect(cb, cr).adjusted(1, 1, -1, -1));
   }
   // The brush's footprint under the cursor.
   if (hoverCell_) {

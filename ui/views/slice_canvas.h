@@ -4,11 +4,12 @@
 // Cb runs left to right, Cr bottom to top.
 #pragma once
 
-#include <QImage>
-#include <QWidget>
 #include <cstdint>
 #include <optional>
 #include <vector>
+
+#include <QImage>
+#include <QWidget>
 
 namespace studio {
 
@@ -27,6 +28,9 @@ class SliceCanvas : public QWidget {
   /// Pixel counts per table cell of the current frame (nullptr: no marks); the
   /// caller keeps them alive.
   void setHistogram(const std::vector<std::uint32_t>* counts);
+  /// Cells outlined in magenta (per cell index, non-zero: outlined), e.g. where a
+  /// compared table differs; null for none.
+  void setHighlighted(const std::vector<std::uint8_t>* cells);
   void setTool(CanvasTool* tool) { tool_ = tool; }
 
   /// The view rectangle of cell (cb, cr).
@@ -61,6 +65,7 @@ class SliceCanvas : public QWidget {
   double classOpacity_ = 0.6;
   QImage trueColours_;  ///< 64x64, the colour at each cell's centre
   const std::vector<std::uint32_t>* histogram_ = nullptr;
+  const std::vector<std::uint8_t>* highlighted_ = nullptr;
   std::optional<QPoint> hoverCell_;
   bool toolActive_ = false;
 };

@@ -1,0 +1,57 @@
+#include "preview/comparison_preview.h"
+
+#include "document/editor_document.h"
+#include "document/frame_library.h"
+#include "preview/segmentation_preview.h"
+
+namespace studio {
+
+ComparisonPreview::ComparisonPreview(EditorDocument* document, SegmentationPreview* preview,
+                                     QObject* parent)
+    : QObject(parent), document_(document), preview_(preview) {
+  connect(document_, &EditorDocument::tableChanged, this, [this] {
+    if (active()) recompute();
+  });
+  connect(preview_, &SegmentationPreview::updated, this, [this] {
+    if (active()) recompute();
+  });
+}
+
+void ComparisonPreview::compareWith(const ctab::TableDocument& other, const QString& name) {
+  other_ = other;
+  name_ = name;
+  recompute();
+}
+
+void ComparisonPreview::clear() {
+  other_.reset();
+  comparison_ = {};
+  cells_.clear();
+  overlay_ = QImage();
+  emit changed();
+}
+
+QString ComparisonPreview::summary() const {
+  return QString::fromStdString(ctab::describeComparison(comparison_, document_->classes()));
+}
+
+void ComparisonPreview::recompute() {
+  comparison_ = ctab::compareTables(document_->table(), other_->table);
+  cells_.assign(std::size_t(ctab::kTableCells), 0);
+  for (const ctab::CellChange& c : comparison_.changes)
+    cells_[c.index] = 1;
+  overlay_ = QImage();
+  if (const Frame* frame = preview_->frame()) {
+    const ctab::ClassImage mask =
+        ctab::differingPixels(frame->view(), document_->table(), other_->table);
+    overlay_ = QImage(mask.width, mask.height, QImage::Format_ARGB32);
+    for (int y = 0; y < mask.height; ++y) {
+      auto* line = reinterpret_cast<QRgb*>(overlay_.scanLine(y));
+      for (int x = 0; x < mask.width; ++x)
+        line[x] = mask.at(x, y) ? qRgba(255, 0, 255, 255) : qRgba(0, 0, 0, 0);
+    }
+  }
+  emit changed();
+}
+
+}  // namespace studio

@@ -1,0 +1,53 @@
+// The document compared with another table, as `ctab diff` compares them: the cells
+// that differ (highlighted in the slice view) and the current frame's pixels whose
+// class would change (an overlay on the image). It follows every edit.
+#pragma once
+
+#include <optional>
+
+#include <QImage>
+#include <QObject>
+#include <QString>
+
+#include "ctab/table_comparison.h"
+#include "ctab/table_document.h"
+
+namespace studio {
+
+class EditorDocument;
+class SegmentationPreview;
+
+class ComparisonPreview : public QObject {
+  Q_OBJECT
+ public:
+  ComparisonPreview(EditorDocument* document, SegmentationPreview* preview,
+                    QObject* parent = nullptr);
+
+  void compareWith(const ctab::TableDocument& other, const QString& name);
+  void clear();
+  bool active() const { return other_.has_value(); }
+  const QString& name() const { return name_; }
+  const ctab::TableComparison& comparison() const { return comparison_; }
+  /// ctab diff's text for the two tables.
+  QString summary() const;
+  /// Magenta where the frame's pixels would change class (null when inactive).
+  const QImage& pixelOverlay() const { return overlay_; }
+  /// Per cell index: 1 where the tables differ (empty when inactive).
+  const std::vector<std::uint8_t>& differingCells() const { return cells_; }
+
+ signals:
+  void changed();
+
+ private:
+  void recompute();
+
+  EditorDocument* document_;
+  SegmentationPreview* preview_;
+  std::optional<ctab::TableDocument> other_;
+  QString name_;
+  ctab::TableComparison comparison_;
+  std::vector<std::uint8_t> cells_;
+  QImage overlay_;
+};
+
+}  // namespace studio
