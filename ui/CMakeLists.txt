@@ -21,6 +21,7 @@ add_library(ctab_ui STATIC
   views/image_view_area.cpp
   views/slice_canvas.cpp
   views/slice_panel.cpp
+  views/slice_overview.cpp
   panels/class_palette.cpp
   panels/statistics_panel.cpp
   panels/frame_strip.cpp
@@ -48,6 +49,7 @@ add_library(ctab_ui STATIC
   views/image_view_area.h
   views/slice_canvas.h
   views/slice_panel.h
+  views/slice_overview.h
   panels/class_palette.h
   panels/statistics_panel.h
   panels/frame_strip.h

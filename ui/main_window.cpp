@@ -29,6 +29,7 @@
 #include "tools/slice_brush_tool.h"
 #include "views/image_canvas.h"
 #include "views/slice_canvas.h"
+#include "views/slice_overview.h"
 #include "views/slice_panel.h"
 
 namespace studio {
@@ -43,6 +44,7 @@ MainWindow::MainWindow(QWidget* parent)
       imageTool_(new ImageBrushTool(document_, frames_, brush_, this)),
       imageArea_(new ImageViewArea(preview_, this)),
       slicePanel_(new SlicePanel(document_, brush_, this)),
+      overview_(new SliceOverview(document_, this)),
       statistics_(new StatisticsPanel(preview_, this)),
       motion_(new MotionPreview(preview_, this)),
       comparison_(new ComparisonPreview(document_, preview_, this)),
@@ -114,6 +116,11 @@ MainWindow::MainWindow(QWidget* parent)
   });
 
   imageArea_->setMotion(motion_);
+  connect(overview_, &SliceOverview::levelChosen, this, [this](int level) {
+    slicePanel_->setLevel(level);
+    sliceDock_->raise();  // open it in the colour-space view
+  });
+  connect(slicePanel_, &SlicePanel::levelChanged, overview_, &SliceOverview::setCurrentLevel);
   connect(comparison_, &ComparisonPreview::changed, this, [this] {
     imageArea_->primary()->setMarks(comparison_->pixelOverlay());
     slicePanel_->canvas()->setHighlighted(comparison_->active() ? &comparison_->differingCells()
@@ -150,6 +157,9 @@ void MainWindow::createDocks() {
   sliceDock_ = dock(slicePanel_, tr("Colour space"), "sliceDock", Qt::RightDockWidgetArea);
   statisticsDock_ = dock(statistics_, tr("Statistics"), "statisticsDock", Qt::RightDockWidgetArea);
   motionDock_ = dock(motionPanel_, tr("Motion"), "motionDock", Qt::RightDockWidgetArea);
+  overviewDock_ = dock(overview_, tr("All levels"), "overviewDock", Qt::RightDockWidgetArea);
+  tabifyDockWidget(sliceDock_, overviewDock_);
+  sliceDock_->raise();
   tabifyDockWidget(statisticsDock_, motionDock_);
   statisticsDock_->raise();
   framesDock_ = dock(strip_, tr("Frames"), "framesDock", Qt::BottomDockWidgetArea);

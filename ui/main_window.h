@@ -34,6 +34,7 @@ class ImageBrushTool;
 class MotionPanel;
 class MotionPreview;
 class SegmentationPreview;
+class SliceOverview;
 class SlicePanel;
 class StatisticsPanel;
 
@@ -51,6 +52,7 @@ class MainWindow : public QMainWindow {
   BrushState* brush() const { return brush_; }
   ImageViewArea* imageArea() const { return imageArea_; }
   SlicePanel* slicePanel() const { return slicePanel_; }
+  SliceOverview* overview() const { return overview_; }
   HelpOverlay* helpOverlay() const { return help_; }
   QLabel* hoverLabel() const { return hoverLabel_; }
 
@@ -120,6 +122,7 @@ class MainWindow : public QMainWindow {
   ImageBrushTool* imageTool_;
   ImageViewArea* imageArea_;
   SlicePanel* slicePanel_;
+  SliceOverview* overview_;
   StatisticsPanel* statistics_;
   MotionPreview* motion_;
   ComparisonPreview* comparison_;
@@ -134,6 +137,7 @@ class MainWindow : public QMainWindow {
   QSlider* opacity_;
   QSpinBox* minBlobArea_;
   QDockWidget* sliceDock_ = nullptr;
+  QDockWidget* overviewDock_ = nullptr;
   QDockWidget* statisticsDock_ = nullptr;
   QDockWidget* motionDock_ = nullptr;
   QDockWidget* framesDock_ = nullptr;

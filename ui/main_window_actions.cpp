@@ -222,7 +222,8 @@ void MainWindow::createMenusAndToolbars() {
   view->addSeparator();
   view->addActions({a_.fit, a_.actualSize, a_.zoomIn, a_.zoomOut});
   QMenu* panels = view->addMenu(tr("&Panels"));
-  for (QDockWidget* dock : {sliceDock_, statisticsDock_, motionDock_, framesDock_, problemsDock_})
+  for (QDockWidget* dock :
+       {sliceDock_, overviewDock_, statisticsDock_, motionDock_, framesDock_, problemsDock_})
     panels->addAction(dock->toggleViewAction());
   menuBar()->addMenu(tr("&Help"))->addAction(a_.help);
 

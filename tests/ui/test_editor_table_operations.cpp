@@ -3,6 +3,7 @@
 // changed, and undoes in one step.
 #include <QCheckBox>
 #include <QDialogButtonBox>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -22,6 +23,8 @@
 #include "tools/brush_state.h"
 #include "views/image_canvas.h"
 #include "views/image_view_area.h"
+#include "views/slice_overview.h"
+#include "views/slice_panel.h"
 
 using namespace studio;
 using namespace studio::test;
@@ -188,6 +191,33 @@ class TestEditorTableOperations : public QObject {
     QVERIFY(window_->comparison()->summary() != summary);
     action("End Comparison")->trigger();
     QVERIFY(window_->imageArea()->primary()->marks().isNull());
+  }
+
+  void theOverviewShowsEveryLevelAndOpensOneOnAClick() {
+    auto* dock = window_->findChild<QDockWidget*>("overviewDock");
+    QVERIFY(dock);
+    dock->raise();
+    settle(*window_);
+    SliceOverview* overview = window_->overview();
+    QVERIFY(overview->isVisible());
+    // Each tile is its level's cells in their class colours (Cr upwards).
+    const ctab::ColorTable& table = window_->document()->table();
+    for (int level : {10, 30, 45})
+      for (int cb = 0; cb < 64; cb += 9)
+        for (int cr = 0; cr < 64; cr += 7) {
+          const ctab::ClassBits cell = table.cell(ctab::CellCoord{level, cb, cr});
+          const QRgb shown = overview->tile(level).pixel(cb, 63 - cr);
+          QCOMPARE(qAlpha(shown) > 0, cell != 0);
+        }
+    // A click on level 40 opens it in the colour-space view.
+    QTest::mouseClick(overview, Qt::LeftButton, Qt::NoModifier, overview->tileRect(40).center());
+    settle(*window_);
+    QCOMPARE(window_->slicePanel()->level(), 40);
+    QVERIFY(window_->slicePanel()->isVisible());
+    // It follows edits.
+    action("Clear All")->trigger();
+    for (int cb = 0; cb < 64; cb += 5)
+      QCOMPARE(qAlpha(overview->tile(30).pixel(cb, 20)), 0);
   }
 
   void theTableMenuListsTheOperations() {
