@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 
 #include <QApplication>
 #include <QDir>
@@ -39,6 +40,16 @@ inline void isolateSettings() {
                      QDir(home.path()).filePath("settings"));
   QApplication::setOrganizationName("ColortableStudioTests");
   QApplication::setApplicationName("ctab-studio-tests");
+}
+
+/// A main window at the size the tests assume, shown and asked to activate (what a
+/// window manager does; Xvfb has none). Wait with QTest::qWaitForWindowActive.
+inline std::unique_ptr<MainWindow> showMainWindow() {
+  auto window = std::make_unique<MainWindow>();
+  window->resize(1280, 800);
+  window->show();
+  window->activateWindow();
+  return window;
 }
 
 /// The view position of the centre of image pixel (x, y).

@@ -61,10 +61,7 @@ class TestEditorMotion : public QObject {
     QVERIFY(f.open(QIODevice::WriteOnly));
     f.write(QByteArray::fromStdString(j.dump()));
     f.close();
-    window_ = std::make_unique<MainWindow>();
-    window_->resize(1280, 800);
-    window_->show();
-    window_->activateWindow();
+    window_ = showMainWindow();
     QVERIFY(QTest::qWaitForWindowActive(window_.get()));
     QVERIFY(window_->openTable(sourcePath("resources/default.ctab")));
     window_->openFrames({dir_.path()});

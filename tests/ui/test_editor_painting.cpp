@@ -64,10 +64,7 @@ class TestEditorPainting : public QObject {
     QVERIFY(doc.ok());
     doc->table.clearEverywhere(1);
     QVERIFY(ctab::saveTable(tablePath_.toStdString(), doc.value()).ok());
-    window_ = std::make_unique<MainWindow>();
-    window_->resize(1280, 800);
-    window_->show();
-    window_->activateWindow();  // what a window manager does; Xvfb has none
+    window_ = showMainWindow();
     QVERIFY(QTest::qWaitForWindowActive(window_.get()));
     QVERIFY(window_->openTable(tablePath_));
     window_->openFrames({sourcePath("sample_images/scene_001.png")});

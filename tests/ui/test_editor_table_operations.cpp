@@ -60,10 +60,7 @@ class TestEditorTableOperations : public QObject {
  private slots:
   void init() {
     isolateSettings();
-    window_ = std::make_unique<MainWindow>();
-    window_->resize(1280, 800);
-    window_->show();
-    window_->activateWindow();
+    window_ = showMainWindow();
     QVERIFY(QTest::qWaitForWindowActive(window_.get()));
     QVERIFY(window_->openTable(sourcePath("resources/default.ctab")));
   }

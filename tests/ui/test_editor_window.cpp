@@ -75,10 +75,7 @@ class TestEditorWindow : public QObject {
   std::unique_ptr<MainWindow> window_;
 
   void openWindow() {
-    window_ = std::make_unique<MainWindow>();
-    window_->resize(1280, 800);
-    window_->show();
-    window_->activateWindow();
+    window_ = showMainWindow();
     QVERIFY(QTest::qWaitForWindowActive(window_.get()));
   }
   void closeWindow() {
