@@ -9,18 +9,21 @@ namespace studio {
 ComparisonPreview::ComparisonPreview(EditorDocument* document, SegmentationPreview* preview,
                                      QObject* parent)
     : QObject(parent), document_(document), preview_(preview) {
+  // Cells follow the table at once; pixels follow the preview, which re-segments
+  // after every edit and frame change anyway.
   connect(document_, &EditorDocument::tableChanged, this, [this] {
-    if (active()) recompute();
+    if (active()) recomputeCells();
   });
   connect(preview_, &SegmentationPreview::updated, this, [this] {
-    if (active()) recompute();
+    if (active()) recomputePixels();
   });
 }
 
 void ComparisonPreview::compareWith(const ctab::TableDocument& other, const QString& name) {
   other_ = other;
   name_ = name;
-  recompute();
+  recomputeCells();
+  recomputePixels();
 }
 
 void ComparisonPreview::clear() {
@@ -35,11 +38,15 @@ QString ComparisonPreview::summary() const {
   return QString::fromStdString(ctab::describeComparison(comparison_, document_->classes()));
 }
 
-void ComparisonPreview::recompute() {
+void ComparisonPreview::recomputeCells() {
   comparison_ = ctab::compareTables(document_->table(), other_->table);
   cells_.assign(std::size_t(ctab::kTableCells), 0);
   for (const ctab::CellChange& c : comparison_.changes)
     cells_[c.index] = 1;
+  emit changed();
+}
+
+void ComparisonPreview::recomputePixels() {
   overlay_ = QImage();
   if (const Frame* frame = preview_->frame()) {
     const ctab::ClassImage mask =

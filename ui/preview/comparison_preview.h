@@ -39,7 +39,8 @@ class ComparisonPreview : public QObject {
   void changed();
 
  private:
-  void recompute();
+  void recomputeCells();
+  void recomputePixels();
 
   EditorDocument* document_;
   SegmentationPreview* preview_;
