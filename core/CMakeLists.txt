@@ -33,6 +33,7 @@ add_library(ctab_core STATIC
   src/ball_measurement.cpp
   src/motion_file.cpp
   src/class_copy.cpp
+  src/class_edit.cpp
   src/table_comparison.cpp
   src/experiment/rolling_shutter_scene.cpp
   src/experiment/rolling_shutter_experiment.cpp

@@ -8,6 +8,7 @@ add_executable(ctab_core_tests
   core/test_compensation.cpp
   core/test_circle_fit.cpp
   core/test_class_copy.cpp
+  core/test_class_edit.cpp
   core/test_table_comparison.cpp
   core/test_correction_warp.cpp
   core/test_rolling_shutter_experiment.cpp

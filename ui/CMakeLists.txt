@@ -16,6 +16,7 @@ add_library(ctab_ui STATIC
   tools/brush_state.cpp
   tools/image_brush_tool.cpp
   tools/slice_brush_tool.cpp
+  tools/cdt_edge_tool.cpp
   views/view_transform.cpp
   views/image_canvas.cpp
   views/image_view_area.cpp
@@ -44,6 +45,7 @@ add_library(ctab_ui STATIC
   tools/brush_state.h
   tools/image_brush_tool.h
   tools/slice_brush_tool.h
+  tools/cdt_edge_tool.h
   views/view_transform.h
   views/image_canvas.h
   views/image_view_area.h

@@ -40,12 +40,6 @@ constexpr std::array<Rgb, kMaxClasses> kPalette{{{230, 25, 75},
                                                  {70, 240, 240},
                                                  {240, 50, 230}}};
 
-Rgb colorForName(std::string_view name, int bit) {
-  for (const auto& known : kKnownColors)
-    if (name == known.name) return known.color;
-  return kPalette[static_cast<std::size_t>(bit) % kPalette.size()];
-}
-
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
     s.remove_prefix(1);
@@ -55,6 +49,12 @@ std::string_view trim(std::string_view s) {
 }
 
 }  // namespace
+
+Rgb defaultColorFor(std::string_view name, int bit) {
+  for (const auto& known : kKnownColors)
+    if (name == known.name) return known.color;
+  return kPalette[static_cast<std::size_t>(bit) % kPalette.size()];
+}
 
 std::string toHex(Rgb c) {
   char buf[8];
@@ -115,7 +115,7 @@ Result<ClassSet> ClassSet::fromNames(const std::vector<std::string>& names) {
                  std::to_string(kMaxClasses) + " fit in a cell's byte"};
   ClassSet set;
   for (const auto& name : names) {
-    Status added = set.add({name, colorForName(name, set.size())});
+    Status added = set.add({name, defaultColorFor(name, set.size())});
     if (!added) return added.error();
   }
   return set;

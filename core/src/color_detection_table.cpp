@@ -15,6 +15,25 @@ void cellRangeMeeting(int lo, int hi, int& first, int& last) {
 
 }  // namespace
 
+CdtRect moveEdge(CdtRect rect, CdtEdge edge, int value) {
+  const auto to8 = [](int v) { return static_cast<std::uint8_t>(v); };
+  switch (edge) {
+    case CdtEdge::CbMin:
+      rect.cbMin = to8(std::clamp(value, 0, int(rect.cbMax)));
+      break;
+    case CdtEdge::CbMax:
+      rect.cbMax = to8(std::clamp(value, int(rect.cbMin), 255));
+      break;
+    case CdtEdge::CrMin:
+      rect.crMin = to8(std::clamp(value, 0, int(rect.crMax)));
+      break;
+    case CdtEdge::CrMax:
+      rect.crMax = to8(std::clamp(value, int(rect.crMin), 255));
+      break;
+  }
+  return rect;
+}
+
 ColorDetectionTable::ColorDetectionTable(ClassSet classes) : classes_(std::move(classes)) {}
 
 ColorDetectionTable ColorDetectionTable::fromColors(ClassSet classes, int classIndex,
@@ -72,13 +91,49 @@ void ColorDetectionTable::addColor(int classIndex, Ycbcr colour) {
 }
 
 bool ColorDetectionTable::deleteColor(int classIndex, Ycbcr colour) {
-  auto& slot = rects_.at(static_cast<std::size_t>(classIndex))[cdtLevel(colour.y)];
-  if (!slot || !slot->contains(colour.cb, colour.cr)) return false;
+  return deleteRange(classIndex, cdtLevel(colour.y),
+                     CdtRect{colour.cb, colour.cb, colour.cr, colour.cr});
+}
+
+namespace {
+CdtRect cellRange(std::uint32_t cell) {
+  const CellCoord c = cellCoord(cell);
+  const auto lo = [](int v) { return static_cast<std::uint8_t>(v * kCellWidth); };
+  const auto hi = [](int v) { return static_cast<std::uint8_t>(v * kCellWidth + kCellWidth - 1); };
+  return CdtRect{lo(c.cb), hi(c.cb), lo(c.cr), hi(c.cr)};
+}
+int cellLevel(std::uint32_t cell) {
+  return cellCoord(cell).y / (kTableSide / kCdtLevels);
+}
+bool meets(const CdtRect& a, const CdtRect& b) {
+  return a.cbMin <= b.cbMax && b.cbMin <= a.cbMax && a.crMin <= b.crMax && b.crMin <= a.crMax;
+}
+}  // namespace
+
+void ColorDetectionTable::addCell(int classIndex, std::uint32_t cell) {
+  const CdtRect range = cellRange(cell);
+  const auto& slot = rects_.at(static_cast<std::size_t>(classIndex))[cellLevel(cell)];
+  // The range's colour nearest to the rectangle: each coordinate clamped into the range.
+  const std::uint8_t cb = slot ? std::clamp(slot->cbMin, range.cbMin, range.cbMax) : range.cbMin;
+  const std::uint8_t cr = slot ? std::clamp(slot->crMin, range.crMin, range.crMax) : range.crMin;
+  const std::uint8_t y = static_cast<std::uint8_t>(cellCoord(cell).y * kCellWidth);
+  addColor(classIndex, Ycbcr{y, cb, cr});
+}
+
+bool ColorDetectionTable::deleteCell(int classIndex, std::uint32_t cell) {
+  return deleteRange(classIndex, cellLevel(cell), cellRange(cell));
+}
+
+bool ColorDetectionTable::deleteRange(int classIndex, int level, const CdtRect& range) {
+  auto& slot = rects_.at(static_cast<std::size_t>(classIndex)).at(static_cast<std::size_t>(level));
+  if (!slot || !meets(*slot, range)) return false;
   const CdtRect r = *slot;
-  const int cb = colour.cb, cr = colour.cr;
-  // The four cuts, in tie-breaking order, with the area each keeps.
-  const int keptArea[4] = {(r.cbMax - cb) * r.height(), (cb - r.cbMin) * r.height(),
-                           r.width() * (r.crMax - cr), r.width() * (cr - r.crMin)};
+  // The four cuts, in tie-breaking order, with the area each keeps (none where the
+  // range reaches the rectangle's side).
+  const int keptArea[4] = {std::max(0, r.cbMax - range.cbMax) * r.height(),
+                           std::max(0, range.cbMin - r.cbMin) * r.height(),
+                           r.width() * std::max(0, r.crMax - range.crMax),
+                           r.width() * std::max(0, range.crMin - r.crMin)};
   const int best = static_cast<int>(std::max_element(keptArea, keptArea + 4) - keptArea);
   if (keptArea[best] == 0) {
     slot.reset();
@@ -87,16 +142,16 @@ bool ColorDetectionTable::deleteColor(int classIndex, Ycbcr colour) {
   CdtRect cut = r;
   switch (best) {
     case 0:
-      cut.cbMin = static_cast<std::uint8_t>(cb + 1);
+      cut.cbMin = static_cast<std::uint8_t>(range.cbMax + 1);
       break;
     case 1:
-      cut.cbMax = static_cast<std::uint8_t>(cb - 1);
+      cut.cbMax = static_cast<std::uint8_t>(range.cbMin - 1);
       break;
     case 2:
-      cut.crMin = static_cast<std::uint8_t>(cr + 1);
+      cut.crMin = static_cast<std::uint8_t>(range.crMax + 1);
       break;
     default:
-      cut.crMax = static_cast<std::uint8_t>(cr - 1);
+      cut.crMax = static_cast<std::uint8_t>(range.crMin - 1);
       break;
   }
   slot = cut;

@@ -126,4 +126,15 @@ Result<SaveWarnings> saveTable(const std::string& path, const TableDocument& doc
   return warnings;
 }
 
+Result<CdtDocument> loadCdt(const std::string& path) {
+  auto bytes = readFileBytes(path);
+  if (!bytes) return bytes.error();
+  return parseCdt(std::string(bytes->begin(), bytes->end()), path);
+}
+
+Status saveCdt(const std::string& path, const CdtDocument& doc) {
+  const std::string text = formatCdt(doc);
+  return writeFileAtomically(path, Bytes(text.begin(), text.end()));
+}
+
 }  // namespace ctab

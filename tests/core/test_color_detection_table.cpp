@@ -139,5 +139,109 @@ TEST(ColorDetectionTable, FromTableCoversCellsThatAreNotARectangle) {
   EXPECT_EQ(computeStats(cdt.rasterize()).exact[kOrange], 2u * 3 * 5);
 }
 
+// A random rectangle of 8-bit coordinates at a level.
+CdtRect randomRect(std::mt19937& rng) {
+  std::uniform_int_distribution<int> v(0, 255);
+  int a = v(rng), b = v(rng), c = v(rng), d = v(rng);
+  if (a > b) std::swap(a, b);
+  if (c > d) std::swap(c, d);
+  return CdtRect{std::uint8_t(a), std::uint8_t(b), std::uint8_t(c), std::uint8_t(d)};
+}
+
+CdtRect cellRangeOf(std::uint32_t cell) {
+  const CellCoord c = cellCoord(cell);
+  return CdtRect{std::uint8_t(4 * c.cb), std::uint8_t(4 * c.cb + 3), std::uint8_t(4 * c.cr),
+                 std::uint8_t(4 * c.cr + 3)};
+}
+
+bool rectsMeet(const CdtRect& a, const CdtRect& b) {
+  return a.cbMin <= b.cbMax && b.cbMin <= a.cbMax && a.crMin <= b.crMax && b.crMin <= a.crMax;
+}
+
+TEST(ColorDetectionTable, AddCellGrowsAsLittleAsAnyColourOfTheCellWould) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<std::uint32_t> anyCell(0, kTableCells - 1);
+  for (int trial = 0; trial < 300; ++trial) {
+    const std::uint32_t cell = anyCell(rng);
+    const int level = cellCoord(cell).y / 2;
+    ColorDetectionTable cdt;
+    const CdtRect start = randomRect(rng);
+    cdt.setRect(kOrange, level, start);
+    cdt.addCell(kOrange, cell);
+    // Reference: the least area over adding each of the cell's 16 colours.
+    const CdtRect range = cellRangeOf(cell);
+    int least = 1 << 30;
+    for (int cb = range.cbMin; cb <= range.cbMax; ++cb)
+      for (int cr = range.crMin; cr <= range.crMax; ++cr) {
+        ColorDetectionTable ref;
+        ref.setRect(kOrange, level, start);
+        ref.addColor(kOrange, Ycbcr{std::uint8_t(level * 8), std::uint8_t(cb), std::uint8_t(cr)});
+        least = std::min(least, ref.rect(kOrange, level)->area());
+      }
+    ASSERT_EQ(cdt.rect(kOrange, level)->area(), least) << "trial " << trial;
+    EXPECT_TRUE(cdt.rasterize().cell(cell) & 1) << "trial " << trial;
+  }
+}
+
+TEST(ColorDetectionTable, DeleteCellKeepsTheLargestOneSidedCut) {
+  std::mt19937 rng(12);
+  std::uniform_int_distribution<std::uint32_t> anyCell(0, kTableCells - 1);
+  int removedWhole = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const CdtRect start = randomRect(rng);
+    // A cell that meets the rectangle: one of its colours, at a random level.
+    std::uniform_int_distribution<int> cb(start.cbMin, start.cbMax), cr(start.crMin, start.crMax);
+    const std::uint32_t cell =
+        cellIndex(std::uint8_t(anyCell(rng) % 256), std::uint8_t(cb(rng)), std::uint8_t(cr(rng)));
+    const int level = cellCoord(cell).y / 2;
+    ColorDetectionTable cdt;
+    cdt.setRect(kOrange, level, start);
+    ASSERT_TRUE(cdt.deleteCell(kOrange, cell));
+    EXPECT_FALSE(cdt.rasterize().cell(cell) & 1) << "trial " << trial;
+    // Reference: every rectangle that moves one side of start to any place and no
+    // longer meets the cell; the largest one's area.
+    const CdtRect range = cellRangeOf(cell);
+    int best = 0;
+    for (int side = 0; side < 4; ++side)
+      for (int v = 0; v < 256; ++v) {
+        CdtRect r = start;
+        std::uint8_t* edge[4] = {&r.cbMin, &r.cbMax, &r.crMin, &r.crMax};
+        *edge[side] = std::uint8_t(v);
+        if (r.cbMin > r.cbMax || r.crMin > r.crMax || rectsMeet(r, range)) continue;
+        if (r.cbMin < start.cbMin || r.cbMax > start.cbMax || r.crMin < start.crMin ||
+            r.crMax > start.crMax)
+          continue;  // a cut only shrinks
+        best = std::max(best, r.area());
+      }
+    if (best == 0) {
+      EXPECT_FALSE(cdt.rect(kOrange, level)) << "trial " << trial;
+      ++removedWhole;
+    } else {
+      ASSERT_TRUE(cdt.rect(kOrange, level)) << "trial " << trial;
+      EXPECT_EQ(cdt.rect(kOrange, level)->area(), best) << "trial " << trial;
+    }
+  }
+  EXPECT_LT(removedWhole, 400);
+}
+
+TEST(ColorDetectionTable, MovingAnEdgeKeepsTheRectangleWhole) {
+  const CdtRect r{40, 80, 100, 140};
+  EXPECT_EQ(moveEdge(r, CdtEdge::CbMin, 30), (CdtRect{30, 80, 100, 140}));
+  EXPECT_EQ(moveEdge(r, CdtEdge::CbMax, 90), (CdtRect{40, 90, 100, 140}));
+  EXPECT_EQ(moveEdge(r, CdtEdge::CrMin, 120), (CdtRect{40, 80, 120, 140}));
+  EXPECT_EQ(moveEdge(r, CdtEdge::CrMax, 300), (CdtRect{40, 80, 100, 255}));
+  // Past the opposite side it stops there: one value wide, never inverted.
+  EXPECT_EQ(moveEdge(r, CdtEdge::CbMin, 200), (CdtRect{80, 80, 100, 140}));
+  EXPECT_EQ(moveEdge(r, CdtEdge::CrMax, -5), (CdtRect{40, 80, 100, 100}));
+}
+
+TEST(ColorDetectionTable, DeleteCellOfACellOutsideChangesNothing) {
+  ColorDetectionTable cdt;
+  cdt.setRect(kOrange, 0, CdtRect{0, 7, 0, 7});
+  EXPECT_FALSE(cdt.deleteCell(kOrange, cellIndex(CellCoord{0, 2, 0})));
+  EXPECT_FALSE(cdt.deleteCell(kOrange, cellIndex(CellCoord{2, 0, 0})));  // another level
+  EXPECT_EQ(*cdt.rect(kOrange, 0), (CdtRect{0, 7, 0, 7}));
+}
+
 }  // namespace
 }  // namespace ctab

@@ -19,9 +19,11 @@ QString EditorDocument::displayName() const {
 void EditorDocument::reset(ctab::TableDocument content, const QString& path) {
   undo_.clear();
   doc_ = std::move(content);
+  cdt_.reset();
   path_ = path;
   undo_.setClean();
   emit documentReset();
+  emit cdtModeChanged(false);
   emit classesChanged();
   emit tableChanged();
   emit metadataChanged();
@@ -30,21 +32,45 @@ void EditorDocument::reset(ctab::TableDocument content, const QString& path) {
 }
 
 ctab::Status EditorDocument::open(const QString& path, const ctab::LoadOptions& options) {
+  const auto format = ctab::formatFromPath(path.toStdString());
+  const QString absolute = QFileInfo(path).absoluteFilePath();
+  if (format == ctab::TableFormat::Cdt && !options.classes) {
+    // A .cdt is a document of its own: its rectangles, edited in CDT mode.
+    auto loaded = ctab::loadCdt(path.toStdString());
+    if (!loaded) return loaded.error();
+    ctab::ColorDetectionTable cdt = std::move(loaded->cdt);
+    reset(ctab::TableDocument{cdt.classes(), cdt.rasterize(), loaded->metadata}, absolute);
+    cdt_ = std::move(cdt);
+    emit cdtModeChanged(true);
+    emit tableChanged();
+    return {};
+  }
   auto loaded = ctab::loadTable(path.toStdString(), options);
   if (!loaded) return loaded.error();
   // Only our own format is the document's file; other formats are imported copies
   // that Save must not overwrite in a lossy format unasked.
-  const bool own = ctab::formatFromPath(path.toStdString()) == ctab::TableFormat::Ctab;
-  reset(std::move(loaded.value()), own ? QFileInfo(path).absoluteFilePath() : QString());
+  reset(std::move(loaded.value()), format == ctab::TableFormat::Ctab ? absolute : QString());
   return {};
 }
 
 ctab::Result<ctab::SaveWarnings> EditorDocument::saveAs(const QString& path) {
-  ctab::TableDocument toSave = doc_;
-  ctab::stampCreatedIfMissing(toSave.metadata);
-  auto saved = ctab::saveTable(path.toStdString(), toSave);
-  if (!saved) return saved;
-  doc_.metadata = toSave.metadata;
+  const bool asCdt = ctab::formatFromPath(path.toStdString()) == ctab::TableFormat::Cdt;
+  if (asCdt && !cdt_)
+    return ctab::Error{path.toStdString() +
+                       ": a .cdt document holds rectangles: switch to CDT mode first, or export"};
+  ctab::Metadata metadata = doc_.metadata;
+  ctab::stampCreatedIfMissing(metadata);
+  ctab::Result<ctab::SaveWarnings> saved = ctab::SaveWarnings{};
+  if (asCdt) {
+    const ctab::Status written = ctab::saveCdt(path.toStdString(), ctab::CdtDocument{*cdt_, metadata});
+    if (!written) return written.error();
+  } else {
+    ctab::TableDocument toSave = doc_;
+    toSave.metadata = metadata;
+    saved = ctab::saveTable(path.toStdString(), toSave);
+    if (!saved) return saved;
+  }
+  doc_.metadata = metadata;
   const QString absolute = QFileInfo(path).absoluteFilePath();
   if (absolute != path_) {
     path_ = absolute;
@@ -61,15 +87,55 @@ ctab::Result<ctab::SaveWarnings> EditorDocument::exportTo(const QString& path) c
 ctab::Status EditorDocument::importFrom(const QString& path, const ctab::LoadOptions& options) {
   auto loaded = ctab::loadTable(path.toStdString(), options);
   if (!loaded) return loaded.error();
-  auto* command = new TableEditCommand(this, ctab::diff(doc_.table, loaded->table),
-                                       tr("Import %1").arg(QFileInfo(path).fileName()));
-  if (loaded->classes != doc_.classes) command->setClassChange(doc_.classes, loaded->classes);
-  undo_.push(command);
+  DocumentStep step;
+  step.changes = ctab::diff(doc_.table, loaded->table);
+  if (loaded->classes != doc_.classes) step.classes = std::make_pair(doc_.classes, loaded->classes);
+  // Imported cells are free cells: the import leaves CDT mode (undo brings it back).
+  if (cdt_) step.setCdtChange(cdt_, DocumentStep::OptionalCdt{});
+  undo_.push(new TableEditCommand(this, std::move(step),
+                                  tr("Import %1").arg(QFileInfo(path).fileName())));
   return {};
 }
 
+namespace {
+// A brush dab in CDT mode, by the core's rules: Add grows the chosen classes'
+// rectangles to the colours, Replace also cuts them out of the other classes', Remove
+// cuts the chosen classes', Erase every class's.
+template <typename Grow, typename Cut>
+void paintCdt(ctab::ColorDetectionTable& cdt, ctab::PaintOp op, ctab::ClassBits classes,
+              Grow&& grow, Cut&& cut) {
+  const int n = cdt.classes().size();
+  for (int c = 0; c < n; ++c) {
+    const bool chosen = (classes >> c) & 1u;
+    const bool grows = chosen && (op == ctab::PaintOp::Add || op == ctab::PaintOp::SetExclusive);
+    const bool cuts = (op == ctab::PaintOp::Clear) ||
+                      (op == ctab::PaintOp::Remove && chosen) ||
+                      (op == ctab::PaintOp::SetExclusive && !chosen);
+    if (grows) grow(c);
+    if (cuts) cut(c);
+  }
+}
+}  // namespace
+
 void EditorDocument::paintColours(int stroke, const std::vector<ctab::Ycbcr>& colours, int radius,
                                   ctab::PaintOp op, ctab::ClassBits classes) {
+  if (cdt_) {
+    // Rectangles grow by the pixels' own colours (the paper's rule) and are cut
+    // by the pixels' cells, so that an erased pixel is unclassified afterwards.
+    ctab::ColorDetectionTable next = *cdt_;
+    paintCdt(
+        next, op, classes,
+        [&](int c) {
+          for (const ctab::Ycbcr& colour : colours)
+            next.addColor(c, colour);
+        },
+        [&](int c) {
+          for (const ctab::Ycbcr& colour : colours)
+            next.deleteCell(c, ctab::cellIndex(colour.y, colour.cb, colour.cr));
+        });
+    pushCdtEdit(std::move(next), paintOpName(op), stroke);
+    return;
+  }
   // Paint to learn the changed cells, then hand them to the stack, whose redo()
   // writes them again: the command stays the one place that changes the table.
   ctab::ChangeList changes = doc_.table.paint(colours, radius, op, classes);
@@ -79,6 +145,21 @@ void EditorDocument::paintColours(int stroke, const std::vector<ctab::Ycbcr>& co
 
 void EditorDocument::paintCells(int stroke, const std::vector<std::uint32_t>& cells,
                                 ctab::PaintOp op, ctab::ClassBits classes) {
+  if (cdt_) {
+    ctab::ColorDetectionTable next = *cdt_;
+    paintCdt(
+        next, op, classes,
+        [&](int c) {
+          for (std::uint32_t cell : cells)
+            next.addCell(c, cell);
+        },
+        [&](int c) {
+          for (std::uint32_t cell : cells)
+            next.deleteCell(c, cell);
+        });
+    pushCdtEdit(std::move(next), paintOpName(op) + tr(" in slice"), stroke);
+    return;
+  }
   ctab::ChangeList changes = doc_.table.paintCells(cells, op, classes);
   doc_.table.revert(changes);
   pushEdit(std::move(changes), paintOpName(op) + tr(" in slice"), stroke);
@@ -95,34 +176,49 @@ ctab::ChangeList changesOf(const ctab::ColorTable& table, Operation&& operation)
 }  // namespace
 
 int EditorDocument::growClass(int bit) {
+  if (cdt_) return 0;  // cells, not rectangles: free painting only (the menu says so)
   ctab::ChangeList changes =
       changesOf(doc_.table, [bit](ctab::ColorTable& t) { return t.grow(bit); });
   const int n = static_cast<int>(changes.size());
   pushEdit(std::move(changes),
-           tr("Grow %1").arg(QString::fromStdString(doc_.classes.describe(1u << bit))), 0);
+           tr("Grow %1").arg(className(bit)), 0);
   return n;
 }
 
 int EditorDocument::shrinkClass(int bit) {
+  if (cdt_) return 0;
   ctab::ChangeList changes =
       changesOf(doc_.table, [bit](ctab::ColorTable& t) { return t.shrink(bit); });
   const int n = static_cast<int>(changes.size());
   pushEdit(std::move(changes),
-           tr("Shrink %1").arg(QString::fromStdString(doc_.classes.describe(1u << bit))), 0);
+           tr("Shrink %1").arg(className(bit)), 0);
   return n;
 }
 
 int EditorDocument::clearClass(int bit) {
+  if (cdt_) {
+    ctab::ColorDetectionTable next = *cdt_;
+    for (int level = 0; level < ctab::kCdtLevels; ++level)
+      next.setRect(bit, level, std::nullopt);
+    const int n = static_cast<int>(ctab::diff(doc_.table, next.rasterize()).size());
+    pushCdtEdit(std::move(next), tr("Clear %1").arg(className(bit)), 0);
+    return n;
+  }
   ctab::ChangeList changes = changesOf(doc_.table, [bit](ctab::ColorTable& t) {
     return t.clearEverywhere(ctab::ClassBits(1u << bit));
   });
   const int n = static_cast<int>(changes.size());
   pushEdit(std::move(changes),
-           tr("Clear %1").arg(QString::fromStdString(doc_.classes.describe(1u << bit))), 0);
+           tr("Clear %1").arg(className(bit)), 0);
   return n;
 }
 
 int EditorDocument::clearAll() {
+  if (cdt_) {
+    const int n = static_cast<int>(ctab::diff(doc_.table, ctab::ColorTable()).size());
+    pushCdtEdit(ctab::ColorDetectionTable(doc_.classes), tr("Clear all"), 0);
+    return n;
+  }
   ctab::ChangeList changes = ctab::diff(doc_.table, ctab::ColorTable());
   const int n = static_cast<int>(changes.size());
   pushEdit(std::move(changes), tr("Clear all"), 0);
@@ -133,6 +229,7 @@ ctab::Result<int> EditorDocument::copyClassesFrom(const ctab::TableDocument& sou
                                                   const QString& sourceName,
                                                   const std::vector<std::string>& names,
                                                   ctab::ClassCopyMode mode) {
+  if (cdt_) return ctab::Error{"copying cells needs free painting: leave CDT mode first"};
   auto changes = ctab::copyClasses(doc_, source, names, mode);
   if (!changes) return changes.error();
   QStringList list;
@@ -145,7 +242,116 @@ ctab::Result<int> EditorDocument::copyClassesFrom(const ctab::TableDocument& sou
 
 void EditorDocument::pushEdit(ctab::ChangeList changes, const QString& text, int stroke) {
   if (changes.empty()) return;  // nothing changed: no empty step in the history
-  undo_.push(new TableEditCommand(this, std::move(changes), text, stroke));
+  DocumentStep step;
+  step.changes = std::move(changes);
+  undo_.push(new TableEditCommand(this, std::move(step), text, stroke));
+}
+
+void EditorDocument::pushCdtEdit(ctab::ColorDetectionTable next, const QString& text, int stroke) {
+  if (next == *cdt_) return;
+  DocumentStep step;
+  step.changes = ctab::diff(doc_.table, next.rasterize());
+  step.setCdtChange(cdt_, DocumentStep::OptionalCdt(std::move(next)));
+  undo_.push(new TableEditCommand(this, std::move(step), text, stroke));
+}
+
+void EditorDocument::pushClassEdit(ctab::Result<ctab::ClassMapping> mapping, const QString& text) {
+  if (!mapping) return;
+  if (mapping->classes == doc_.classes) return;  // e.g. a name set to itself
+  DocumentStep step;
+  step.changes = ctab::remapChanges(doc_.table, mapping.value());
+  step.classes = std::make_pair(doc_.classes, mapping->classes);
+  if (cdt_) step.setCdtChange(cdt_, DocumentStep::OptionalCdt(ctab::remapCdt(*cdt_, mapping.value())));
+  step.mapping = std::move(mapping.value());
+  undo_.push(new TableEditCommand(this, std::move(step), text));
+}
+
+QString EditorDocument::className(int bit) const {
+  return QString::fromStdString(doc_.classes.describe(ctab::ClassBits(1u << bit)));
+}
+
+ctab::Status EditorDocument::renameClass(int bit, const QString& name) {
+  auto mapping = ctab::renameClass(doc_.classes, bit, name.toStdString());
+  if (!mapping) return mapping.error();
+  pushClassEdit(std::move(mapping), tr("Rename %1 to %2").arg(className(bit), name));
+  return {};
+}
+
+ctab::Status EditorDocument::recolourClass(int bit, ctab::Rgb colour) {
+  auto mapping = ctab::recolourClass(doc_.classes, bit, colour);
+  if (!mapping) return mapping.error();
+  pushClassEdit(std::move(mapping), tr("Recolour %1").arg(className(bit)));
+  return {};
+}
+
+ctab::Status EditorDocument::addClass(const QString& name) {
+  const std::string n = name.toStdString();
+  auto mapping =
+      ctab::addClass(doc_.classes, ctab::BaseClass{n, ctab::defaultColorFor(n, doc_.classes.size())});
+  if (!mapping) return mapping.error();
+  pushClassEdit(std::move(mapping), tr("Add class %1").arg(name));
+  return {};
+}
+
+ctab::Status EditorDocument::removeClass(int bit) {
+  auto mapping = ctab::removeClass(doc_.classes, bit);
+  if (!mapping) return mapping.error();
+  pushClassEdit(std::move(mapping), tr("Remove class %1").arg(className(bit)));
+  return {};
+}
+
+ctab::Status EditorDocument::moveClass(int from, int to) {
+  const int n = doc_.classes.size();
+  if (from < 0 || from >= n || to < 0 || to >= n)
+    return ctab::Error{"no class position " + std::to_string(from < 0 || from >= n ? from : to)};
+  std::vector<int> order;
+  for (int i = 0; i < n; ++i)
+    if (i != from) order.push_back(i);
+  order.insert(order.begin() + to, from);
+  auto mapping = ctab::reorderClasses(doc_.classes, order);
+  if (!mapping) return mapping.error();
+  pushClassEdit(std::move(mapping), tr("Move %1").arg(className(from)));
+  return {};
+}
+
+int EditorDocument::cellsWithClass(int bit) const {
+  const ctab::ClassBits mask = ctab::ClassBits(1u << bit);
+  int n = 0;
+  for (int i = 0; i < ctab::kTableCells; ++i)
+    n += (doc_.table.data()[i] & mask) != 0;
+  return n;
+}
+
+int EditorDocument::cdtConversionChanges() const {
+  if (cdt_) return 0;
+  const auto cdt = ctab::ColorDetectionTable::fromTable(doc_.table, doc_.classes);
+  return static_cast<int>(ctab::diff(doc_.table, cdt.rasterize()).size());
+}
+
+int EditorDocument::enterCdtMode() {
+  if (cdt_) return 0;
+  auto cdt = ctab::ColorDetectionTable::fromTable(doc_.table, doc_.classes);
+  DocumentStep step;
+  step.changes = ctab::diff(doc_.table, cdt.rasterize());
+  const int n = static_cast<int>(step.changes.size());
+  step.setCdtChange(DocumentStep::OptionalCdt{}, DocumentStep::OptionalCdt(std::move(cdt)));
+  undo_.push(new TableEditCommand(this, std::move(step), tr("Switch to CDT mode")));
+  return n;
+}
+
+void EditorDocument::leaveCdtMode() {
+  if (!cdt_) return;
+  DocumentStep step;  // the cells stay: they are the rasterization already
+  step.setCdtChange(cdt_, DocumentStep::OptionalCdt{});
+  undo_.push(new TableEditCommand(this, std::move(step), tr("Switch to free painting")));
+}
+
+void EditorDocument::setCdtRect(int stroke, int classIndex, int level,
+                                std::optional<ctab::CdtRect> rect) {
+  if (!cdt_) return;
+  ctab::ColorDetectionTable next = *cdt_;
+  next.setRect(classIndex, level, rect);
+  pushCdtEdit(std::move(next), tr("Move %1's edge").arg(className(classIndex)), stroke);
 }
 
 void EditorDocument::setMetadata(const ctab::Metadata& metadata) {
@@ -153,12 +359,22 @@ void EditorDocument::setMetadata(const ctab::Metadata& metadata) {
   undo_.push(new MetadataCommand(this, doc_.metadata, metadata));
 }
 
-void EditorDocument::applyFromCommand(const ctab::ChangeList& changes, bool forward) {
+void EditorDocument::applyFromCommand(const DocumentStep& step, bool forward) {
+  // The whole state first, the signals after: no view sees cells of one class set
+  // with the names of another.
+  const bool wasCdt = cdt_.has_value();
+  if (step.classes) doc_.classes = forward ? step.classes->second : step.classes->first;
+  if (step.cdtChanges) cdt_ = forward ? step.cdtAfter : step.cdtBefore;
   if (forward)
-    doc_.table.apply(changes);
+    doc_.table.apply(step.changes);
   else
-    doc_.table.revert(changes);
-  emit cellsChanged(static_cast<int>(changes.size()));
+    doc_.table.revert(step.changes);
+  if (step.mapping)
+    emit classesRemapped(forward ? *step.mapping
+                                 : ctab::inverseMapping(*step.mapping, step.classes->first));
+  if (step.classes) emit classesChanged();
+  if (wasCdt != cdt_.has_value()) emit cdtModeChanged(cdt_.has_value());
+  emit cellsChanged(static_cast<int>(step.changes.size()));
   emit tableChanged();
 }
 
@@ -167,11 +383,6 @@ void EditorDocument::recover(ctab::TableDocument content, const QString& path) {
   // Recovered work is unsaved work: the stack stays dirty until the next save.
   undo_.resetClean();
   emit modifiedChanged(true);
-}
-
-void EditorDocument::setClassesFromCommand(const ctab::ClassSet& classes) {
-  doc_.classes = classes;
-  emit classesChanged();
 }
 
 void EditorDocument::setMetadataFromCommand(const ctab::Metadata& metadata) {

@@ -4,31 +4,29 @@
 
 namespace studio {
 
-TableEditCommand::TableEditCommand(EditorDocument* document, ctab::ChangeList changes,
+TableEditCommand::TableEditCommand(EditorDocument* document, DocumentStep step,
                                    const QString& text, int stroke)
-    : document_(document), changes_(std::move(changes)), stroke_(stroke) {
+    : document_(document), step_(std::move(step)), stroke_(stroke) {
   setText(text);
 }
 
-void TableEditCommand::setClassChange(ctab::ClassSet before, ctab::ClassSet after) {
-  classes_ = std::make_pair(std::move(before), std::move(after));
-}
-
 void TableEditCommand::redo() {
-  if (classes_) document_->setClassesFromCommand(classes_->second);
-  document_->applyFromCommand(changes_, true);
+  document_->applyFromCommand(step_, true);
 }
 
 void TableEditCommand::undo() {
-  document_->applyFromCommand(changes_, false);
-  if (classes_) document_->setClassesFromCommand(classes_->first);
+  document_->applyFromCommand(step_, false);
 }
 
 bool TableEditCommand::mergeWith(const QUndoCommand* other) {
   const auto* next = dynamic_cast<const TableEditCommand*>(other);
-  if (!next || next->stroke_ != stroke_ || stroke_ == 0 || next->classes_ || classes_) return false;
-  changes_ = composeChanges(changes_, next->changes_);
-  setObsolete(changes_.empty());
+  if (!next || next->stroke_ != stroke_ || stroke_ == 0) return false;
+  if (step_.classes || next->step_.classes || step_.cdtChanges != next->step_.cdtChanges)
+    return false;
+  step_.changes = composeChanges(step_.changes, next->step_.changes);
+  if (step_.cdtChanges) step_.cdtAfter = next->step_.cdtAfter;
+  const bool cdtUnchanged = !step_.cdtChanges || step_.cdtBefore == step_.cdtAfter;
+  setObsolete(step_.changes.empty() && cdtUnchanged);
   return true;
 }
 

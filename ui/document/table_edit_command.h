@@ -1,11 +1,16 @@
-// One undoable change of a document: the cells it changed (the core's ChangeList),
-// and for an import also the class set before and after. The dabs of one brush
-// stroke share a stroke number and merge into one command, so one stroke is one undo.
+// One undoable change of a document, as a DocumentStep: the cells it changed (the
+// core's ChangeList), and where the edit needs them the class set and the Colour
+// Detection Table before and after. The dabs of one brush stroke (or one drag of a
+// rectangle's edge) share a stroke number and merge into one command, so one stroke
+// is one undo.
 #pragma once
 
 #include <QUndoCommand>
 #include <optional>
+#include <utility>
 
+#include "ctab/class_edit.h"
+#include "ctab/color_detection_table.h"
 #include "ctab/color_table.h"
 #include "ctab/table_document.h"
 
@@ -13,28 +18,43 @@ namespace studio {
 
 class EditorDocument;
 
+struct DocumentStep {
+  using OptionalCdt = std::optional<ctab::ColorDetectionTable>;
+  ctab::ChangeList changes;
+  /// The class set before and after (imports and class edits).
+  std::optional<std::pair<ctab::ClassSet, ctab::ClassSet>> classes;
+  /// For a class edit: where each new class comes from, so the brush can follow.
+  std::optional<ctab::ClassMapping> mapping;
+  /// Whether the step changes the CDT (or the mode), and the CDT before and after;
+  /// nullopt on a side means free painting (no CDT).
+  bool cdtChanges = false;
+  OptionalCdt cdtBefore, cdtAfter;
+
+  void setCdtChange(OptionalCdt before, OptionalCdt after) {
+    cdtChanges = true;
+    cdtBefore = std::move(before);
+    cdtAfter = std::move(after);
+  }
+};
+
 class TableEditCommand : public QUndoCommand {
  public:
   /// @param stroke 0 for a command of its own; equal non-zero strokes merge.
-  TableEditCommand(EditorDocument* document, ctab::ChangeList changes, const QString& text,
+  TableEditCommand(EditorDocument* document, DocumentStep step, const QString& text,
                    int stroke = 0);
-
-  /// Also swaps the class set (imports that bring their own classes).
-  void setClassChange(ctab::ClassSet before, ctab::ClassSet after);
 
   void redo() override;
   void undo() override;
   int id() const override { return stroke_ ? kStrokeId : -1; }
   bool mergeWith(const QUndoCommand* other) override;
 
-  const ctab::ChangeList& changes() const { return changes_; }
+  const DocumentStep& step() const { return step_; }
 
  private:
   static constexpr int kStrokeId = 0x57e0;
   EditorDocument* document_;
-  ctab::ChangeList changes_;
+  DocumentStep step_;
   int stroke_;
-  std::optional<std::pair<ctab::ClassSet, ctab::ClassSet>> classes_;
 };
 
 /// Metadata edits are undoable too, so that the saved state follows the undo stack.

@@ -14,6 +14,8 @@ namespace studio {
 struct CanvasEvent {
   QPointF pos;  ///< image coordinates (pixel (x, y) spans [x, x+1) x [y, y+1))
   Qt::KeyboardModifiers modifiers;
+  /// The size of one screen pixel in those coordinates (for grab tolerances).
+  double unitsPerPixel = 1.0;
 };
 
 class CanvasTool {
@@ -24,6 +26,8 @@ class CanvasTool {
   virtual void release(const CanvasEvent& e) = 0;
   /// Feedback drawn in view coordinates; imageToView maps image coordinates there.
   virtual void paintFeedback(QPainter& painter, const QTransform& imageToView) const = 0;
+  /// The cursor over a position when no button is down (e.g. a resize arrow on an edge).
+  virtual Qt::CursorShape cursorAt(const CanvasEvent&) const { return Qt::CrossCursor; }
 };
 
 }  // namespace studio

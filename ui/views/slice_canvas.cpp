@@ -139,6 +139,7 @@ void SliceCanvas::paintEvent(QPaintEvent*) {
         if ((*highlighted_)[ctab::cellIndex(ctab::CellCoord{level_, cb, cr})])
           painter.drawRect(cellRect(cb, cr).adjusted(1, 1, -1, -1));
   }
+  if (const ctab::ColorDetectionTable* cdt = document_->cdt()) drawCdtOutlines(painter, *cdt);
   // The brush's footprint under the cursor.
   if (hoverCell_) {
     const int rad = brush_->colourRadius();
@@ -164,17 +165,52 @@ void SliceCanvas::paintEvent(QPaintEvent*) {
   painter.restore();
 }
 
+CanvasEvent SliceCanvas::toolEvent(const QMouseEvent* event) const {
+  return CanvasEvent{toCell(event->localPos()), event->modifiers(),
+                     kSide / std::max(1.0, gridRect().width())};
+}
+
+void SliceCanvas::drawCdtOutlines(QPainter& painter, const ctab::ColorDetectionTable& cdt) const {
+  // Each class's rectangle at this level, in its colour over a dark halo; the brush's
+  // classes drawn last and thicker, since their edges are the ones a press grabs first.
+  const QRectF g = gridRect();
+  const double valuePixels = g.width() / 256.0;
+  const int level = level_ / (kSide / ctab::kCdtLevels);
+  const ctab::ClassSet& classes = cdt.classes();
+  painter.setBrush(Qt::NoBrush);
+  for (int pass = 0; pass < 2; ++pass)
+    for (int c = 0; c < classes.size(); ++c) {
+      const bool chosen = (brush_->classes() >> c) & 1u;
+      if (chosen != (pass == 1)) continue;
+      const auto& r = cdt.rect(c, level);
+      if (!r) continue;
+      const QRectF outline(QPointF(g.left() + r->cbMin * valuePixels,
+                                   g.bottom() - (r->crMax + 1) * valuePixels),
+                           QPointF(g.left() + (r->cbMax + 1) * valuePixels,
+                                   g.bottom() - r->crMin * valuePixels));
+      const double width = chosen ? 3.0 : 2.0;
+      painter.setPen(QPen(QColor(0, 0, 0, 200), width + 2));
+      painter.drawRect(outline);
+      const ctab::Rgb rgb = classes.at(c).color;
+      painter.setPen(QPen(QColor(rgb.r, rgb.g, rgb.b), width));
+      painter.drawRect(outline);
+    }
+}
+
 void SliceCanvas::mousePressEvent(QMouseEvent* event) {
   if (event->button() != Qt::LeftButton || !tool_) return;
   // A press outside the grid does nothing: no stray cells from a mis-click beside it.
   if (!cellAt(event->localPos())) return;
   toolActive_ = true;
-  tool_->press({toCell(event->localPos()), event->modifiers()});
+  tool_->press(toolEvent(event));
 }
 
 void SliceCanvas::mouseMoveEvent(QMouseEvent* event) {
   hoverCell_ = cellAt(event->localPos());
-  if (toolActive_) tool_->move({toCell(event->localPos()), event->modifiers()});
+  if (toolActive_)
+    tool_->move(toolEvent(event));
+  else if (tool_)
+    setCursor(tool_->cursorAt(toolEvent(event)));
   emit hovered(hoverCell_ ? hoverCell_->x() : -1, hoverCell_ ? hoverCell_->y() : -1);
   update();
 }
@@ -182,7 +218,7 @@ void SliceCanvas::mouseMoveEvent(QMouseEvent* event) {
 void SliceCanvas::mouseReleaseEvent(QMouseEvent* event) {
   if (event->button() == Qt::LeftButton && toolActive_) {
     toolActive_ = false;
-    tool_->release({toCell(event->localPos()), event->modifiers()});
+    tool_->release(toolEvent(event));
   }
 }
 

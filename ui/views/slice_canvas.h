@@ -1,6 +1,7 @@
 // The Cb x Cr slice of the table at one Y level: each cell in its true colour, the
 // class colours over it at an adjustable opacity (ambiguous cells striped), and the
 // current frame's colours of that level as hollow rings that leave the class visible.
+// In CDT mode each class's rectangle at the level is outlined.
 // Cb runs left to right, Cr bottom to top.
 #pragma once
 
@@ -11,9 +12,14 @@
 #include <QImage>
 #include <QWidget>
 
+namespace ctab {
+class ColorDetectionTable;
+}
+
 namespace studio {
 
 class CanvasTool;
+struct CanvasEvent;
 class EditorDocument;
 class BrushState;
 
@@ -57,6 +63,8 @@ class SliceCanvas : public QWidget {
   QRectF gridRect() const;
   QPointF toCell(QPointF viewPos) const;  ///< continuous cell coordinates
   void rebuildTrueColours();
+  void drawCdtOutlines(QPainter& painter, const ctab::ColorDetectionTable& cdt) const;
+  CanvasEvent toolEvent(const QMouseEvent* event) const;
 
   EditorDocument* document_;
   BrushState* brush_;

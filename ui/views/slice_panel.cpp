@@ -8,6 +8,7 @@
 
 #include "ctab/cell_histogram.h"
 #include "document/frame_library.h"
+#include "tools/cdt_edge_tool.h"
 #include "tools/slice_brush_tool.h"
 #include "views/slice_canvas.h"
 
@@ -17,16 +18,17 @@ SlicePanel::SlicePanel(EditorDocument* document, BrushState* brush, QWidget* par
     : QWidget(parent),
       canvas_(new SliceCanvas(document, brush, this)),
       tool_(new SliceBrushTool(document, brush, this)),
+      edgeTool_(new CdtEdgeTool(document, brush, tool_, this)),
       levelSlider_(new QSlider(Qt::Vertical, this)),
       levelLabel_(new QLabel(this)),
       opacitySlider_(new QSlider(Qt::Horizontal, this)),
       marks_(new QCheckBox(tr("Frame colours"), this)) {
   canvas_->setObjectName("sliceCanvas");
-  canvas_->setTool(tool_);
+  canvas_->setTool(edgeTool_);
   canvas_->setToolTip(
       tr("Cb x Cr slice of the table at one Y level. Drag to paint the cells under the brush "
          "(colour radius, this level only); Alt+click picks a cell's classes; the wheel "
-         "changes the level."));
+         "changes the level. In CDT mode, drag a rectangle's edge to move it."));
   levelSlider_->setRange(0, 63);
   levelSlider_->setValue(canvas_->level());
   levelSlider_->setToolTip(tr("Y level of the slice (0-63); also the mouse wheel over the slice"));
@@ -55,6 +57,7 @@ SlicePanel::SlicePanel(EditorDocument* document, BrushState* brush, QWidget* par
   connect(levelSlider_, &QSlider::valueChanged, this, [this](int level) {
     canvas_->setLevel(level);
     tool_->setLevel(level);
+    edgeTool_->setLevel(level);
     levelLabel_->setText(tr("Y level %1 / 63   (Y %2\u2013%3)").arg(level).arg(level * 4).arg(level * 4 + 3));
     updateMarks();
     emit levelChanged(level);
@@ -67,6 +70,7 @@ SlicePanel::SlicePanel(EditorDocument* document, BrushState* brush, QWidget* par
           [this](int v) { canvas_->setClassOpacity(v / 100.0); });
   connect(marks_, &QCheckBox::toggled, this, [this] { updateMarks(); });
   tool_->setLevel(canvas_->level());
+  edgeTool_->setLevel(canvas_->level());
   levelLabel_->setText(tr("Y level %1 / 63   (Y %2\u2013%3)")
                            .arg(canvas_->level())
                            .arg(canvas_->level() * 4)

@@ -13,6 +13,7 @@ class QSlider;
 namespace studio {
 
 class BrushState;
+class CdtEdgeTool;
 class EditorDocument;
 class SliceBrushTool;
 class SliceCanvas;
@@ -28,6 +29,7 @@ class SlicePanel : public QWidget {
   void setFrame(const Frame* frame);
   SliceCanvas* canvas() const { return canvas_; }
   SliceBrushTool* tool() const { return tool_; }
+  CdtEdgeTool* edgeTool() const { return edgeTool_; }
 
  signals:
   void hovered(int yLevel, int cb, int cr);
@@ -37,6 +39,7 @@ class SlicePanel : public QWidget {
   void updateMarks();
   SliceCanvas* canvas_;
   SliceBrushTool* tool_;
+  CdtEdgeTool* edgeTool_;
   QSlider* levelSlider_;
   QLabel* levelLabel_;
   QSlider* opacitySlider_;

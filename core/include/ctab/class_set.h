@@ -100,6 +100,10 @@ class ClassSet {
   std::vector<BaseClass> classes_;
 };
 
+/// @brief The display colour fromNames() gives a class: a well-known name's usual
+/// colour, else the fixed palette's colour for the bit.
+Rgb defaultColorFor(std::string_view name, int bit);
+
 /// @brief Empty when the name is usable, else why not.
 std::optional<std::string> invalidClassName(std::string_view name);
 

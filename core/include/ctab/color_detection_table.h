@@ -35,6 +35,13 @@ constexpr int cdtLevel(std::uint8_t y) {
   return y >> 3;
 }
 
+/// @brief The four sides of a rectangle, as the editor drags them.
+enum class CdtEdge { CbMin, CbMax, CrMin, CrMax };
+
+/// @brief The rectangle with one side moved to `value` (clamped to 0..255 and so
+/// that the rectangle keeps at least one value in each direction).
+CdtRect moveEdge(CdtRect rect, CdtEdge edge, int value);
+
 class ColorDetectionTable {
  public:
   explicit ColorDetectionTable(ClassSet classes = ClassSet::defaults());
@@ -64,6 +71,19 @@ class ColorDetectionTable {
   /// in the rectangle (nothing changes).
   bool deleteColor(int classIndex, Ycbcr colour);
 
+  /// @brief Grows the rectangle of the cell's level just enough to meet the cell's
+  /// colour range (4 x 4 Cb, Cr values), so that rasterize() gives the cell the
+  /// class: adds the colour of the range nearest to the rectangle (the range's lowest
+  /// when the level had none). What the editor's brush does at the table's resolution.
+  void addCell(int classIndex, std::uint32_t cell);
+
+  /// @brief Shrinks the rectangle of the cell's level until it no longer meets the
+  /// cell's colour range, by deleteColor()'s rule with the range in place of one
+  /// colour: of the four cuts (cbMin past the range, cbMax before it, then the same
+  /// for Cr) the one that keeps the most area; none left removes the rectangle.
+  /// Returns false when the rectangle did not meet the cell.
+  bool deleteCell(int classIndex, std::uint32_t cell);
+
   /// @brief A table where a cell gets a class's bit when the cell's colour range
   /// meets that class's rectangle at the cell's level. Overlapping rectangles of two
   /// classes give ambiguous cells.
@@ -74,6 +94,7 @@ class ColorDetectionTable {
   }
 
  private:
+  bool deleteRange(int classIndex, int level, const CdtRect& range);
   ClassSet classes_;
   std::array<std::array<std::optional<CdtRect>, kCdtLevels>, kMaxClasses> rects_{};
 };

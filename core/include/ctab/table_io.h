@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "ctab/formats/cdt_format.h"
 #include "ctab/table_document.h"
 
 namespace ctab {
@@ -28,5 +29,11 @@ using SaveWarnings = std::vector<std::string>;
 
 /// @brief Saves atomically; an existing file is replaced only by a complete new one.
 Result<SaveWarnings> saveTable(const std::string& path, const TableDocument& doc);
+
+/// @brief A .cdt file as its rectangles (loadTable() gives their rasterization).
+Result<CdtDocument> loadCdt(const std::string& path);
+
+/// @brief Saves the rectangles themselves, atomically: nothing is lost.
+Status saveCdt(const std::string& path, const CdtDocument& doc);
 
 }  // namespace ctab
