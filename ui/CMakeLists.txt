@@ -30,9 +30,11 @@ add_library(ctab_ui STATIC
   dialogs/metadata_dialog.cpp
   dialogs/raw_format_dialog.cpp
   dialogs/copy_classes_dialog.cpp
+  dialogs/class_editor_dialog.cpp
   main_window.cpp
   main_window_actions.cpp
   main_window_files.cpp
+  main_window_table.cpp
   studio_app.cpp
   # Headers with Q_OBJECT are listed so AUTOMOC finds them beside their sources.
   document/editor_document.h
@@ -59,6 +61,7 @@ add_library(ctab_ui STATIC
   dialogs/metadata_dialog.h
   dialogs/raw_format_dialog.h
   dialogs/copy_classes_dialog.h
+  dialogs/class_editor_dialog.h
   main_window.h
 )
 target_include_directories(ctab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

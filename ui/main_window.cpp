@@ -66,6 +66,11 @@ MainWindow::MainWindow(QWidget* parent)
   statusBar()->addWidget(hoverLabel_, 1);
   hoverLabel_->setObjectName("hoverLabel");
   hoverLabel_->setTextFormat(Qt::PlainText);
+  modeLabel_ = new QLabel(tr(" CDT mode "), this);
+  modeLabel_->setObjectName("cdtModeLabel");
+  modeLabel_->setToolTip(tr("Painting grows and cuts one rectangle per class and Y level"));
+  modeLabel_->setStyleSheet("QLabel { background: #2c3e50; color: white; border-radius: 3px; }");
+  statusBar()->addPermanentWidget(modeLabel_);
 
   imageRadius_->setRange(0, BrushState::kMaxImageRadius);
   imageRadius_->setSuffix(tr(" px"));
@@ -98,10 +103,9 @@ MainWindow::MainWindow(QWidget* parent)
   connect(brush_, &BrushState::changed, this, &MainWindow::syncBrushControls);
   connect(document_, &EditorDocument::modifiedChanged, this, &MainWindow::updateTitle);
   connect(document_, &EditorDocument::pathChanged, this, &MainWindow::updateTitle);
-  connect(document_, &EditorDocument::classesChanged, this, [this] {
-    palette_->setClasses(document_->classes());
-    imageArea_->setClasses(&document_->classes());
-  });
+  connect(document_, &EditorDocument::classesChanged, this, &MainWindow::classesChanged);
+  connect(document_, &EditorDocument::classesRemapped, this, &MainWindow::followClassEdit);
+  connect(document_, &EditorDocument::cdtModeChanged, this, &MainWindow::cdtModeChanged);
   connect(frames_, &FrameLibrary::currentChanged, this, &MainWindow::frameChanged);
   connect(frames_, &FrameLibrary::problemsChanged, this, &MainWindow::refreshProblems);
   connect(imageArea_, &ImageViewArea::hovered, this, &MainWindow::showHover);
@@ -133,7 +137,8 @@ MainWindow::MainWindow(QWidget* parent)
     if (motion_->showCorrectedImage() && !a_.viewSplit->isChecked()) a_.viewSplit->setChecked(true);
   });
 
-  palette_->setClasses(document_->classes());
+  classesChanged();
+  cdtModeChanged(document_->isCdtMode());
   restoreSettings();
   syncBrushControls();
   updateTitle();
@@ -186,22 +191,9 @@ void MainWindow::showEvent(QShowEvent* event) {
 }
 
 void MainWindow::updateTitle() {
-  setWindowTitle(QString("%1%2 \u2014 Colortable Studio")
-                     .arg(document_->displayName(), document_->isModified() ? "*" : ""));
-}
-
-void MainWindow::runTableOperation(const QString& what, int (EditorDocument::*operation)(int)) {
-  // The brush's class; of an ambiguous set, its first member.
-  const ctab::ClassBits classes = brush_->classes();
-  int bit = 0;
-  while (bit < ctab::kMaxClasses && !(classes & (1u << bit)))
-    ++bit;
-  if (bit >= document_->classes().size()) return;
-  const int n = (document_->*operation)(bit);
-  statusBar()->showMessage(
-      tr("%1 %2: %n cell(s) changed", "", n)
-          .arg(what, QString::fromStdString(document_->classes().describe(1u << bit))),
-      6000);
+  setWindowTitle(QString("%1%2%3 \u2014 Colortable Studio")
+                     .arg(document_->displayName(), document_->isModified() ? "*" : "",
+                          document_->isCdtMode() ? tr(" [CDT]") : QString()));
 }
 
 void MainWindow::frameChanged() {

@@ -6,7 +6,9 @@
 #include <optional>
 
 #include <QMainWindow>
+#include <QPointer>
 
+#include "ctab/class_edit.h"
 #include "ctab/table_io.h"
 
 #include "document/frame_library.h"
@@ -25,6 +27,7 @@ namespace studio {
 
 class Autosave;
 class BrushState;
+class ClassEditorDialog;
 class ComparisonPreview;
 class ClassPalette;
 class EditorDocument;
@@ -72,6 +75,10 @@ class MainWindow : public QMainWindow {
   Autosave* autosave() const { return autosave_; }
   /// Asks to save, discard or cancel when there is unsaved work; true to go on.
   bool maybeSave();
+  /// Opens (or raises) the class editor.
+  ClassEditorDialog* openClassEditor();
+  /// Enters CDT mode (asking first when the conversion changes cells) or leaves it.
+  void setCdtMode(bool on);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -99,6 +106,12 @@ class MainWindow : public QMainWindow {
   void rebuildRecentMenu();
   std::optional<RawFrameFormat> askRawFormat(const QString& folder, const QString& sample);
   void showError(const QString& message);
+  // main_window_table.cpp
+  /// Runs a whole-table operation on the brush's class and says how many cells changed.
+  void runTableOperation(const QString& what, int (EditorDocument::*operation)(int));
+  void classesChanged();
+  void followClassEdit(const ctab::ClassMapping& mapping);
+  void cdtModeChanged(bool cdtMode);
   // main_window.cpp
   void createDocks();
   void applyDefaultDockSizes();
@@ -111,8 +124,6 @@ class MainWindow : public QMainWindow {
   void restoreSettings();
   void saveSettings() const;
   void refreshProblems();
-  /// Runs a whole-table operation on the brush's class and says how many cells changed.
-  void runTableOperation(const QString& what, int (EditorDocument::*operation)(int));
 
   EditorDocument* document_;
   Autosave* autosave_;
@@ -143,6 +154,8 @@ class MainWindow : public QMainWindow {
   QDockWidget* framesDock_ = nullptr;
   QDockWidget* problemsDock_ = nullptr;
   QMenu* recentMenu_ = nullptr;
+  QLabel* modeLabel_ = nullptr;
+  QPointer<ClassEditorDialog> classEditor_;
   std::optional<RawFrameFormat> fixedRawFormat_;
   bool layoutRestored_ = false, defaultDocksApplied_ = false;
 
@@ -151,6 +164,7 @@ class MainWindow : public QMainWindow {
     QAction *openFrames, *openFolder, *nextFrame, *previousFrame;
     QAction *undo, *redo;
     QAction *growClass, *shrinkClass, *clearClass, *clearAll, *copyClasses, *compare, *endCompare;
+    QAction *editClasses, *cdtMode;
     QAction *modeAdd, *modeReplace, *modeRemove, *modeErase;
     QAction *imageSmaller, *imageLarger, *colourSmaller, *colourLarger;
     QAction *viewOriginal, *viewRaw, *viewResolved, *viewBlobs, *viewSplit;

@@ -94,6 +94,15 @@ void MainWindow::createActions() {
     statusBar()->showMessage(tr("Cleared all: %n cell(s) changed", "", n), 6000);
   });
 
+  a_.editClasses = makeAction(tr("C&lasses..."), {K("Ctrl+Shift+L")},
+                              tr("Rename, recolour, add, remove and reorder the classes"));
+  connect(a_.editClasses, &QAction::triggered, this, [this] { openClassEditor(); });
+  a_.cdtMode = makeAction(
+      tr("C&DT Mode"), {K("Ctrl+Shift+D")},
+      tr("Edit the table as a Colour Detection Table: one rectangle per class and Y level"));
+  a_.cdtMode->setCheckable(true);
+  connect(a_.cdtMode, &QAction::triggered, this, [this](bool on) { setCdtMode(on); });
+
   a_.modes = new QActionGroup(this);
   auto mode = [&](const QString& text, const QString& key, const QString& tip, ctab::PaintOp op) {
     QAction* act = makeAction(text, {K(key)}, tip);
@@ -204,6 +213,9 @@ void MainWindow::createMenusAndToolbars() {
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   edit->addActions({a_.undo, a_.redo});
   QMenu* table = menuBar()->addMenu(tr("&Table"));
+  table->addAction(a_.editClasses);
+  table->addAction(a_.cdtMode);
+  table->addSeparator();
   table->addActions({a_.growClass, a_.shrinkClass, a_.clearClass});
   table->addSeparator();
   table->addAction(a_.clearAll);

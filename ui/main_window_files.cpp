@@ -24,6 +24,14 @@ namespace studio {
 namespace {
 constexpr int kRecentFiles = 8;
 const char* const kTableFilter = QT_TRANSLATE_NOOP("MainWindow", "Colour tables (*.ctab)");
+const char* const kCdtFilter =
+    QT_TRANSLATE_NOOP("MainWindow", "Colour Detection Tables, rectangles (*.cdt)");
+const char* const kOpenFilter =
+    QT_TRANSLATE_NOOP("MainWindow", "Colour tables (*.ctab *.cdt);;All files (*)");
+
+bool isCdtPath(const QString& path) {
+  return ctab::formatFromPath(path.toStdString()) == ctab::TableFormat::Cdt;
+}
 const char* const kForeignFilter = QT_TRANSLATE_NOOP(
     "MainWindow", "B-Human run-length (*.c64);;Raw cells (*.raw);;Colour Detection Table (*.cdt)");
 }  // namespace
@@ -58,7 +66,7 @@ void MainWindow::newTable() {
 void MainWindow::openTableDialog() {
   if (!maybeSave()) return;
   const QString path =
-      QFileDialog::getOpenFileName(this, tr("Open table"), QString(), tr(kTableFilter));
+      QFileDialog::getOpenFileName(this, tr("Open table"), QString(), tr(kOpenFilter));
   if (!path.isEmpty()) openTable(path);
 }
 
@@ -75,7 +83,9 @@ void MainWindow::openFolderDialog() {
 }
 
 bool MainWindow::save() {
-  if (document_->path().isEmpty()) return saveAs();
+  // A .cdt document back in free painting has cells no .cdt can hold: ask where.
+  if (document_->path().isEmpty() || (isCdtPath(document_->path()) && !document_->isCdtMode()))
+    return saveAs();
   const auto saved = document_->saveAs(document_->path());
   if (!saved) {
     showError(QString::fromStdString(saved.error().message));
@@ -86,10 +96,16 @@ bool MainWindow::save() {
 }
 
 bool MainWindow::saveAs() {
-  QString path =
-      QFileDialog::getSaveFileName(this, tr("Save table"), document_->path(), tr(kTableFilter));
+  // In CDT mode the rectangles are the document (.cdt); a .ctab keeps their cells.
+  const bool cdt = document_->isCdtMode();
+  QString suggested = document_->path();
+  if (!cdt && isCdtPath(suggested)) suggested = QFileInfo(suggested).path() + "/" +
+                                                QFileInfo(suggested).completeBaseName() + ".ctab";
+  const QString filter =
+      cdt ? tr(kCdtFilter) + ";;" + tr(kTableFilter) : tr(kTableFilter);
+  QString path = QFileDialog::getSaveFileName(this, tr("Save table"), suggested, filter);
   if (path.isEmpty()) return false;
-  if (QFileInfo(path).suffix().isEmpty()) path += ".ctab";
+  if (QFileInfo(path).suffix().isEmpty()) path += cdt ? ".cdt" : ".ctab";
   const auto saved = document_->saveAs(path);
   if (!saved) {
     showError(QString::fromStdString(saved.error().message));
