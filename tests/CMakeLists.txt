@@ -59,7 +59,7 @@ endif()
 foreach(name test_editor_painting test_editor_window test_editor_motion test_editor_autosave
                 test_editor_table_operations test_editor_classes test_editor_cdt)
   add_executable(${name} ui/${name}.cpp ui/studio_test_support.h)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/ui)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/ui ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ctab_ui Qt5::Test nlohmann_json::nlohmann_json)
   target_compile_definitions(${name} PRIVATE CTAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                              CTAB_BINARY="$<TARGET_FILE:ctab>")

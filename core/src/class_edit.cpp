@@ -28,24 +28,24 @@ std::vector<int> identity(int n) {
   return order;
 }
 
-}  // namespace
-
-Result<ClassMapping> renameClass(const ClassSet& classes, int bit, const std::string& name) {
+// One class changed in place: the cells stay where they are.
+template <typename Change>
+Result<ClassMapping> changeOneClass(const ClassSet& classes, int bit, Change&& change) {
   if (Status ok = checkBit(classes, bit); !ok) return ok.error();
   std::vector<BaseClass> list = classes.all();
-  list[static_cast<std::size_t>(bit)].name = name;
+  change(list[static_cast<std::size_t>(bit)]);
   auto set = buildSet(list);
   if (!set) return set.error();
   return ClassMapping{std::move(set.value()), identity(classes.size())};
 }
+}  // namespace
+
+Result<ClassMapping> renameClass(const ClassSet& classes, int bit, const std::string& name) {
+  return changeOneClass(classes, bit, [&](BaseClass& c) { c.name = name; });
+}
 
 Result<ClassMapping> recolourClass(const ClassSet& classes, int bit, Rgb colour) {
-  if (Status ok = checkBit(classes, bit); !ok) return ok.error();
-  std::vector<BaseClass> list = classes.all();
-  list[static_cast<std::size_t>(bit)].color = colour;
-  auto set = buildSet(list);
-  if (!set) return set.error();
-  return ClassMapping{std::move(set.value()), identity(classes.size())};
+  return changeOneClass(classes, bit, [&](BaseClass& c) { c.color = colour; });
 }
 
 Result<ClassMapping> addClass(const ClassSet& classes, BaseClass added) {

@@ -6,8 +6,12 @@
 
 #include "ctab/class_copy.h"
 
+#include "class_names.h"
+
 namespace ctab {
 namespace {
+
+using test::classNamesOf;
 
 TableDocument randomDocument(const std::string& classList, std::uint32_t seed) {
   TableDocument doc;
@@ -20,13 +24,6 @@ TableDocument randomDocument(const std::string& classList, std::uint32_t seed) {
     (void)doc.table.setCell(i, v);
   }
   return doc;
-}
-
-std::set<std::string> names(ClassBits bits, const ClassSet& set) {
-  std::set<std::string> out;
-  for (int i = 0; i < set.size(); ++i)
-    if (bits & (1u << i)) out.insert(set.at(i).name);
-  return out;
 }
 
 TEST(ClassCopy, MatchesANameByNameReferenceInBothModes) {
@@ -42,13 +39,13 @@ TEST(ClassCopy, MatchesANameByNameReferenceInBothModes) {
     ColorTable result = target.table;
     result.apply(changes.value());
     for (std::uint32_t i = 0; i < std::uint32_t(kTableCells); ++i) {
-      std::set<std::string> expected = names(target.table.cell(i), target.classes);
-      const std::set<std::string> from = names(source.table.cell(i), source.classes);
+      std::set<std::string> expected = classNamesOf(target.table.cell(i), target.classes);
+      const std::set<std::string> from = classNamesOf(source.table.cell(i), source.classes);
       for (const std::string& n : copied) {
         if (mode == ClassCopyMode::Replace) expected.erase(n);
         if (from.count(n)) expected.insert(n);
       }
-      ASSERT_EQ(names(result.cell(i), target.classes), expected) << "cell " << i;
+      ASSERT_EQ(classNamesOf(result.cell(i), target.classes), expected) << "cell " << i;
     }
     // Changes list only cells that changed, so undoing restores the target exactly.
     for (const CellChange& c : changes.value())

@@ -7,8 +7,12 @@
 
 #include "ctab/class_edit.h"
 
+#include "class_names.h"
+
 namespace ctab {
 namespace {
+
+using test::classNamesOf;
 
 ColorTable randomTable(const ClassSet& classes, std::uint32_t seed) {
   ColorTable table;
@@ -22,13 +26,6 @@ ColorTable randomTable(const ClassSet& classes, std::uint32_t seed) {
   return table;
 }
 
-std::set<std::string> names(ClassBits bits, const ClassSet& set) {
-  std::set<std::string> out;
-  for (int i = 0; i < set.size(); ++i)
-    if (bits & (1u << i)) out.insert(set.at(i).name);
-  return out;
-}
-
 // Applies the mapping's changes, checks every cell against the names it had, then
 // checks that reverting them restores the table exactly.
 void expectNamesKept(const ColorTable& before, const ClassSet& oldSet, const ClassMapping& mapping,
@@ -38,9 +35,9 @@ void expectNamesKept(const ColorTable& before, const ClassSet& oldSet, const Cla
   after.apply(changes);
   int ambiguousSeen = 0;
   for (std::uint32_t i = 0; i < std::uint32_t(kTableCells); ++i) {
-    std::set<std::string> expected = names(before.cell(i), oldSet);
+    std::set<std::string> expected = classNamesOf(before.cell(i), oldSet);
     expected.erase(removed);
-    ASSERT_EQ(names(after.cell(i), mapping.classes), expected) << "cell " << i;
+    ASSERT_EQ(classNamesOf(after.cell(i), mapping.classes), expected) << "cell " << i;
     ASSERT_EQ(after.cell(i) & ~mapping.classes.validBits(), 0) << "cell " << i;
     ambiguousSeen += isAmbiguous(before.cell(i));
   }

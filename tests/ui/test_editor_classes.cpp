@@ -16,6 +16,8 @@
 
 #include "ctab/table_io.h"
 
+#include "class_names.h"
+
 #include "dialogs/class_editor_dialog.h"
 #include "document/editor_document.h"
 #include "panels/class_palette.h"
@@ -25,14 +27,7 @@
 using namespace studio;
 using namespace studio::test;
 
-namespace {
-std::set<std::string> namesOf(ctab::ClassBits bits, const ctab::ClassSet& set) {
-  std::set<std::string> out;
-  for (int i = 0; i < set.size(); ++i)
-    if (bits & (1u << i)) out.insert(set.at(i).name);
-  return out;
-}
-}  // namespace
+using ctab::test::classNamesOf;
 
 class TestEditorClasses : public QObject {
   Q_OBJECT
@@ -53,9 +48,9 @@ class TestEditorClasses : public QObject {
   void expectNamesKept(const std::string& removed) {
     const ctab::ClassSet& now = doc()->classes();
     for (std::uint32_t i = 0; i < std::uint32_t(ctab::kTableCells); ++i) {
-      std::set<std::string> expected = namesOf(original_.table.cell(i), original_.classes);
+      std::set<std::string> expected = classNamesOf(original_.table.cell(i), original_.classes);
       expected.erase(removed);
-      if (namesOf(doc()->table().cell(i), now) != expected)
+      if (classNamesOf(doc()->table().cell(i), now) != expected)
         QFAIL(qPrintable(QString("cell %1 holds %2").arg(i).arg(
             QString::fromStdString(now.describe(doc()->table().cell(i))))));
     }
