@@ -1,7 +1,10 @@
 // Segmentation speed: classify-only, every mode, the CMVision design and OpenCV's
 // connected components, on the synthetic field scene (640x480, also half ambiguous
-// and 1280x960) and on B-Human's 160 real Nao frames when ../shared is present.
+// and 1280x960), on the speckle scene (ambiguity as single pixels and short runs) and
+// on B-Human's 160 real Nao frames when ../shared is present (also with the table's
+// classes grown by one and two cells, ambiguous where they meet).
 #include <benchmark/benchmark.h>
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <opencv2/imgproc.hpp>
@@ -29,6 +32,16 @@ const bench::SyntheticScene& scene(int scale, bool halfAmbiguous) {
   auto it = cache.find(key);
   if (it == cache.end()) it = cache.emplace(key, bench::makeFieldScene(scale, halfAmbiguous)).first;
   return it->second;
+}
+
+const bench::SyntheticScene& speckleScene() {
+  static const bench::SyntheticScene s = bench::makeSpeckleScene();
+  return s;
+}
+
+std::size_t ambiguousRuns(const RunList& runs) {
+  return static_cast<std::size_t>(std::count_if(runs.runs.begin(), runs.runs.end(),
+                                                [](const Run& r) { return isAmbiguous(r.cls); }));
 }
 
 const Frames& naoFrames() {
@@ -104,6 +117,49 @@ void sceneArgs(benchmark::internal::Benchmark* b) {
   b->ArgNames({"mode", "scale", "half_ambiguous", "portable"});
 }
 BENCHMARK(BM_Segment_Scene)->Apply(sceneArgs)->Unit(benchmark::kMicrosecond);
+
+// The speckle scene: argument mode.
+void BM_Segment_Speckle(benchmark::State& state) {
+  const auto& s = speckleScene();
+  SegmenterOptions options;
+  options.mode = modeOf(state.range(0));
+  Segmenter segmenter(options);
+  Segmentation seg;
+  StageTimings sum;
+  for (auto _ : state) {
+    (void)segmenter.segment(s.image.view(), s.table, seg);
+    sum += seg.timings;
+    benchmark::DoNotOptimize(seg.blobs.data());
+  }
+  reportStages(state, sum, state.iterations());
+  state.counters["blobs"] = static_cast<double>(seg.blobs.size());
+  state.counters["runs"] = static_cast<double>(seg.rawRuns.runs.size());
+  state.counters["ambiguous_runs"] = static_cast<double>(ambiguousRuns(seg.rawRuns));
+  state.SetLabel(modeName(options.mode));
+}
+BENCHMARK(BM_Segment_Speckle)->DenseRange(0, 2)->ArgName("mode")->Unit(benchmark::kMicrosecond);
+
+void BM_ClassifyOnly_Speckle(benchmark::State& state) {
+  const auto& s = speckleScene();
+  ClassImage out;
+  PixelClassifier classifier;
+  for (auto _ : state) {
+    classifier.classify(s.image.view(), s.table, out);
+    benchmark::DoNotOptimize(out.pixels.data());
+  }
+}
+BENCHMARK(BM_ClassifyOnly_Speckle)->Unit(benchmark::kMicrosecond);
+
+void BM_CMVisionDesign_Speckle(benchmark::State& state) {
+  const auto& s = speckleScene();
+  bench::CmvisionBaseline cmv;
+  for (auto _ : state) {
+    cmv.process(s.image.view(), s.table);
+    benchmark::DoNotOptimize(cmv.regions().data());
+  }
+  state.counters["regions"] = static_cast<double>(cmv.regions().size());
+}
+BENCHMARK(BM_CMVisionDesign_Speckle)->Unit(benchmark::kMicrosecond);
 
 // Arguments: scale, half ambiguous, kernels.
 void BM_ClassifyOnly_Scene(benchmark::State& state) {
@@ -207,6 +263,48 @@ BENCHMARK(BM_Segment_Nao)
     ->Args({2, 0})
     ->Args({0, 1})
     ->ArgNames({"mode", "portable"})
+    ->Unit(benchmark::kMicrosecond);
+
+// The Nao frames with B-Human's table's classes grown into each other (ambiguous
+// where they meet): arguments mode, cells.
+void BM_Segment_NaoGrown(benchmark::State& state) {
+  const Frames* frames = naoFramesOrSkip(state);
+  if (!frames) return;
+  const Frames& f = *frames;
+  static std::map<int, ColorTable> grown;
+  const int cells = static_cast<int>(state.range(1));
+  if (!grown.count(cells)) grown.emplace(cells, bench::dilateClasses(f.table, cells));
+  const ColorTable& table = grown.at(cells);
+  SegmenterOptions options;
+  options.mode = modeOf(state.range(0));
+  Segmenter segmenter(options);
+  Segmentation seg;
+  // Runs per frame, counted once outside the timed loop.
+  std::size_t runs = 0, ambiguous = 0;
+  for (const LoadedImage& image : f.images) {
+    (void)segmenter.segment(image.view, table, seg);
+    runs += seg.rawRuns.runs.size();
+    ambiguous += ambiguousRuns(seg.rawRuns);
+  }
+  StageTimings sum;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    (void)segmenter.segment(f.images[i].view, table, seg);
+    sum += seg.timings;
+    i = (i + 1) % f.images.size();
+  }
+  reportStages(state, sum, state.iterations());
+  const double frameCount = static_cast<double>(f.images.size());
+  state.counters["runs"] = static_cast<double>(runs) / frameCount;
+  state.counters["ambiguous_runs"] = static_cast<double>(ambiguous) / frameCount;
+  state.SetLabel(modeName(options.mode));
+}
+BENCHMARK(BM_Segment_NaoGrown)
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Args({2, 1})
+    ->Args({0, 2})
+    ->ArgNames({"mode", "cells"})
     ->Unit(benchmark::kMicrosecond);
 
 void BM_ClassifyOnly_Nao(benchmark::State& state) {

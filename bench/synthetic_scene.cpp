@@ -1,5 +1,6 @@
 #include "synthetic_scene.h"
 
+#include <algorithm>
 #include <random>
 
 namespace ctab::bench {
@@ -31,14 +32,16 @@ struct Painter {
 
 }  // namespace
 
+// One YCbCr colour per class, each in a cell of its own; index kClassCount is the
+// background, whose cell stays none.
+constexpr std::uint8_t kColours[kClassCount + 1][3] = {
+    {150, 80, 200}, {200, 30, 150}, {90, 180, 80},  {235, 128, 128}, {110, 100, 100},
+    {30, 128, 128}, {80, 100, 220}, {40, 200, 110}, {120, 110, 90}};
+
 SyntheticScene makeFieldScene(int scale, bool halfAmbiguous, std::uint32_t seed) {
   SyntheticScene s;
   s.classes = ClassSet::bhuman();
-  // One YCbCr colour per class, each in a cell of its own; index kClassCount is the
-  // background, whose cell stays none.
-  const std::uint8_t colours[kClassCount + 1][3] = {
-      {150, 80, 200}, {200, 30, 150}, {90, 180, 80},  {235, 128, 128}, {110, 100, 100},
-      {30, 128, 128}, {80, 100, 220}, {40, 200, 110}, {120, 110, 90}};
+  const auto& colours = kColours;
   for (int c = 0; c < kClassCount; ++c) {
     ClassBits bits = static_cast<ClassBits>(1u << c);
     // Half the colours: the cell also holds a neighbouring class, left for the image
@@ -77,6 +80,38 @@ SyntheticScene makeFieldScene(int scale, bool halfAmbiguous, std::uint32_t seed)
     p.set(at % w, at / w, colours[cls(rng)]);
   }
   return s;
+}
+
+SyntheticScene makeSpeckleScene(std::uint32_t seed) {
+  SyntheticScene s = makeFieldScene(1, false, seed);
+  std::uint8_t speckle[kClassCount][3];
+  for (int c = 0; c < kClassCount; ++c) {
+    // The colour one cell up in Cr (its cell next to the class's own), holding the
+    // class and the next one.
+    speckle[c][0] = kColours[c][0];
+    speckle[c][1] = kColours[c][1];
+    speckle[c][2] = static_cast<std::uint8_t>(kColours[c][2] + 4);
+    const ClassBits both = static_cast<ClassBits>((1u << c) | (1u << ((c + 1) % kClassCount)));
+    s.table.setCell(cellIndex(speckle[c][0], speckle[c][1], speckle[c][2]), both);
+  }
+  std::mt19937 rng(seed * 7919u + 1);
+  std::uint8_t* p = s.image.pixels.data();
+  for (std::size_t i = 0; i < s.image.pixels.size(); i += 3) {
+    const ClassBits bits = s.table.classify(p[i], p[i + 1], p[i + 2]);
+    if (bits == 0 || (rng() & 1u)) continue;
+    const int c = __builtin_ctz(bits);
+    std::copy_n(speckle[c], 3, p + i);
+  }
+  return s;
+}
+
+ColorTable dilateClasses(const ColorTable& table, int cells) {
+  ColorTable out = table;
+  // grow(c) only adds c, so growing one class after another is growing them at once.
+  for (int step = 0; step < cells; ++step)
+    for (int c = 0; c < kMaxClasses; ++c)
+      (void)out.grow(c);
+  return out;
 }
 
 }  // namespace ctab::bench

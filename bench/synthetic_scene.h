@@ -19,4 +19,15 @@ struct SyntheticScene {
 /// @param halfAmbiguous put half of the scene's class colours in ambiguous cells.
 SyntheticScene makeFieldScene(int scale, bool halfAmbiguous, std::uint32_t seed = 1);
 
+/// @brief Issue 10's speckle scene: the 640x480 field scene in which half of every
+/// class's pixels, chosen pixel by pixel at random, take a neighbouring colour whose
+/// cell is ambiguous (the class and the next one), as camera noise and blur make
+/// ambiguity appear: single pixels and short runs, not areas.
+SyntheticScene makeSpeckleScene(std::uint32_t seed = 1);
+
+/// @brief Every class of the table grown by `cells` cells at once (the core's grow):
+/// where two classes meet, the cells between them become ambiguous, as a coarser
+/// calibration leaves them (B-Human's real table has no ambiguous cells of its own).
+ColorTable dilateClasses(const ColorTable& table, int cells);
+
 }  // namespace ctab::bench
