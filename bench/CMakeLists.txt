@@ -20,3 +20,7 @@ target_link_libraries(ctab_bench_studio_live PRIVATE ctab_ui ctab_bench_scenes b
 # Rolling-shutter compensation: points, and the remap of a whole frame.
 add_executable(ctab_bench_compensation bench_compensation.cpp)
 target_link_libraries(ctab_bench_compensation PRIVATE ctab_bench_scenes benchmark::benchmark)
+
+# The synthetic scenes as raw frames and tables, for `ctab bench` on the same input.
+add_executable(ctab_write_bench_scenes write_bench_scenes.cpp)
+target_link_libraries(ctab_write_bench_scenes PRIVATE ctab_bench_scenes)

@@ -21,6 +21,9 @@ add_library(ctab_core STATIC
   src/segmentation/row_kernels_dispatch.cpp
   src/segmentation/row_kernels_x86.cpp
   src/segmentation/segmenter.cpp
+  src/segmentation/ambiguous_regions.cpp
+  src/segmentation/mode_filter.cpp
+  src/segmentation/final_regions.cpp
   src/segmentation/explain.cpp
   src/segmentation/segmentation_summary.cpp
   src/brush_sampling.cpp

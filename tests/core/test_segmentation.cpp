@@ -281,6 +281,72 @@ TEST(SegmentationProperty, EqualsThePixelReferenceOnThousandsOfRandomScenes) {
   EXPECT_EQ(checked, 6000);
 }
 
+// Speckle, as issue 10 met it: areas of single classes in which pixels at random
+// take a neighbouring colour whose cell is ambiguous (the class with another),
+// single pixels and short runs of it, so that ambiguous runs touch unambiguous ones
+// on every side and regions of one or two pixels abound.
+RandomScene speckleScene(std::mt19937& rng) {
+  std::uniform_int_distribution<int> sizeW(1, 64), sizeH(1, 48), small(0, 99);
+  RandomScene s;
+  const int w = sizeW(rng), h = sizeH(rng);
+  const ClassBits singles[] = {O, Y, S, R, 0x10, 0x20};
+  const int classes = 2 + small(rng) % 5;
+  // Colour k: class k alone; colour classes + k: class k with the next one.
+  std::vector<std::array<std::uint8_t, 3>> palette;
+  for (int k = 0; k < 2 * classes + 1; ++k) {
+    palette.push_back({static_cast<std::uint8_t>(16 + 8 * k), 128, static_cast<std::uint8_t>(64 + 4 * k)});
+    ClassBits bits = 0;
+    if (k < classes)
+      bits = singles[k];
+    else if (k < 2 * classes)
+      bits = static_cast<ClassBits>(singles[k - classes] | singles[(k - classes + 1) % classes]);
+    s.table.setCell(cellIndex(palette.back()[0], palette.back()[1], palette.back()[2]), bits);
+  }
+  const int none = 2 * classes;  // the last colour: none
+  const int speckle = 20 + small(rng) % 60;  // percent of class pixels made ambiguous
+  const int blockW = 1 + small(rng) % 12, blockH = 1 + small(rng) % 8;
+  s.bytes.resize(static_cast<std::size_t>(w) * h * 3);
+  std::vector<int> blockClass(static_cast<std::size_t>((w / blockW + 1) * (h / blockH + 1)));
+  for (int& c : blockClass)
+    c = small(rng) < 15 ? none : small(rng) % classes;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      int k = blockClass[static_cast<std::size_t>((y / blockH) * (w / blockW + 1) + x / blockW)];
+      if (k != none && small(rng) < speckle) k += classes;
+      const auto& c = palette[static_cast<std::size_t>(k)];
+      std::copy(c.begin(), c.end(), &s.bytes[(static_cast<std::size_t>(y) * w + x) * 3]);
+    }
+  s.view = {PixelFormat::Ycbcr444, s.bytes.data(), w, h, w * 3};
+  return s;
+}
+
+TEST(SegmentationProperty, EqualsThePixelReferenceOnSpeckle) {
+  std::mt19937 rng(2010);
+  const SegmentationMode modes[] = {SegmentationMode::Ambiguous, SegmentationMode::Plain,
+                                    SegmentationMode::ModeFilter};
+  Segmentation seg;
+  int ambiguousRuns = 0;
+  for (int trial = 0; trial < 1500; ++trial) {
+    const RandomScene scene = speckleScene(rng);
+    SegmenterOptions options;
+    options.mode = modes[trial % 3];
+    options.threshold = static_cast<int>(rng() % 4);
+    options.connectivity = rng() % 2 ? 4 : 8;
+    options.minArea = 1 + static_cast<int>(rng() % 2);
+    const auto expected = test::referenceSegment(scene.view, scene.table, options);
+    Segmenter segmenter(options);
+    ASSERT_TRUE(segmenter.segment(scene.view, scene.table, seg).ok());
+    const std::string context = "speckle trial " + std::to_string(trial) + " " +
+                                modeName(options.mode);
+    ASSERT_EQ(seg.rawClasses, expected.raw) << context;
+    ASSERT_EQ(resolvedImage(seg), expected.resolved) << context;
+    expectBlobsEqual(seg.blobs, expected.blobs, context);
+    for (const ctab::Run& r : seg.rawRuns.runs)
+      ambiguousRuns += isAmbiguous(r.cls);
+  }
+  EXPECT_GT(ambiguousRuns, 100000);  // the scenes are speckled indeed
+}
+
 TEST(SegmentationProperty, SuccessiveEqualRunsAreAlwaysJoined) {
   std::mt19937 rng(99);
   Segmentation seg;

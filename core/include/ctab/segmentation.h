@@ -180,8 +180,8 @@ class Segmenter {
 
  private:
   void encodeRows(const ImageView& image, const ColorTable& table, Segmentation& seg);
-  void groupAmbiguousRuns(const Segmentation& seg);
-  void collectVotes(const Segmentation& seg);
+  void groupAndVote(const Segmentation& seg);
+  void totalVotes();
   void resolveRegions();
   void mergeResolvedRuns(Segmentation& seg);
   void applyModeFilter(Segmentation& seg);
@@ -194,11 +194,18 @@ class Segmenter {
   std::vector<std::uint16_t> encodeScratch_;
   std::vector<std::uint32_t> ambiguousRuns_;                   // raw run indices of ambiguous runs
   std::vector<std::uint32_t> ambiguousRowStart_;               // per row, into ambiguousRuns_
-  std::vector<std::uint32_t> parent_;                          // union-find forest
-  std::vector<std::uint32_t> regionOf_;                        // ambiguous run -> its region
-  std::vector<ClassBits> regionClass_;                         // per region: its raw class
-  std::vector<std::array<std::uint32_t, kMaxClasses>> votes_;  // per region and member
-  std::vector<ClassBits> resolved_;                            // per region: resolved class or none
+  // The ambiguous regions: a label per ambiguous run (0, a sink, for the others),
+  // united into regions; per label its class, its votes per member and its decision.
+  // Written in place every frame, hence never cleared.
+  template <typename T>
+  using Scratch = std::vector<T, UninitializedAllocator<T>>;
+  Scratch<std::uint32_t> runLabel_;      // per raw run (rows with or below ambiguity)
+  Scratch<std::uint32_t> regionParent_;  // union-find forest over labels
+  Scratch<ClassBits> regionClass_;       // per label: its raw class
+  Scratch<std::uint32_t> votes_;         // per label, kMaxClasses members
+  Scratch<ClassBits> resolved_;          // per label: resolved class or none
+  std::uint32_t regionCount_ = 0;        // labels in use, the sink included; 0: none
+  bool regionsUnited_ = false;
   struct LabelStats {  // a provisional label's share of a final region
     std::uint32_t area, runs;
     int x0, x1, y0, y1;
@@ -212,7 +219,7 @@ class Segmenter {
   std::vector<LabelStats, UninitializedAllocator<LabelStats>> labelStats_;
   std::uint32_t labelCount_ = 0;
   bool unitedLabels_ = false;
-  ClassImage filtered_;  // mode filter output
+  Scratch<ClassBits> filterRow_;  // the mode filter's row being filtered
 };
 
 }  // namespace ctab

@@ -30,20 +30,16 @@ PixelExplanation Segmenter::explain(const Segmentation& seg, int x, int y) const
   if (const Run* resolved = runAt(seg.runs, x, y)) e.resolved = resolved->cls;
   e.threshold = options_.threshold;
   if (!raw || !isAmbiguous(raw->cls) || options_.mode != SegmentationMode::Ambiguous ||
-      regionClass_.empty())
+      regionCount_ == 0)
     return e;
-  // The row's ambiguous runs are listed in ascending raw-run order.
-  const auto first = ambiguousRuns_.begin() + ambiguousRowStart_[static_cast<std::size_t>(y)];
-  const auto last = ambiguousRuns_.begin() + ambiguousRowStart_[static_cast<std::size_t>(y) + 1];
-  const auto it = std::lower_bound(first, last, static_cast<std::uint32_t>(rawIndex));
-  if (it == last || *it != rawIndex) return e;
-  const std::size_t k = static_cast<std::size_t>(it - ambiguousRuns_.begin());
-  const std::uint32_t region = regionOf_[k];
+  // After totalVotes() every label points at its region's root, which holds the votes.
+  const std::uint32_t region = regionParent_[runLabel_[rawIndex]];
   e.votedRegion = true;
-  e.votes = votes_[region];
+  std::copy_n(&votes_[static_cast<std::size_t>(region) * kMaxClasses], kMaxClasses,
+              e.votes.begin());
   const std::size_t m = ambiguousRowStart_[static_cast<std::size_t>(seg.height)];
   for (std::size_t j = 0; j < m; ++j)
-    e.regionRuns += regionOf_[j] == region;
+    e.regionRuns += regionParent_[runLabel_[ambiguousRuns_[j]]] == region;
   return e;
 }
 

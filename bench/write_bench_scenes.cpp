@@ -1,0 +1,44 @@
+// Writes the benchmark's synthetic scenes as raw YCbCr 4:4:4 frames with their tables,
+// so that `ctab bench` and `ctab segment` can be run on exactly what the benchmarks
+// measure (PNG would move colours across cell borders through RGB rounding):
+//   ctab_write_bench_scenes DIR
+//   ctab bench --table DIR/speckle.ctab --raw yuv444 --size 640x480 DIR/speckle.yuv
+#include <cstdio>
+#include <string>
+
+#include "ctab/file_io.h"
+#include "ctab/table_io.h"
+
+#include "synthetic_scene.h"
+
+namespace {
+
+int write(const std::string& dir, const std::string& name, const ctab::bench::SyntheticScene& s) {
+  const ctab::Status frame =
+      ctab::writeFileAtomically(dir + "/" + name + ".yuv", ctab::Bytes(s.image.pixels));
+  if (!frame) {
+    std::fprintf(stderr, "%s\n", frame.error().message.c_str());
+    return 1;
+  }
+  const auto table = ctab::saveTable(dir + "/" + name + ".ctab", {s.classes, s.table, {}});
+  if (!table) {
+    std::fprintf(stderr, "%s\n", table.error().message.c_str());
+    return 1;
+  }
+  std::printf("%s/%s.yuv (%dx%d yuv444) with %s/%s.ctab\n", dir.c_str(), name.c_str(),
+              s.image.width, s.image.height, dir.c_str(), name.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: %s DIR\n", argv[0]);
+    return 2;
+  }
+  const std::string dir = argv[1];
+  return write(dir, "field", ctab::bench::makeFieldScene(1, false)) ||
+         write(dir, "field_half_ambiguous", ctab::bench::makeFieldScene(1, true)) ||
+         write(dir, "speckle", ctab::bench::makeSpeckleScene());
+}
