@@ -187,16 +187,32 @@ void Segmenter::mergeResolvedRuns(Segmentation& seg) {
       n += end - begin;
       continue;
     }
-    const std::uint32_t rowBegin = n;
+    // The open run stays in a register as 64 bits; each resolved run either extends
+    // it, replaces it (writing it out) or, resolved to none, leaves it. Selects, not
+    // branches: which of the three happens is the speckle's coin flip again.
+    std::uint64_t open = 0;
+    bool haveOpen = false;
     for (std::uint32_t i = begin; i < end; ++i) {
       Run r = src[i];
-      if (kClassBytes.ambiguous[r.cls]) r.cls = resolved[label[i]];
-      if (r.cls == 0) continue;
-      if (n > rowBegin && dst[n - 1].x1 == r.x0 && dst[n - 1].cls == r.cls)
-        dst[n - 1].x1 = r.x1;
-      else
-        dst[n++] = r;
+      const ClassBits resolvedClass = resolved[label[i]];
+      r.cls = kClassBytes.ambiguous[r.cls] ? resolvedClass : r.cls;
+      std::uint64_t bits;
+      std::memcpy(&bits, &r, sizeof bits);
+      Run o;
+      std::memcpy(&o, &open, sizeof o);
+      const bool keep = r.cls != 0;
+      const bool join = haveOpen & keep & (o.cls == r.cls) & (o.x1 == r.x0);
+      const bool emit = haveOpen & keep & !join;
+      std::memcpy(dst + n, &open, sizeof open);
+      n += emit;
+      Run joined = o;
+      joined.x1 = r.x1;
+      std::uint64_t joinedBits;
+      std::memcpy(&joinedBits, &joined, sizeof joinedBits);
+      open = join ? joinedBits : (keep ? bits : open);
+      haveOpen |= keep;
     }
+    if (haveOpen) std::memcpy(dst + n++, &open, sizeof open);
   }
   out.rowStart[static_cast<std::size_t>(seg.height)] = n;
   out.runs.resize(n);
