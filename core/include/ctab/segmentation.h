@@ -194,17 +194,17 @@ class Segmenter {
   std::vector<std::uint16_t> encodeScratch_;
   std::vector<std::uint32_t> ambiguousRuns_;                   // raw run indices of ambiguous runs
   std::vector<std::uint32_t> ambiguousRowStart_;               // per row, into ambiguousRuns_
-  // The ambiguous regions: a label per ambiguous run (0, a sink, for the others),
-  // united into regions; per label its class, its votes per member and its decision.
-  // Written in place every frame, hence never cleared.
+  // The ambiguous regions: ambiguous run k is label k + 1, labels are united into
+  // regions; per label its class, its votes per member and its decision. Written in
+  // place every frame, hence never cleared.
   template <typename T>
   using Scratch = std::vector<T, UninitializedAllocator<T>>;
-  Scratch<std::uint32_t> runLabel_;      // per raw run (rows with or below ambiguity)
+  Scratch<std::uint32_t> pixelLabels_;   // two rows: the label of each ambiguous pixel
   Scratch<std::uint32_t> regionParent_;  // union-find forest over labels
   Scratch<ClassBits> regionClass_;       // per label: its raw class
   Scratch<std::uint32_t> votes_;         // per label, kMaxClasses members
   Scratch<ClassBits> resolved_;          // per label: resolved class or none
-  std::uint32_t regionCount_ = 0;        // labels in use, the sink included; 0: none
+  std::uint32_t regionCount_ = 0;        // labels + 1 (label 0 unused); 0: no region
   bool regionsUnited_ = false;
   struct LabelStats {  // a provisional label's share of a final region
     std::uint32_t area, runs;

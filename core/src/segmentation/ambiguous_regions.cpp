@@ -16,104 +16,98 @@ namespace ctab {
 using detail::growTo;
 using detail::kClassBytes;
 
-// Passes 2 and 3 together, row by row over the rows that hold ambiguous runs and the
-// rows below them. Each ambiguous run gets a new label (its region, until unions say
-// otherwise); each touching pair of runs is seen once, from the lower run or the
-// right one:
-// - two ambiguous runs of equal class sharing a column: their labels are united;
-// - an ambiguous run and a single-class run of one of its members: the edge count
-//   (the columns they share, or 1 side by side) is a vote for that member, added to
-//   the ambiguous run's label.
-// Label 0 is a sink: masked-off votes land there instead of behind a branch, since in
-// speckle (ambiguous single pixels among unambiguous ones) every such branch is a
-// coin flip.
+namespace {
+
+// A vote of pixel q for a region of class `cls`: one edge when q is exactly one
+// member class, masked to nothing otherwise (a select, not a branch: in speckle
+// whether a neighbour counts is a coin flip).
+inline void countVote(std::uint32_t* count, ClassBits q, ClassBits cls, std::uint32_t edges) {
+  const std::uint32_t counts = kClassBytes.single[q] & ((q & cls) != 0);
+  count[kClassBytes.singleBit[q]] += edges & (0u - counts);
+}
+
+}  // namespace
+
+// Passes 2 and 3 together, over the ambiguous runs only: ambiguous run k (in raster
+// order) is label k + 1 until unions say otherwise. Its votes are read off the raw
+// class image, pixel by pixel along the run above, below and at both ends: no walk
+// over neighbouring runs, whose lengths in speckle make every loop exit a coin flip.
+// Runs of up to four pixels (speckle) take one fixed, masked window. Labels of the
+// row above are kept per pixel, so that an equal ambiguous pixel above names the
+// region to unite with.
 void Segmenter::groupAndVote(const Segmentation& seg) {
-  const RunList& rr = seg.rawRuns;
+  const int w = seg.width, h = seg.height;
   const std::uint32_t* ambiguousStart = ambiguousRowStart_.data();
-  const std::size_t ambiguousRuns = ambiguousStart[seg.height];
+  const std::size_t ambiguousRuns = ambiguousStart[h];
   regionCount_ = 0;
   regionsUnited_ = false;
   if (ambiguousRuns == 0) return;
-  const Run* runs = rr.runs.data();
-  const std::uint32_t* rowStart = rr.rowStart.data();
-  growTo(runLabel_, rr.runs.size());
-  // Labels 1..ambiguousRuns, the sink, and one slot that the last run may write.
-  const std::size_t slots = ambiguousRuns + 2;
+  const Run* runs = seg.rawRuns.runs.data();
+  const ClassBits* raw = seg.rawClasses.pixels.data();
+  const std::size_t slots = ambiguousRuns + 1;  // label 0 is never given
   growTo(regionParent_, slots);
   growTo(regionClass_, slots);
   growTo(votes_, slots * kMaxClasses);
-  std::uint32_t* label = runLabel_.data();
+  growTo(pixelLabels_, 2 * static_cast<std::size_t>(w));
   std::uint32_t* parent = regionParent_.data();
   ClassBits* regionClass = regionClass_.data();
   std::uint32_t* votes = votes_.data();
-  std::fill_n(votes, kMaxClasses, 0u);  // the sink
   parent[0] = 0;
   regionClass[0] = 0;
-  std::uint32_t next = 1;
   bool united = false;
-  bool previousRowLabelled = false;
-  for (int y = 0; y < seg.height; ++y) {
-    const bool ambiguousHere = ambiguousStart[y + 1] > ambiguousStart[y];
-    const bool ambiguousAbove = y > 0 && ambiguousStart[y] > ambiguousStart[y - 1];
-    // Votes and unions need an ambiguous run on one side of the pair.
-    if (!ambiguousHere && !ambiguousAbove) {
-      previousRowLabelled = false;
-      continue;
-    }
-    const std::uint32_t b0 = rowStart[y], b1 = rowStart[y + 1];
-    std::uint32_t a = y > 0 ? rowStart[y - 1] : b0;
-    const std::uint32_t aEnd = b0;
-    // The row above was skipped (no ambiguous run in it or above it): its runs are
-    // unambiguous, their label the sink.
-    if (!previousRowLabelled) std::fill(label + a, label + aEnd, 0u);
-    for (std::uint32_t j = b0; j < b1; ++j) {
-      const Run b = runs[j];
-      const std::uint32_t bAmbiguous = kClassBytes.ambiguous[b.cls];
-      // A new label, written whether or not the run is ambiguous and kept only if it is.
-      parent[next] = next;
-      regionClass[next] = b.cls;
-      std::fill_n(votes + static_cast<std::size_t>(next) * kMaxClasses, kMaxClasses, 0u);
-      const std::uint32_t own = bAmbiguous ? next : 0;
-      next += bAmbiguous;
-      label[j] = own;
-      std::uint32_t* ownVotes = votes + static_cast<std::size_t>(own) * kMaxClasses;
-      // Side by side: the runs left and right, when they touch.
-      if (j > b0) {
-        const Run& l = runs[j - 1];
-        const std::uint32_t counts =
-            bAmbiguous & kClassBytes.single[l.cls] & (l.x1 == b.x0) & ((l.cls & b.cls) != 0);
-        ownVotes[kClassBytes.singleBit[l.cls]] += counts;
-      }
-      if (j + 1 < b1) {
-        const Run& r = runs[j + 1];
-        const std::uint32_t counts =
-            bAmbiguous & kClassBytes.single[r.cls] & (r.x0 == b.x1) & ((r.cls & b.cls) != 0);
-        ownVotes[kClassBytes.singleBit[r.cls]] += counts;
-      }
-      // Above: the runs sharing columns with b (runs above that end left of b end
-      // left of every later b too).
-      while (a < aEnd && runs[a].x1 <= b.x0)
-        ++a;
-      for (std::uint32_t k = a; k < aEnd && runs[k].x0 < b.x1; ++k) {
-        const Run up = runs[k];
-        const std::uint32_t upAmbiguous = kClassBytes.ambiguous[up.cls];
-        const auto shared = static_cast<std::uint32_t>(std::min(up.x1, b.x1) - std::max(up.x0, b.x0));
-        // At most one side can vote: the ambiguous one, for the other's class.
-        const ClassBits other = upAmbiguous ? b.cls : up.cls;
-        const std::uint32_t target = upAmbiguous ? label[k] : own;
-        const std::uint32_t counts = (upAmbiguous | bAmbiguous) & kClassBytes.single[other] &
-                                     ((up.cls & b.cls) != 0);
-        votes[static_cast<std::size_t>(target) * kMaxClasses + kClassBytes.singleBit[other]] +=
-            shared & (0u - counts);
-        if (upAmbiguous & (up.cls == b.cls)) {
-          detail::unite(parent, label[k], own);
-          united = true;
+  for (int y = 0; y < h; ++y) {
+    if (ambiguousStart[y + 1] == ambiguousStart[y]) continue;
+    const ClassBits* here = raw + static_cast<std::size_t>(y) * w;
+    const ClassBits* above = y > 0 ? here - w : nullptr;
+    const ClassBits* below = y + 1 < h ? here + w : nullptr;
+    // Row y's labels, and row y - 1's: read only where the pixel above is ambiguous of
+    // the run's class, so only where row y - 1 wrote them.
+    std::uint32_t* labelsHere = pixelLabels_.data() + (y & 1) * w;
+    const std::uint32_t* labelsAbove = pixelLabels_.data() + ((y + 1) & 1) * w;
+    for (std::uint32_t k = ambiguousStart[y]; k < ambiguousStart[y + 1]; ++k) {
+      const Run r = runs[ambiguousRuns_[k]];
+      const ClassBits cls = r.cls;
+      const std::uint32_t own = k + 1;
+      parent[own] = own;
+      regionClass[own] = cls;
+      std::uint32_t count[kMaxClasses] = {};
+      if (r.x0 > 0) countVote(count, here[r.x0 - 1], cls, 1);
+      if (r.x1 < w) countVote(count, here[r.x1], cls, 1);
+      std::uint32_t last = 0;  // the label above last united with
+      auto uniteAbove = [&](std::uint32_t other) {
+        if (other == last) return;
+        detail::unite(parent, other, own);
+        last = other;
+        united = true;
+      };
+      const int length = r.x1 - r.x0;
+      if (length <= 4) {
+        // Fixed window; pixels past the run are masked (and clamped into the row).
+        std::uint32_t match[4];
+        for (int i = 0; i < 4; ++i) {
+          const int x = std::min(r.x0 + i, w - 1);
+          const std::uint32_t inside = i < length;
+          if (above) countVote(count, above[x], cls, inside);
+          if (below) countVote(count, below[x], cls, inside);
+          labelsHere[x] = inside ? own : labelsHere[x];
+          match[i] = above ? (inside & (above[x] == cls)) : 0u;
+          match[i] = match[i] ? labelsAbove[x] : 0u;
+        }
+        if (match[0] | match[1] | match[2] | match[3])
+          for (std::uint32_t other : match)
+            if (other) uniteAbove(other);
+      } else {
+        for (int x = r.x0; x < r.x1; ++x) {
+          if (above) countVote(count, above[x], cls, 1);
+          if (below) countVote(count, below[x], cls, 1);
+          labelsHere[x] = own;
+          if (above && above[x] == cls) uniteAbove(labelsAbove[x]);
         }
       }
+      std::copy_n(count, kMaxClasses, votes + static_cast<std::size_t>(own) * kMaxClasses);
     }
-    previousRowLabelled = true;
   }
-  regionCount_ = next;  // labels 0 (the sink) to next - 1
+  regionCount_ = static_cast<std::uint32_t>(slots);  // labels 1 to ambiguousRuns
   regionsUnited_ = united;
 }
 
@@ -174,7 +168,6 @@ void Segmenter::mergeResolvedRuns(Segmentation& seg) {
   out.rowStart.resize(static_cast<std::size_t>(seg.height) + 1);
   const Run* src = rr.runs.data();
   Run* dst = out.runs.data();
-  const std::uint32_t* label = runLabel_.data();
   const ClassBits* resolved = resolved_.data();
   std::uint32_t n = 0;
   for (int y = 0; y < seg.height; ++y) {
@@ -192,10 +185,14 @@ void Segmenter::mergeResolvedRuns(Segmentation& seg) {
     // branches: which of the three happens is the speckle's coin flip again.
     std::uint64_t open = 0;
     bool haveOpen = false;
+    // Ambiguous run k of the frame is label k + 1; the row's come in order.
+    std::uint32_t nextLabel = ambiguousRowStart_[static_cast<std::size_t>(y)] + 1;
     for (std::uint32_t i = begin; i < end; ++i) {
       Run r = src[i];
-      const ClassBits resolvedClass = resolved[label[i]];
-      r.cls = kClassBytes.ambiguous[r.cls] ? resolvedClass : r.cls;
+      const std::uint32_t ambiguous = kClassBytes.ambiguous[r.cls];
+      const ClassBits resolvedClass = resolved[nextLabel];
+      nextLabel += ambiguous;
+      r.cls = ambiguous ? resolvedClass : r.cls;
       std::uint64_t bits;
       std::memcpy(&bits, &r, sizeof bits);
       Run o;
