@@ -194,12 +194,13 @@ class Segmenter {
   std::vector<std::uint16_t> encodeScratch_;
   std::vector<std::uint32_t> ambiguousRuns_;                   // raw run indices of ambiguous runs
   std::vector<std::uint32_t> ambiguousRowStart_;               // per row, into ambiguousRuns_
-  // The ambiguous regions: ambiguous run k is label k + 1, labels are united into
+  // The ambiguous regions: each ambiguous run has a label, labels are united into
   // regions; per label its class, its votes per member and its decision. Written in
   // place every frame, hence never cleared.
   template <typename T>
   using Scratch = std::vector<T, UninitializedAllocator<T>>;
   Scratch<std::uint32_t> pixelLabels_;   // two rows: the label of each ambiguous pixel
+  Scratch<std::uint32_t> ambiguousLabel_;  // per ambiguous run (raster order): its label
   Scratch<std::uint32_t> regionParent_;  // union-find forest over labels
   Scratch<ClassBits> regionClass_;       // per label: its raw class
   Scratch<std::uint32_t> votes_;         // per label, kMaxClasses members

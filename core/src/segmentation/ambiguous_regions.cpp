@@ -26,15 +26,23 @@ inline void countVote(std::uint32_t* count, ClassBits q, ClassBits cls, std::uin
   count[kClassBytes.singleBit[q]] += edges & (0u - counts);
 }
 
+// The same into eight 8-bit lanes of a register, for runs of at most four pixels
+// (at most ten votes a class): no read-modify-write of memory that the next vote,
+// often for the same class, would wait on.
+inline std::uint64_t packedVote(ClassBits q, ClassBits cls, std::uint64_t edges) {
+  const std::uint64_t counts = kClassBytes.single[q] & ((q & cls) != 0);
+  return (edges & (0u - counts)) << (8 * kClassBytes.singleBit[q]);
+}
+
 }  // namespace
 
-// Passes 2 and 3 together, over the ambiguous runs only: ambiguous run k (in raster
-// order) is label k + 1 until unions say otherwise. Its votes are read off the raw
-// class image, pixel by pixel along the run above, below and at both ends: no walk
-// over neighbouring runs, whose lengths in speckle make every loop exit a coin flip.
-// Runs of up to four pixels (speckle) take one fixed, masked window. Labels of the
-// row above are kept per pixel, so that an equal ambiguous pixel above names the
-// region to unite with.
+// Passes 2 and 3 together, over the ambiguous runs only. Each run's votes are read
+// off the raw class image, pixel by pixel along the run above, below and at both
+// ends: no walk over neighbouring runs, whose lengths in speckle make every loop exit
+// a coin flip. Labels of the row above are kept per pixel, so that an equal ambiguous
+// pixel above names the region a run belongs to. Runs of up to four pixels (speckle)
+// take one fixed, masked window and join the region of their first equal pixel above
+// or start one; longer runs start one and unite with those above.
 void Segmenter::groupAndVote(const Segmentation& seg) {
   const int w = seg.width, h = seg.height;
   const std::uint32_t* ambiguousStart = ambiguousRowStart_.data();
@@ -44,11 +52,17 @@ void Segmenter::groupAndVote(const Segmentation& seg) {
   if (ambiguousRuns == 0) return;
   const Run* runs = seg.rawRuns.runs.data();
   const ClassBits* raw = seg.rawClasses.pixels.data();
-  const std::size_t slots = ambiguousRuns + 1;  // label 0 is never given
+  // Labels 1..ambiguousRuns at most (0 is never given), and the slot the last run
+  // sets up unkept.
+  const std::size_t slots = ambiguousRuns + 2;
   growTo(regionParent_, slots);
   growTo(regionClass_, slots);
   growTo(votes_, slots * kMaxClasses);
   growTo(pixelLabels_, 2 * static_cast<std::size_t>(w));
+  growTo(ambiguousLabel_, ambiguousRuns + 1);  // one more, read by the merge unselected
+  std::uint32_t* ambiguousLabel = ambiguousLabel_.data();
+  ambiguousLabel[ambiguousRuns] = 0;
+  std::uint32_t next = 1;
   std::uint32_t* parent = regionParent_.data();
   ClassBits* regionClass = regionClass_.data();
   std::uint32_t* votes = votes_.data();
@@ -67,47 +81,72 @@ void Segmenter::groupAndVote(const Segmentation& seg) {
     for (std::uint32_t k = ambiguousStart[y]; k < ambiguousStart[y + 1]; ++k) {
       const Run r = runs[ambiguousRuns_[k]];
       const ClassBits cls = r.cls;
-      const std::uint32_t own = k + 1;
-      parent[own] = own;
-      regionClass[own] = cls;
-      std::uint32_t count[kMaxClasses] = {};
-      if (r.x0 > 0) countVote(count, here[r.x0 - 1], cls, 1);
-      if (r.x1 < w) countVote(count, here[r.x1], cls, 1);
-      std::uint32_t last = 0;  // the label above last united with
-      auto uniteAbove = [&](std::uint32_t other) {
-        if (other == last) return;
-        detail::unite(parent, other, own);
-        last = other;
-        united = true;
-      };
+      // The next label's slot, set up for every run and kept only when the run starts
+      // a region of its own.
+      parent[next] = next;
+      regionClass[next] = cls;
+      std::fill_n(votes + static_cast<std::size_t>(next) * kMaxClasses, kMaxClasses, 0u);
+      std::uint32_t own;
       const int length = r.x1 - r.x0;
       if (length <= 4) {
         // Fixed window; pixels past the run are masked (and clamped into the row).
-        std::uint32_t match[4];
+        std::uint32_t match[4];  // the label of an equal ambiguous pixel above, or 0
+        std::uint64_t packed = 0;
+        if (r.x0 > 0) packed += packedVote(here[r.x0 - 1], cls, 1);
+        if (r.x1 < w) packed += packedVote(here[r.x1], cls, 1);
         for (int i = 0; i < 4; ++i) {
           const int x = std::min(r.x0 + i, w - 1);
-          const std::uint32_t inside = i < length;
-          if (above) countVote(count, above[x], cls, inside);
-          if (below) countVote(count, below[x], cls, inside);
-          labelsHere[x] = inside ? own : labelsHere[x];
-          match[i] = above ? (inside & (above[x] == cls)) : 0u;
-          match[i] = match[i] ? labelsAbove[x] : 0u;
+          const std::uint64_t inside = i < length;
+          if (above) packed += packedVote(above[x], cls, inside);
+          if (below) packed += packedVote(below[x], cls, inside);
+          const bool equal = above && inside && above[x] == cls;
+          match[i] = equal ? labelsAbove[x] : 0u;
         }
-        if (match[0] | match[1] | match[2] | match[3])
+        // The run joins the region of its first equal pixel above (a select), or
+        // starts one; a second region above is a union, rare in speckle.
+        std::uint32_t joined = match[3];
+        joined = match[2] ? match[2] : joined;
+        joined = match[1] ? match[1] : joined;
+        joined = match[0] ? match[0] : joined;
+        own = joined ? joined : next;
+        next += joined == 0;
+        if (((match[1] != 0) & (match[1] != own)) | ((match[2] != 0) & (match[2] != own)) |
+            ((match[3] != 0) & (match[3] != own))) {
           for (std::uint32_t other : match)
-            if (other) uniteAbove(other);
+            if (other && other != own) {
+              detail::unite(parent, own, other);
+              united = true;
+            }
+        }
+        for (int i = 0; i < 4; ++i) {
+          const int x = std::min(r.x0 + i, w - 1);
+          labelsHere[x] = i < length ? own : labelsHere[x];
+        }
+        std::uint32_t* ownVotes = votes + static_cast<std::size_t>(own) * kMaxClasses;
+        for (int c = 0; c < kMaxClasses; ++c)
+          ownVotes[c] += static_cast<std::uint32_t>((packed >> (8 * c)) & 0xffu);
       } else {
+        own = next++;
+        std::uint32_t last = 0;  // the label above last united with
+        std::uint32_t count[kMaxClasses] = {};
+        if (r.x0 > 0) countVote(count, here[r.x0 - 1], cls, 1);
+        if (r.x1 < w) countVote(count, here[r.x1], cls, 1);
         for (int x = r.x0; x < r.x1; ++x) {
           if (above) countVote(count, above[x], cls, 1);
           if (below) countVote(count, below[x], cls, 1);
           labelsHere[x] = own;
-          if (above && above[x] == cls) uniteAbove(labelsAbove[x]);
+          if (above && above[x] == cls && labelsAbove[x] != last) {
+            last = labelsAbove[x];
+            detail::unite(parent, own, last);
+            united = true;
+          }
         }
+        std::copy_n(count, kMaxClasses, votes + static_cast<std::size_t>(own) * kMaxClasses);
       }
-      std::copy_n(count, kMaxClasses, votes + static_cast<std::size_t>(own) * kMaxClasses);
+      ambiguousLabel[k] = own;
     }
   }
-  regionCount_ = static_cast<std::uint32_t>(slots);  // labels 1 to ambiguousRuns
+  regionCount_ = next;  // labels 1 to next - 1
   regionsUnited_ = united;
 }
 
@@ -185,13 +224,15 @@ void Segmenter::mergeResolvedRuns(Segmentation& seg) {
     // branches: which of the three happens is the speckle's coin flip again.
     std::uint64_t open = 0;
     bool haveOpen = false;
-    // Ambiguous run k of the frame is label k + 1; the row's come in order.
-    std::uint32_t nextLabel = ambiguousRowStart_[static_cast<std::size_t>(y)] + 1;
+    // The row's ambiguous runs come in order; one past the last reads a label
+    // that is selected away.
+    std::uint32_t k = ambiguousRowStart_[static_cast<std::size_t>(y)];
+    const std::uint32_t* ambiguousLabel = ambiguousLabel_.data();
     for (std::uint32_t i = begin; i < end; ++i) {
       Run r = src[i];
       const std::uint32_t ambiguous = kClassBytes.ambiguous[r.cls];
-      const ClassBits resolvedClass = resolved[nextLabel];
-      nextLabel += ambiguous;
+      const ClassBits resolvedClass = resolved[ambiguousLabel[k]];
+      k += ambiguous;
       r.cls = ambiguous ? resolvedClass : r.cls;
       std::uint64_t bits;
       std::memcpy(&bits, &r, sizeof bits);

@@ -32,21 +32,20 @@ PixelExplanation Segmenter::explain(const Segmentation& seg, int x, int y) const
   if (!raw || !isAmbiguous(raw->cls) || options_.mode != SegmentationMode::Ambiguous ||
       regionCount_ == 0)
     return e;
-  // The row's ambiguous runs are listed in ascending raw-run order; ambiguous run k is
-  // label k + 1, and after totalVotes() every label points at its region's root,
-  // which holds the region's votes.
+  // The row's ambiguous runs are listed in ascending raw-run order; after totalVotes()
+  // every label points at its region's root, which holds the region's votes.
   const auto first = ambiguousRuns_.begin() + ambiguousRowStart_[static_cast<std::size_t>(y)];
   const auto last = ambiguousRuns_.begin() + ambiguousRowStart_[static_cast<std::size_t>(y) + 1];
   const auto it = std::lower_bound(first, last, static_cast<std::uint32_t>(rawIndex));
   if (it == last || *it != rawIndex) return e;
   const auto k = static_cast<std::uint32_t>(it - ambiguousRuns_.begin());
-  const std::uint32_t region = regionParent_[k + 1];
+  const std::uint32_t region = regionParent_[ambiguousLabel_[k]];
   e.votedRegion = true;
   std::copy_n(&votes_[static_cast<std::size_t>(region) * kMaxClasses], kMaxClasses,
               e.votes.begin());
   const std::uint32_t m = ambiguousRowStart_[static_cast<std::size_t>(seg.height)];
   for (std::uint32_t j = 0; j < m; ++j)
-    e.regionRuns += regionParent_[j + 1] == region;
+    e.regionRuns += regionParent_[ambiguousLabel_[j]] == region;
   return e;
 }
 
