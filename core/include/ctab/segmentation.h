@@ -199,7 +199,9 @@ class Segmenter {
   // place every frame, hence never cleared.
   template <typename T>
   using Scratch = std::vector<T, UninitializedAllocator<T>>;
-  Scratch<std::uint32_t> pixelLabels_;   // two rows: the label of each ambiguous pixel
+  // Two rows: the label of each ambiguous pixel. Zeroed when it grows: the sweep
+  // loads entries it then selects away, which must hold some value.
+  std::vector<std::uint32_t> pixelLabels_;
   Scratch<std::uint32_t> ambiguousLabel_;  // per ambiguous run (raster order): its label
   Scratch<std::uint32_t> regionParent_;  // union-find forest over labels
   Scratch<ClassBits> regionClass_;       // per label: its raw class

@@ -73,6 +73,9 @@ void Segmenter::groupAndVote(const Segmentation& seg) {
     if (ambiguousStart[y + 1] == ambiguousStart[y]) continue;
     const ClassBits* here = raw + static_cast<std::size_t>(y) * w;
     const ClassBits* above = y > 0 ? here - w : nullptr;
+    // The first row reads itself as "above" with every vote and match masked off.
+    const ClassBits* aboveRow = above ? above : here;
+    const std::uint64_t hasAbove = above != nullptr;
     const ClassBits* below = y + 1 < h ? here + w : nullptr;
     // Row y's labels, and row y - 1's: read only where the pixel above is ambiguous of
     // the run's class, so only where row y - 1 wrote them.
@@ -97,9 +100,12 @@ void Segmenter::groupAndVote(const Segmentation& seg) {
         for (int i = 0; i < 4; ++i) {
           const int x = std::min(r.x0 + i, w - 1);
           const std::uint64_t inside = i < length;
-          if (above) packed += packedVote(above[x], cls, inside);
+          packed += packedVote(aboveRow[x], cls, inside & hasAbove);
           if (below) packed += packedVote(below[x], cls, inside);
-          const bool equal = above && inside && above[x] == cls;
+          // Loaded whatever the test says, so that the test is a select: a label
+          // above is only meaningful (and only used) where the pixel above is equal.
+          const std::uint32_t equal =
+              static_cast<std::uint32_t>(inside & hasAbove) & (aboveRow[x] == cls);
           match[i] = equal ? labelsAbove[x] : 0u;
         }
         // The run joins the region of its first equal pixel above (a select), or
@@ -118,10 +124,10 @@ void Segmenter::groupAndVote(const Segmentation& seg) {
               united = true;
             }
         }
-        for (int i = 0; i < 4; ++i) {
-          const int x = std::min(r.x0 + i, w - 1);
-          labelsHere[x] = i < length ? own : labelsHere[x];
-        }
+        // All four written: a pixel past the run is another run's, whose label is
+        // written when that run comes (if ambiguous) or never read (if not).
+        for (int i = 0; i < 4; ++i)
+          labelsHere[std::min(r.x0 + i, w - 1)] = own;
         std::uint32_t* ownVotes = votes + static_cast<std::size_t>(own) * kMaxClasses;
         for (int c = 0; c < kMaxClasses; ++c)
           ownVotes[c] += static_cast<std::uint32_t>((packed >> (8 * c)) & 0xffu);
