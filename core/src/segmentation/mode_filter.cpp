@@ -39,24 +39,38 @@ void Segmenter::applyModeFilter(Segmentation& seg) {
     const int y0 = std::max(0, y - 1), y1 = std::min(h - 1, y + 1);
     for (std::uint32_t k = ambiguousStart[y]; k < ambiguousStart[y + 1]; ++k) {
       const Run& r = rr.runs[ambiguousRuns_[k]];
+      const ClassBits cls = r.cls;
+      // A neighbour's count, in the 8-bit lane of its class (at most 8 a pixel):
+      // register adds, no branch (whether a neighbour counts is a coin flip in
+      // speckle) and no read-modify-write of memory.
+      auto lane = [cls](ClassBits q) -> std::uint64_t {
+        const std::uint64_t counts = kClassBytes.single[q] & ((q & cls) != 0);
+        return counts << (8 * kClassBytes.singleBit[q]);
+      };
       for (int x = r.x0; x < r.x1; ++x) {
-        // Counted without branches: whether a neighbour counts is a coin flip in speckle.
-        std::uint8_t counts[kMaxClasses] = {};
-        const int x0 = std::max(0, x - 1), x1 = std::min(w - 1, x + 1);
-        for (int yy = y0; yy <= y1; ++yy) {
-          const ClassBits* line = raw + static_cast<std::size_t>(yy) * w;
-          for (int xx = x0; xx <= x1; ++xx) {
-            const ClassBits q = line[xx];
-            counts[kClassBytes.singleBit[q]] +=
-                static_cast<std::uint8_t>(kClassBytes.single[q] & ((q & r.cls) != 0));
+        std::uint64_t counts = 0;
+        if (x > 0 && x + 1 < w && y > 0 && y + 1 < h) {  // inside: all nine, unrolled
+          for (int dy = -1; dy <= 1; ++dy) {
+            const ClassBits* line = raw + static_cast<std::size_t>(y + dy) * w + x;
+            counts += lane(line[-1]) + lane(line[0]) + lane(line[1]);
+          }
+        } else {
+          const int x0 = std::max(0, x - 1), x1 = std::min(w - 1, x + 1);
+          for (int yy = y0; yy <= y1; ++yy) {
+            const ClassBits* line = raw + static_cast<std::size_t>(yy) * w;
+            for (int xx = x0; xx <= x1; ++xx)
+              counts += lane(line[xx]);
           }
         }
-        int best = -1;
-        for (unsigned bits = r.cls; bits != 0; bits &= bits - 1) {
+        // The most frequent member, the lowest bit on a tie: the first member, then
+        // each other one if it has more (selects).
+        unsigned bits = cls;
+        int best = __builtin_ctz(bits);
+        for (bits &= bits - 1; bits != 0; bits &= bits - 1) {
           const int c = __builtin_ctz(bits);
-          if (best < 0 || counts[c] > counts[best]) best = c;
+          best = ((counts >> (8 * c)) & 0xff) > ((counts >> (8 * best)) & 0xff) ? c : best;
         }
-        row[x] = counts[best] > 0 ? static_cast<ClassBits>(1u << best) : ClassBits{0};
+        row[x] = ((counts >> (8 * best)) & 0xff) ? static_cast<ClassBits>(1u << best) : ClassBits{0};
       }
     }
     n += kernels.encodeRuns(row, w, static_cast<std::uint16_t>(y), out.runs.data() + n,
