@@ -101,8 +101,8 @@ struct Blob {
 /// @brief Milliseconds per stage of the last segment() call, as in the paper's Fig. 3.
 struct StageTimings {
   double classify = 0;  ///< classification and run-length encoding
-  double group = 0;     ///< union-find of ambiguous runs
-  double vote = 0;      ///< perimeter votes
+  double group = 0;     ///< ambiguous regions and each run's perimeter votes (one sweep)
+  double vote = 0;      ///< the regions' vote totals
   double resolve = 0;   ///< resolution (or the mode filter)
   double merge = 0;     ///< joining runs and grouping final regions
   double blobs = 0;     ///< blob collection

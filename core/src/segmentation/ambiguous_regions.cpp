@@ -234,26 +234,23 @@ void Segmenter::mergeResolvedRuns(Segmentation& seg) {
     // that is selected away.
     std::uint32_t k = ambiguousRowStart_[static_cast<std::size_t>(y)];
     const std::uint32_t* ambiguousLabel = ambiguousLabel_.data();
+    // A run as a word: x0 in bits 0-15, x1 in 16-31, y in 32-47, the class in 48-55.
+    constexpr std::uint64_t kX1 = 0xffffull << 16, kClass = 0xffull << 48;
     for (std::uint32_t i = begin; i < end; ++i) {
-      Run r = src[i];
-      const std::uint32_t ambiguous = kClassBytes.ambiguous[r.cls];
+      std::uint64_t bits;
+      std::memcpy(&bits, src + i, sizeof bits);
+      const auto raw = static_cast<ClassBits>(bits >> 48);
+      const std::uint32_t ambiguous = kClassBytes.ambiguous[raw];
       const ClassBits resolvedClass = resolved[ambiguousLabel[k]];
       k += ambiguous;
-      r.cls = ambiguous ? resolvedClass : r.cls;
-      std::uint64_t bits;
-      std::memcpy(&bits, &r, sizeof bits);
-      Run o;
-      std::memcpy(&o, &open, sizeof o);
-      const bool keep = r.cls != 0;
-      const bool join = haveOpen & keep & (o.cls == r.cls) & (o.x1 == r.x0);
-      const bool emit = haveOpen & keep & !join;
+      const ClassBits cls = ambiguous ? resolvedClass : raw;
+      bits = (bits & ~kClass) | (static_cast<std::uint64_t>(cls) << 48);
+      const bool keep = cls != 0;
+      const bool join = haveOpen & keep & ((open & kClass) == (bits & kClass)) &
+                        (((open >> 16) & 0xffff) == (bits & 0xffff));
       std::memcpy(dst + n, &open, sizeof open);
-      n += emit;
-      Run joined = o;
-      joined.x1 = r.x1;
-      std::uint64_t joinedBits;
-      std::memcpy(&joinedBits, &joined, sizeof joinedBits);
-      open = join ? joinedBits : (keep ? bits : open);
+      n += haveOpen & keep & !join;
+      open = join ? (open & ~kX1) | (bits & kX1) : (keep ? bits : open);
       haveOpen |= keep;
     }
     if (haveOpen) std::memcpy(dst + n++, &open, sizeof open);
