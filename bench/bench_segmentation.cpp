@@ -3,8 +3,8 @@
 // and 1280x960), on the speckle scene (ambiguity as single pixels and short runs) and
 // on B-Human's 160 real Nao frames when ../shared is present (also with the table's
 // classes grown by one and two cells, ambiguous where they meet).
-#include <benchmark/benchmark.h>
 #include <algorithm>
+#include <benchmark/benchmark.h>
 #include <filesystem>
 #include <map>
 #include <opencv2/imgproc.hpp>

@@ -99,10 +99,10 @@ bool MainWindow::saveAs() {
   // In CDT mode the rectangles are the document (.cdt); a .ctab keeps their cells.
   const bool cdt = document_->isCdtMode();
   QString suggested = document_->path();
-  if (!cdt && isCdtPath(suggested)) suggested = QFileInfo(suggested).path() + "/" +
-                                                QFileInfo(suggested).completeBaseName() + ".ctab";
-  const QString filter =
-      cdt ? tr(kCdtFilter) + ";;" + tr(kTableFilter) : tr(kTableFilter);
+  if (!cdt && isCdtPath(suggested))
+    suggested =
+        QFileInfo(suggested).path() + "/" + QFileInfo(suggested).completeBaseName() + ".ctab";
+  const QString filter = cdt ? tr(kCdtFilter) + ";;" + tr(kTableFilter) : tr(kTableFilter);
   QString path = QFileDialog::getSaveFileName(this, tr("Save table"), suggested, filter);
   if (path.isEmpty()) return false;
   if (QFileInfo(path).suffix().isEmpty()) path += cdt ? ".cdt" : ".ctab";

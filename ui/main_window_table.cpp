@@ -39,7 +39,8 @@ void MainWindow::classesChanged() {
     const bool present = bit < classes.size();
     const QString name = present ? QString::fromStdString(classes.at(bit).name) : QString();
     act->setEnabled(present);
-    act->setText(present ? tr("Class &%1: %2").arg(bit + 1).arg(name) : tr("Class %1").arg(bit + 1));
+    act->setText(present ? tr("Class &%1: %2").arg(bit + 1).arg(name)
+                         : tr("Class %1").arg(bit + 1));
     act->setToolTip(present ? tr("Paint with %1  (%2)").arg(name).arg(bit + 1)
                             : tr("No class %1: add one in Table > Classes").arg(bit + 1));
   }

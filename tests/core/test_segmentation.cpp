@@ -294,7 +294,8 @@ RandomScene speckleScene(std::mt19937& rng) {
   // Colour k: class k alone; colour classes + k: class k with the next one.
   std::vector<std::array<std::uint8_t, 3>> palette;
   for (int k = 0; k < 2 * classes + 1; ++k) {
-    palette.push_back({static_cast<std::uint8_t>(16 + 8 * k), 128, static_cast<std::uint8_t>(64 + 4 * k)});
+    palette.push_back(
+        {static_cast<std::uint8_t>(16 + 8 * k), 128, static_cast<std::uint8_t>(64 + 4 * k)});
     ClassBits bits = 0;
     if (k < classes)
       bits = singles[k];
@@ -302,7 +303,7 @@ RandomScene speckleScene(std::mt19937& rng) {
       bits = static_cast<ClassBits>(singles[k - classes] | singles[(k - classes + 1) % classes]);
     s.table.setCell(cellIndex(palette.back()[0], palette.back()[1], palette.back()[2]), bits);
   }
-  const int none = 2 * classes;  // the last colour: none
+  const int none = 2 * classes;              // the last colour: none
   const int speckle = 20 + small(rng) % 60;  // percent of class pixels made ambiguous
   const int blockW = 1 + small(rng) % 12, blockH = 1 + small(rng) % 8;
   s.bytes.resize(static_cast<std::size_t>(w) * h * 3);
@@ -336,8 +337,8 @@ TEST(SegmentationProperty, EqualsThePixelReferenceOnSpeckle) {
     const auto expected = test::referenceSegment(scene.view, scene.table, options);
     Segmenter segmenter(options);
     ASSERT_TRUE(segmenter.segment(scene.view, scene.table, seg).ok());
-    const std::string context = "speckle trial " + std::to_string(trial) + " " +
-                                modeName(options.mode);
+    const std::string context =
+        "speckle trial " + std::to_string(trial) + " " + modeName(options.mode);
     ASSERT_EQ(seg.rawClasses, expected.raw) << context;
     ASSERT_EQ(resolvedImage(seg), expected.resolved) << context;
     expectBlobsEqual(seg.blobs, expected.blobs, context);

@@ -74,8 +74,7 @@ class TestEditorCdt : public QObject {
           if (first < 0) first = x;
           last = x;
         }
-      if (first >= 0)
-        drag(canvas(), {viewPoint(canvas(), first, y), viewPoint(canvas(), last, y)});
+      if (first >= 0) drag(canvas(), {viewPoint(canvas(), first, y), viewPoint(canvas(), last, y)});
       QVERIFY(tableIsRasterization());
     }
   }
@@ -121,9 +120,8 @@ class TestEditorCdt : public QObject {
     const std::size_t changes = ctab::diff(before, expected.rasterize()).size();
     QVERIFY(changes > 0);
     // Cancel first: nothing happens.
-    QPointer<QTimer> cancel = answerNextDialog([](QWidget* w) {
-      static_cast<QMessageBox*>(w)->button(QMessageBox::Cancel)->click();
-    });
+    QPointer<QTimer> cancel = answerNextDialog(
+        [](QWidget* w) { static_cast<QMessageBox*>(w)->button(QMessageBox::Cancel)->click(); });
     toggleCdtMode();
     QVERIFY(!doc()->isCdtMode());
     QVERIFY(!action("CDT Mode")->isChecked());
@@ -212,7 +210,8 @@ class TestEditorCdt : public QObject {
     const QPoint edge = slicePoint(start->cbMax + 1, (start->crMin + start->crMax) / 2.0).toPoint();
     QTest::mouseMove(slice(), edge);
     QCOMPARE(slice()->cursor().shape(), Qt::SizeHorCursor);
-    const QPoint farther = slicePoint(start->cbMax + 1 + 40, (start->crMin + start->crMax) / 2.0).toPoint();
+    const QPoint farther =
+        slicePoint(start->cbMax + 1 + 40, (start->crMin + start->crMax) / 2.0).toPoint();
     drag(slice(), {edge, (edge + farther) / 2, farther});
     const auto moved = doc()->cdt()->rect(0, 20);
     QVERIFY(moved.has_value());

@@ -1,23 +1,23 @@
 // The class editor driven through its dialog: remove and reorder on a table with
 // ambiguous cells against a slow per-cell reference that works on class names, undo
 // exact; names refused with a reason; at most eight; palette, keys and brush follow.
+#include <random>
+#include <set>
+
+#include <QAction>
 #include <QColorDialog>
 #include <QInputDialog>
 #include <QLabel>
 #include <QLineEdit>
-#include <QAction>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QToolButton>
 #include <QUndoStack>
-#include <random>
-#include <set>
 
 #include "ctab/table_io.h"
 
 #include "class_names.h"
-
 #include "dialogs/class_editor_dialog.h"
 #include "document/editor_document.h"
 #include "panels/class_palette.h"
@@ -36,7 +36,9 @@ class TestEditorClasses : public QObject {
   ctab::TableDocument original_;
 
   EditorDocument* doc() const { return window_->document(); }
-  ClassEditorDialog* editor() const { return window_->findChild<ClassEditorDialog*>("classEditor"); }
+  ClassEditorDialog* editor() const {
+    return window_->findChild<ClassEditorDialog*>("classEditor");
+  }
   QPushButton* button(const char* name) const { return editor()->findChild<QPushButton*>(name); }
   QAction* action(const QString& text) const {
     for (QAction* a : window_->actions())
@@ -51,8 +53,9 @@ class TestEditorClasses : public QObject {
       std::set<std::string> expected = classNamesOf(original_.table.cell(i), original_.classes);
       expected.erase(removed);
       if (classNamesOf(doc()->table().cell(i), now) != expected)
-        QFAIL(qPrintable(QString("cell %1 holds %2").arg(i).arg(
-            QString::fromStdString(now.describe(doc()->table().cell(i))))));
+        QFAIL(qPrintable(QString("cell %1 holds %2")
+                             .arg(i)
+                             .arg(QString::fromStdString(now.describe(doc()->table().cell(i))))));
     }
   }
   void expectOriginal() {
@@ -130,9 +133,8 @@ class TestEditorClasses : public QObject {
     QCOMPARE(palette->button(1)->text(), QString("2 orange"));
     // Removing a class takes its key away.
     editor()->selectBit(6);
-    QPointer<QTimer> answer = answerNextDialog([](QWidget* box) {
-      static_cast<QMessageBox*>(box)->button(QMessageBox::Yes)->click();
-    });
+    QPointer<QTimer> answer = answerNextDialog(
+        [](QWidget* box) { static_cast<QMessageBox*>(box)->button(QMessageBox::Yes)->click(); });
     QTest::mouseClick(button("removeClass"), Qt::LeftButton);
     QVERIFY(!action("Class 7")->isEnabled());
     undo();
@@ -159,8 +161,8 @@ class TestEditorClasses : public QObject {
       QVERIFY(editor()->isVisible());  // Return renames, it does not close the editor
     };
     auto* problem = editor()->findChild<QLabel*>("classProblem");
-    for (const QString& bad : {QString("red"), QString("red|orange"), QString("a,b"),
-                               QString("two words")}) {
+    for (const QString& bad :
+         {QString("red"), QString("red|orange"), QString("a,b"), QString("two words")}) {
       rename(bad);
       QVERIFY2(!problem->text().isEmpty(), qPrintable(bad));
       QCOMPARE(doc()->classes().at(0).name, std::string("orange"));

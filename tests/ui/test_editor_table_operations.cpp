@@ -225,8 +225,9 @@ class TestEditorTableOperations : public QObject {
     QStringList names;
     for (QAction* a : table->actions())
       if (!a->isSeparator()) names << QString(a->text()).remove('&');
-    QCOMPARE(names, QStringList({"Classes...", "CDT Mode", "Grow Class", "Shrink Class", "Clear Class", "Clear All",
-                                 "Copy Classes From...", "Compare With...", "End Comparison"}));
+    QCOMPARE(names, QStringList({"Classes...", "CDT Mode", "Grow Class", "Shrink Class",
+                                 "Clear Class", "Clear All", "Copy Classes From...",
+                                 "Compare With...", "End Comparison"}));
     for (QAction* a : table->actions())
       if (!a->isSeparator()) QVERIFY(!a->toolTip().isEmpty());
   }

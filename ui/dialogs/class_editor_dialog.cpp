@@ -56,8 +56,9 @@ ClassEditorDialog::ClassEditorDialog(EditorDocument* document, QWidget* parent)
   table_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed |
                           QAbstractItemView::SelectedClicked);
   table_->horizontalHeader()->setSectionResizeMode(kName, QHeaderView::Stretch);
-  table_->setToolTip(tr("Double-click a name (or F2) to rename it. Names: letters, digits, "
-                        "'_' and '-', unique; the key paints with the class."));
+  table_->setToolTip(
+      tr("Double-click a name (or F2) to rename it. Names: letters, digits, "
+         "'_' and '-', unique; the key paints with the class."));
   problem_->setObjectName("classProblem");
   problem_->setWordWrap(true);
   problem_->setStyleSheet("color: #c0392b;");
@@ -216,10 +217,9 @@ void ClassEditorDialog::moveCurrent(int delta) {
 void ClassEditorDialog::recolourCurrent() {
   const int bit = currentBit();
   if (bit < 0) return;
-  const QColor chosen =
-      QColorDialog::getColor(toQColor(document_->classes().at(bit).color), this,
-                             tr("Colour of %1").arg(QString::fromStdString(
-                                 document_->classes().at(bit).name)));
+  const QColor chosen = QColorDialog::getColor(
+      toQColor(document_->classes().at(bit).color), this,
+      tr("Colour of %1").arg(QString::fromStdString(document_->classes().at(bit).name)));
   if (!chosen.isValid()) return;
   const ctab::Rgb rgb{static_cast<std::uint8_t>(chosen.red()),
                       static_cast<std::uint8_t>(chosen.green()),

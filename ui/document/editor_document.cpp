@@ -62,7 +62,8 @@ ctab::Result<ctab::SaveWarnings> EditorDocument::saveAs(const QString& path) {
   ctab::stampCreatedIfMissing(metadata);
   ctab::Result<ctab::SaveWarnings> saved = ctab::SaveWarnings{};
   if (asCdt) {
-    const ctab::Status written = ctab::saveCdt(path.toStdString(), ctab::CdtDocument{*cdt_, metadata});
+    const ctab::Status written =
+        ctab::saveCdt(path.toStdString(), ctab::CdtDocument{*cdt_, metadata});
     if (!written) return written.error();
   } else {
     ctab::TableDocument toSave = doc_;
@@ -92,8 +93,8 @@ ctab::Status EditorDocument::importFrom(const QString& path, const ctab::LoadOpt
   if (loaded->classes != doc_.classes) step.classes = std::make_pair(doc_.classes, loaded->classes);
   // Imported cells are free cells: the import leaves CDT mode (undo brings it back).
   if (cdt_) step.setCdtChange(cdt_, DocumentStep::OptionalCdt{});
-  undo_.push(new TableEditCommand(this, std::move(step),
-                                  tr("Import %1").arg(QFileInfo(path).fileName())));
+  undo_.push(
+      new TableEditCommand(this, std::move(step), tr("Import %1").arg(QFileInfo(path).fileName())));
   return {};
 }
 
@@ -108,8 +109,7 @@ void paintCdt(ctab::ColorDetectionTable& cdt, ctab::PaintOp op, ctab::ClassBits 
   for (int c = 0; c < n; ++c) {
     const bool chosen = (classes >> c) & 1u;
     const bool grows = chosen && (op == ctab::PaintOp::Add || op == ctab::PaintOp::SetExclusive);
-    const bool cuts = (op == ctab::PaintOp::Clear) ||
-                      (op == ctab::PaintOp::Remove && chosen) ||
+    const bool cuts = (op == ctab::PaintOp::Clear) || (op == ctab::PaintOp::Remove && chosen) ||
                       (op == ctab::PaintOp::SetExclusive && !chosen);
     if (grows) grow(c);
     if (cuts) cut(c);
@@ -180,8 +180,7 @@ int EditorDocument::growClass(int bit) {
   ctab::ChangeList changes =
       changesOf(doc_.table, [bit](ctab::ColorTable& t) { return t.grow(bit); });
   const int n = static_cast<int>(changes.size());
-  pushEdit(std::move(changes),
-           tr("Grow %1").arg(className(bit)), 0);
+  pushEdit(std::move(changes), tr("Grow %1").arg(className(bit)), 0);
   return n;
 }
 
@@ -190,8 +189,7 @@ int EditorDocument::shrinkClass(int bit) {
   ctab::ChangeList changes =
       changesOf(doc_.table, [bit](ctab::ColorTable& t) { return t.shrink(bit); });
   const int n = static_cast<int>(changes.size());
-  pushEdit(std::move(changes),
-           tr("Shrink %1").arg(className(bit)), 0);
+  pushEdit(std::move(changes), tr("Shrink %1").arg(className(bit)), 0);
   return n;
 }
 
@@ -208,8 +206,7 @@ int EditorDocument::clearClass(int bit) {
     return t.clearEverywhere(ctab::ClassBits(1u << bit));
   });
   const int n = static_cast<int>(changes.size());
-  pushEdit(std::move(changes),
-           tr("Clear %1").arg(className(bit)), 0);
+  pushEdit(std::move(changes), tr("Clear %1").arg(className(bit)), 0);
   return n;
 }
 
@@ -261,7 +258,8 @@ void EditorDocument::pushClassEdit(ctab::Result<ctab::ClassMapping> mapping, con
   DocumentStep step;
   step.changes = ctab::remapChanges(doc_.table, mapping.value());
   step.classes = std::make_pair(doc_.classes, mapping->classes);
-  if (cdt_) step.setCdtChange(cdt_, DocumentStep::OptionalCdt(ctab::remapCdt(*cdt_, mapping.value())));
+  if (cdt_)
+    step.setCdtChange(cdt_, DocumentStep::OptionalCdt(ctab::remapCdt(*cdt_, mapping.value())));
   step.mapping = std::move(mapping.value());
   undo_.push(new TableEditCommand(this, std::move(step), text));
 }
@@ -286,8 +284,8 @@ ctab::Status EditorDocument::recolourClass(int bit, ctab::Rgb colour) {
 
 ctab::Status EditorDocument::addClass(const QString& name) {
   const std::string n = name.toStdString();
-  auto mapping =
-      ctab::addClass(doc_.classes, ctab::BaseClass{n, ctab::defaultColorFor(n, doc_.classes.size())});
+  auto mapping = ctab::addClass(doc_.classes,
+                                ctab::BaseClass{n, ctab::defaultColorFor(n, doc_.classes.size())});
   if (!mapping) return mapping.error();
   pushClassEdit(std::move(mapping), tr("Add class %1").arg(name));
   return {};

@@ -4,8 +4,8 @@
 
 namespace studio {
 
-TableEditCommand::TableEditCommand(EditorDocument* document, DocumentStep step,
-                                   const QString& text, int stroke)
+TableEditCommand::TableEditCommand(EditorDocument* document, DocumentStep step, const QString& text,
+                                   int stroke)
     : document_(document), step_(std::move(step)), stroke_(stroke) {
   setText(text);
 }

@@ -5,9 +5,10 @@
 // is one undo.
 #pragma once
 
-#include <QUndoCommand>
 #include <optional>
 #include <utility>
+
+#include <QUndoCommand>
 
 #include "ctab/class_edit.h"
 #include "ctab/color_detection_table.h"

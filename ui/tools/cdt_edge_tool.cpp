@@ -102,8 +102,7 @@ void CdtEdgeTool::drag(const CanvasEvent& e) {
   const bool high = grab_->edge == ctab::CdtEdge::CbMax || grab_->edge == ctab::CdtEdge::CrMax;
   // The nearest boundary between two 8-bit values; a high side's value is the one
   // below the boundary.
-  const int boundary =
-      static_cast<int>(std::lround((cb ? e.pos.x() : e.pos.y()) * kValuesPerCell));
+  const int boundary = static_cast<int>(std::lround((cb ? e.pos.x() : e.pos.y()) * kValuesPerCell));
   const ctab::CdtRect moved = ctab::moveEdge(*current, grab_->edge, high ? boundary - 1 : boundary);
   document_->setCdtRect(stroke_, grab_->classIndex, level, moved);
 }

@@ -9,6 +9,7 @@
 #include <QObject>
 
 #include "ctab/color_detection_table.h"
+
 #include "tools/canvas_tool.h"
 
 namespace studio {

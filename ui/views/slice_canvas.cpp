@@ -184,10 +184,9 @@ void SliceCanvas::drawCdtOutlines(QPainter& painter, const ctab::ColorDetectionT
       if (chosen != (pass == 1)) continue;
       const auto& r = cdt.rect(c, level);
       if (!r) continue;
-      const QRectF outline(QPointF(g.left() + r->cbMin * valuePixels,
-                                   g.bottom() - (r->crMax + 1) * valuePixels),
-                           QPointF(g.left() + (r->cbMax + 1) * valuePixels,
-                                   g.bottom() - r->crMin * valuePixels));
+      const QRectF outline(
+          QPointF(g.left() + r->cbMin * valuePixels, g.bottom() - (r->crMax + 1) * valuePixels),
+          QPointF(g.left() + (r->cbMax + 1) * valuePixels, g.bottom() - r->crMin * valuePixels));
       const double width = chosen ? 3.0 : 2.0;
       painter.setPen(QPen(QColor(0, 0, 0, 200), width + 2));
       painter.drawRect(outline);

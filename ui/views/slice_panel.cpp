@@ -7,6 +7,7 @@
 #include <QSlider>
 
 #include "ctab/cell_histogram.h"
+
 #include "document/frame_library.h"
 #include "tools/cdt_edge_tool.h"
 #include "tools/slice_brush_tool.h"
@@ -58,7 +59,8 @@ SlicePanel::SlicePanel(EditorDocument* document, BrushState* brush, QWidget* par
     canvas_->setLevel(level);
     tool_->setLevel(level);
     edgeTool_->setLevel(level);
-    levelLabel_->setText(tr("Y level %1 / 63   (Y %2\u2013%3)").arg(level).arg(level * 4).arg(level * 4 + 3));
+    levelLabel_->setText(
+        tr("Y level %1 / 63   (Y %2\u2013%3)").arg(level).arg(level * 4).arg(level * 4 + 3));
     updateMarks();
     emit levelChanged(level);
   });

@@ -2,9 +2,10 @@
 // level in numbers), the class-colour opacity and the frame-colour marks toggle.
 #pragma once
 
-#include <QWidget>
 #include <cstdint>
 #include <vector>
+
+#include <QWidget>
 
 class QCheckBox;
 class QLabel;

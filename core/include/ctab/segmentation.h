@@ -145,7 +145,7 @@ struct PixelExplanation {
   bool votedRegion = false;
   std::array<std::uint32_t, kMaxClasses> votes{};  ///< perimeter votes per member class
   std::uint32_t regionRuns = 0;                    ///< runs the region consists of
-  int threshold = 0;  ///< the threshold the best member had to beat
+  int threshold = 0;                               ///< the threshold the best member had to beat
 };
 
 /// @brief Draws runs into a class image (pixels outside runs are none).
@@ -192,8 +192,8 @@ class Segmenter {
   PixelClassifier classifier_;
   // Scratch kept between frames, so that a warmed-up segmenter allocates nothing.
   std::vector<std::uint16_t> encodeScratch_;
-  std::vector<std::uint32_t> ambiguousRuns_;                   // raw run indices of ambiguous runs
-  std::vector<std::uint32_t> ambiguousRowStart_;               // per row, into ambiguousRuns_
+  std::vector<std::uint32_t> ambiguousRuns_;      // raw run indices of ambiguous runs
+  std::vector<std::uint32_t> ambiguousRowStart_;  // per row, into ambiguousRuns_
   // The ambiguous regions: each ambiguous run has a label, labels are united into
   // regions; per label its class, its votes per member and its decision. Written in
   // place every frame, hence never cleared.
@@ -203,11 +203,11 @@ class Segmenter {
   // loads entries it then selects away, which must hold some value.
   std::vector<std::uint32_t> pixelLabels_;
   Scratch<std::uint32_t> ambiguousLabel_;  // per ambiguous run (raster order): its label
-  Scratch<std::uint32_t> regionParent_;  // union-find forest over labels
-  Scratch<ClassBits> regionClass_;       // per label: its raw class
-  Scratch<std::uint32_t> votes_;         // per label, kMaxClasses members
-  Scratch<ClassBits> resolved_;          // per label: resolved class or none
-  std::uint32_t regionCount_ = 0;        // labels + 1 (label 0 unused); 0: no region
+  Scratch<std::uint32_t> regionParent_;    // union-find forest over labels
+  Scratch<ClassBits> regionClass_;         // per label: its raw class
+  Scratch<std::uint32_t> votes_;           // per label, kMaxClasses members
+  Scratch<ClassBits> resolved_;            // per label: resolved class or none
+  std::uint32_t regionCount_ = 0;          // labels + 1 (label 0 unused); 0: no region
   bool regionsUnited_ = false;
   struct LabelStats {  // a provisional label's share of a final region
     std::uint32_t area, runs;

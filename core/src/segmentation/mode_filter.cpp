@@ -70,7 +70,8 @@ void Segmenter::applyModeFilter(Segmentation& seg) {
           const int c = __builtin_ctz(bits);
           best = ((counts >> (8 * c)) & 0xff) > ((counts >> (8 * best)) & 0xff) ? c : best;
         }
-        row[x] = ((counts >> (8 * best)) & 0xff) ? static_cast<ClassBits>(1u << best) : ClassBits{0};
+        row[x] =
+            ((counts >> (8 * best)) & 0xff) ? static_cast<ClassBits>(1u << best) : ClassBits{0};
       }
     }
     n += kernels.encodeRuns(row, w, static_cast<std::uint16_t>(y), out.runs.data() + n,
