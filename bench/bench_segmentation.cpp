@@ -85,12 +85,9 @@ SegmentationMode modeOf(std::int64_t i) {
   return static_cast<SegmentationMode>(i);
 }
 
-// Arguments: mode, scale, half ambiguous, kernels (0 best, 1 portable).
-void BM_Segment_Scene(benchmark::State& state) {
-  const auto& s = scene(static_cast<int>(state.range(1)), state.range(2) != 0);
-  SegmenterOptions options;
-  options.mode = modeOf(state.range(0));
-  options.kernels = state.range(3) ? KernelChoice::Portable : KernelChoice::Best;
+// Segments one synthetic scene per iteration; reports the stages, blobs and runs.
+void segmentScene(benchmark::State& state, const bench::SyntheticScene& s,
+                  const SegmenterOptions& options) {
   Segmenter segmenter(options);
   Segmentation seg;
   StageTimings sum;
@@ -102,6 +99,15 @@ void BM_Segment_Scene(benchmark::State& state) {
   reportStages(state, sum, state.iterations());
   state.counters["blobs"] = static_cast<double>(seg.blobs.size());
   state.counters["runs"] = static_cast<double>(seg.rawRuns.runs.size());
+  state.counters["ambiguous_runs"] = static_cast<double>(ambiguousRuns(seg.rawRuns));
+}
+
+// Arguments: mode, scale, half ambiguous, kernels (0 best, 1 portable).
+void BM_Segment_Scene(benchmark::State& state) {
+  SegmenterOptions options;
+  options.mode = modeOf(state.range(0));
+  options.kernels = state.range(3) ? KernelChoice::Portable : KernelChoice::Best;
+  segmentScene(state, scene(static_cast<int>(state.range(1)), state.range(2) != 0), options);
   state.SetLabel(std::string(modeName(options.mode)) + " " + kernelName(options.kernels));
 }
 
@@ -120,21 +126,9 @@ BENCHMARK(BM_Segment_Scene)->Apply(sceneArgs)->Unit(benchmark::kMicrosecond);
 
 // The speckle scene: argument mode.
 void BM_Segment_Speckle(benchmark::State& state) {
-  const auto& s = speckleScene();
   SegmenterOptions options;
   options.mode = modeOf(state.range(0));
-  Segmenter segmenter(options);
-  Segmentation seg;
-  StageTimings sum;
-  for (auto _ : state) {
-    (void)segmenter.segment(s.image.view(), s.table, seg);
-    sum += seg.timings;
-    benchmark::DoNotOptimize(seg.blobs.data());
-  }
-  reportStages(state, sum, state.iterations());
-  state.counters["blobs"] = static_cast<double>(seg.blobs.size());
-  state.counters["runs"] = static_cast<double>(seg.rawRuns.runs.size());
-  state.counters["ambiguous_runs"] = static_cast<double>(ambiguousRuns(seg.rawRuns));
+  segmentScene(state, speckleScene(), options);
   state.SetLabel(modeName(options.mode));
 }
 BENCHMARK(BM_Segment_Speckle)->DenseRange(0, 2)->ArgName("mode")->Unit(benchmark::kMicrosecond);
