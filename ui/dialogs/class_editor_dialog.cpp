@@ -91,7 +91,11 @@ ClassEditorDialog::ClassEditorDialog(EditorDocument* document, QWidget* parent)
   layout->addWidget(problem_);
   layout->addWidget(new QLabel(tr("Every change is one step of Edit > Undo."), this));
   layout->addWidget(close);
-  resize(460, 340);
+  // Room for all eight classes without scrolling.
+  table_->setMinimumHeight(table_->horizontalHeader()->sizeHint().height() +
+                           ctab::kMaxClasses * table_->verticalHeader()->defaultSectionSize() +
+                           2 * table_->frameWidth());
+  resize(460, sizeHint().height());
 
   connect(add_, &QPushButton::clicked, this, [this] {
     bool ok = false;
