@@ -103,7 +103,7 @@ CdtRect cellRange(std::uint32_t cell) {
   return CdtRect{lo(c.cb), hi(c.cb), lo(c.cr), hi(c.cr)};
 }
 int cellLevel(std::uint32_t cell) {
-  return cellCoord(cell).y / (kTableSide / kCdtLevels);
+  return cdtLevelOfCellY(cellCoord(cell).y);
 }
 bool meets(const CdtRect& a, const CdtRect& b) {
   return a.cbMin <= b.cbMax && b.cbMin <= a.cbMax && a.crMin <= b.crMax && b.crMin <= a.crMax;

@@ -198,9 +198,7 @@ int EditorDocument::clearClass(int bit) {
     ctab::ColorDetectionTable next = *cdt_;
     for (int level = 0; level < ctab::kCdtLevels; ++level)
       next.setRect(bit, level, std::nullopt);
-    const int n = static_cast<int>(ctab::diff(doc_.table, next.rasterize()).size());
-    pushCdtEdit(std::move(next), tr("Clear %1").arg(className(bit)), 0);
-    return n;
+    return pushCdtEdit(std::move(next), tr("Clear %1").arg(className(bit)), 0);
   }
   ctab::ChangeList changes = changesOf(doc_.table, [bit](ctab::ColorTable& t) {
     return t.clearEverywhere(ctab::ClassBits(1u << bit));
@@ -212,9 +210,7 @@ int EditorDocument::clearClass(int bit) {
 
 int EditorDocument::clearAll() {
   if (cdt_) {
-    const int n = static_cast<int>(ctab::diff(doc_.table, ctab::ColorTable()).size());
-    pushCdtEdit(ctab::ColorDetectionTable(doc_.classes), tr("Clear all"), 0);
-    return n;
+    return pushCdtEdit(ctab::ColorDetectionTable(doc_.classes), tr("Clear all"), 0);
   }
   ctab::ChangeList changes = ctab::diff(doc_.table, ctab::ColorTable());
   const int n = static_cast<int>(changes.size());
@@ -244,12 +240,14 @@ void EditorDocument::pushEdit(ctab::ChangeList changes, const QString& text, int
   undo_.push(new TableEditCommand(this, std::move(step), text, stroke));
 }
 
-void EditorDocument::pushCdtEdit(ctab::ColorDetectionTable next, const QString& text, int stroke) {
-  if (next == *cdt_) return;
+int EditorDocument::pushCdtEdit(ctab::ColorDetectionTable next, const QString& text, int stroke) {
+  if (next == *cdt_) return 0;
   DocumentStep step;
   step.changes = ctab::diff(doc_.table, next.rasterize());
+  const int changed = static_cast<int>(step.changes.size());
   step.setCdtChange(cdt_, DocumentStep::OptionalCdt(std::move(next)));
   undo_.push(new TableEditCommand(this, std::move(step), text, stroke));
+  return changed;
 }
 
 void EditorDocument::pushClassEdit(ctab::Result<ctab::ClassMapping> mapping, const QString& text) {
@@ -313,11 +311,9 @@ ctab::Status EditorDocument::moveClass(int from, int to) {
 }
 
 int EditorDocument::cellsWithClass(int bit) const {
-  const ctab::ClassBits mask = ctab::ClassBits(1u << bit);
-  int n = 0;
-  for (int i = 0; i < ctab::kTableCells; ++i)
-    n += (doc_.table.data()[i] & mask) != 0;
-  return n;
+  const ctab::TableStats stats = ctab::computeStats(doc_.table);
+  const auto b = static_cast<std::size_t>(bit);
+  return static_cast<int>(stats.exact[b] + stats.inAmbiguous[b]);
 }
 
 int EditorDocument::cdtConversionChanges() const {

@@ -122,8 +122,9 @@ class EditorDocument : public QObject {
  private:
   void pushEdit(ctab::ChangeList changes, const QString& text, int stroke);
   void pushClassEdit(ctab::Result<ctab::ClassMapping> mapping, const QString& text);
-  /// The step from the current CDT to `next` and the cells its rasterization changes.
-  void pushCdtEdit(ctab::ColorDetectionTable next, const QString& text, int stroke);
+  /// The step from the current CDT to `next`; returns the cells its rasterization
+  /// changes (0: no step).
+  int pushCdtEdit(ctab::ColorDetectionTable next, const QString& text, int stroke);
   QString className(int bit) const;
   ctab::TableDocument doc_;
   std::optional<ctab::ColorDetectionTable> cdt_;

@@ -36,7 +36,7 @@ std::optional<CdtEdgeTool::Grab> CdtEdgeTool::edgeAt(const CanvasEvent& e) const
   const ctab::ColorDetectionTable* cdt = document_->cdt();
   if (!cdt) return std::nullopt;
   const double tolerance = kGrabPixels * e.unitsPerPixel;
-  const int level = level_ / (ctab::kTableSide / ctab::kCdtLevels);
+  const int level = ctab::cdtLevelOfCellY(level_);
   const int n = cdt->classes().size();
   for (int pass = 0; pass < 2; ++pass)
     for (int c = 0; c < n; ++c) {
@@ -95,7 +95,7 @@ void CdtEdgeTool::release(const CanvasEvent& e) {
 void CdtEdgeTool::drag(const CanvasEvent& e) {
   const ctab::ColorDetectionTable* cdt = document_->cdt();
   if (!cdt) return;  // e.g. undone out of CDT mode mid-drag
-  const int level = level_ / (ctab::kTableSide / ctab::kCdtLevels);
+  const int level = ctab::cdtLevelOfCellY(level_);
   const auto& current = cdt->rect(grab_->classIndex, level);
   if (!current) return;
   const bool cb = grab_->edge == ctab::CdtEdge::CbMin || grab_->edge == ctab::CdtEdge::CbMax;

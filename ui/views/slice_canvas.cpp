@@ -175,7 +175,7 @@ void SliceCanvas::drawCdtOutlines(QPainter& painter, const ctab::ColorDetectionT
   // classes drawn last and thicker, since their edges are the ones a press grabs first.
   const QRectF g = gridRect();
   const double valuePixels = g.width() / 256.0;
-  const int level = level_ / (kSide / ctab::kCdtLevels);
+  const int level = ctab::cdtLevelOfCellY(level_);
   const ctab::ClassSet& classes = cdt.classes();
   painter.setBrush(Qt::NoBrush);
   for (int pass = 0; pass < 2; ++pass)
@@ -190,8 +190,7 @@ void SliceCanvas::drawCdtOutlines(QPainter& painter, const ctab::ColorDetectionT
       const double width = chosen ? 3.0 : 2.0;
       painter.setPen(QPen(QColor(0, 0, 0, 200), width + 2));
       painter.drawRect(outline);
-      const ctab::Rgb rgb = classes.at(c).color;
-      painter.setPen(QPen(QColor(rgb.r, rgb.g, rgb.b), width));
+      painter.setPen(QPen(toQColor(classes.at(c).color), width));
       painter.drawRect(outline);
     }
 }

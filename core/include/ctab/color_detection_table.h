@@ -35,6 +35,11 @@ constexpr int cdtLevel(std::uint8_t y) {
   return y >> 3;
 }
 
+/// @brief The CDT level of a table cell's Y coordinate (0..63): two cells a level.
+constexpr int cdtLevelOfCellY(int cellY) {
+  return cellY / (kTableSide / kCdtLevels);
+}
+
 /// @brief The four sides of a rectangle, as the editor drags them.
 enum class CdtEdge { CbMin, CbMax, CrMin, CrMax };
 

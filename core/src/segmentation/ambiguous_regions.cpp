@@ -66,8 +66,6 @@ void Segmenter::groupAndVote(const Segmentation& seg) {
   std::uint32_t* parent = regionParent_.data();
   ClassBits* regionClass = regionClass_.data();
   std::uint32_t* votes = votes_.data();
-  parent[0] = 0;
-  regionClass[0] = 0;
   bool united = false;
   for (int y = 0; y < h; ++y) {
     if (ambiguousStart[y + 1] == ambiguousStart[y]) continue;

@@ -21,27 +21,22 @@ inline double lap(Clock::time_point& t) {
   return ms;
 }
 
-// Per class byte: whether it is ambiguous, and the bit of a single class (-1 for none
-// or an ambiguous set). Looked up instead of branched on: in speckle the branches are
-// coin flips.
+// Per class byte: whether it is ambiguous, whether it is a single class and which.
+// Looked up instead of branched on: in speckle the branches are coin flips.
 struct ClassByteTables {
   std::uint8_t ambiguous[256];
   std::uint8_t single[256];     // 1 when exactly one bit is set
   std::uint8_t singleBit[256];  // that bit (0 otherwise: only read together with single)
-  std::int8_t singleIndex[256];
-  constexpr ClassByteTables() : ambiguous(), single(), singleBit(), singleIndex() {
+  constexpr ClassByteTables() : ambiguous(), single(), singleBit() {
     for (int v = 0; v < 256; ++v) {
       int bits = 0;
       for (int b = 0; b < 8; ++b)
         bits += (v >> b) & 1;
       ambiguous[v] = bits >= 2;
       single[v] = bits == 1;
-      singleIndex[v] = -1;
     }
-    for (int i = 0; i < 8; ++i) {
+    for (int i = 0; i < 8; ++i)
       singleBit[1 << i] = static_cast<std::uint8_t>(i);
-      singleIndex[1 << i] = static_cast<std::int8_t>(i);
-    }
   }
 };
 inline constexpr ClassByteTables kClassBytes;
