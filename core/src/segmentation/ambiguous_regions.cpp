@@ -26,12 +26,26 @@ inline void countVote(std::uint32_t* count, ClassBits q, ClassBits cls, std::uin
   count[kClassBytes.singleBit[q]] += edges & (0u - counts);
 }
 
-// The same into eight 8-bit lanes of a register, for runs of at most four pixels
-// (at most ten votes a class): no read-modify-write of memory that the next vote,
-// often for the same class, would wait on.
-inline std::uint64_t packedVote(ClassBits q, ClassBits cls, std::uint64_t edges) {
-  const std::uint64_t counts = kClassBytes.single[q] & ((q & cls) != 0);
-  return (edges & (0u - counts)) << (8 * kClassBytes.singleBit[q]);
+// Bytes 0..length-1 of a four-byte window.
+constexpr std::uint64_t kWindowMask[5] = {0, 0xff, 0xffff, 0xffffff, 0xffffffff};
+
+inline std::uint32_t load32(const ClassBits* p) {
+  std::uint32_t v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+// Bit 7 of each byte of `word` that equals `value` (exact: no carry crosses bytes).
+inline std::uint64_t equalBytes(std::uint64_t word, ClassBits value) {
+  constexpr std::uint64_t kLow7 = 0x7f7f7f7f7f7f7f7full, kHigh = 0x8080808080808080ull;
+  const std::uint64_t x = word ^ (0x0101010101010101ull * value);
+  return ~(((x & kLow7) + kLow7) | x) & kHigh;
+}
+
+// How many bytes equalBytes marked: their flags gathered into the top byte by one
+// multiply (a popcount without the instruction, which baseline x86-64 lacks).
+inline std::uint32_t countBytes(std::uint64_t flags) {
+  return static_cast<std::uint32_t>(((flags >> 7) * 0x0101010101010101ull) >> 56);
 }
 
 }  // namespace
@@ -58,7 +72,8 @@ void Segmenter::groupAndVote(const Segmentation& seg) {
   growTo(regionParent_, slots);
   growTo(regionClass_, slots);
   growTo(votes_, slots * kMaxClasses);
-  growTo(pixelLabels_, 2 * static_cast<std::size_t>(w));
+  const std::size_t labelStride = static_cast<std::size_t>(w);
+  growTo(pixelLabels_, 2 * labelStride);
   growTo(ambiguousLabel_, ambiguousRuns + 1);  // one more, read by the merge unselected
   std::uint32_t* ambiguousLabel = ambiguousLabel_.data();
   ambiguousLabel[ambiguousRuns] = 0;
@@ -77,8 +92,8 @@ void Segmenter::groupAndVote(const Segmentation& seg) {
     const ClassBits* below = y + 1 < h ? here + w : nullptr;
     // Row y's labels, and row y - 1's: read only where the pixel above is ambiguous of
     // the run's class, so only where row y - 1 wrote them.
-    std::uint32_t* labelsHere = pixelLabels_.data() + (y & 1) * w;
-    const std::uint32_t* labelsAbove = pixelLabels_.data() + ((y + 1) & 1) * w;
+    std::uint32_t* labelsHere = pixelLabels_.data() + (y & 1) * labelStride;
+    const std::uint32_t* labelsAbove = pixelLabels_.data() + ((y + 1) & 1) * labelStride;
     for (std::uint32_t k = ambiguousStart[y]; k < ambiguousStart[y + 1]; ++k) {
       const Run r = runs[ambiguousRuns_[k]];
       const ClassBits cls = r.cls;
@@ -89,46 +104,45 @@ void Segmenter::groupAndVote(const Segmentation& seg) {
       std::fill_n(votes + static_cast<std::size_t>(next) * kMaxClasses, kMaxClasses, 0u);
       std::uint32_t own;
       const int length = r.x1 - r.x0;
-      if (length <= 4) {
-        // Fixed window; pixels past the run are masked (and clamped into the row).
-        std::uint32_t match[4];  // the label of an equal ambiguous pixel above, or 0
-        std::uint64_t packed = 0;
-        if (r.x0 > 0) packed += packedVote(here[r.x0 - 1], cls, 1);
-        if (r.x1 < w) packed += packedVote(here[r.x1], cls, 1);
-        for (int i = 0; i < 4; ++i) {
-          const int x = std::min(r.x0 + i, w - 1);
-          const std::uint64_t inside = i < length;
-          packed += packedVote(aboveRow[x], cls, inside & hasAbove);
-          if (below) packed += packedVote(below[x], cls, inside);
-          // Loaded whatever the test says, so that the test is a select: a label
-          // above is only meaningful (and only used) where the pixel above is equal.
-          const std::uint32_t equal =
-              static_cast<std::uint32_t>(inside & hasAbove) & (aboveRow[x] == cls);
-          match[i] = equal ? labelsAbove[x] : 0u;
-        }
-        // The run joins the region of its first equal pixel above (a select), or
-        // starts one; a second region above is a union, rare in speckle.
-        std::uint32_t joined = match[3];
-        joined = match[2] ? match[2] : joined;
-        joined = match[1] ? match[1] : joined;
-        joined = match[0] ? match[0] : joined;
+      if (length <= 4 && r.x0 + 4 <= w) {
+        // A window of four pixels above and below (inside the row: a run in the row's
+        // last three pixels goes the long way), bytes past the run masked off:
+        // a class's votes are the window's bytes equal to it (masked bytes are 0, never
+        // a class), counted eight at a time in one word.
+        const std::uint64_t inside = kWindowMask[length];
+        const std::uint64_t aboveBytes = load32(aboveRow + r.x0) & (inside & (0u - hasAbove));
+        const std::uint64_t belowBytes = below ? load32(below + r.x0) & inside : 0;
+        const std::uint64_t window = aboveBytes | belowBytes << 32;
+        const ClassBits left = r.x0 > 0 ? here[r.x0 - 1] : ClassBits{0};
+        const ClassBits right = r.x1 < w ? here[r.x1] : ClassBits{0};
+        // The first equal pixel above names the region the run joins (a select), or
+        // it starts one; a second region above is a union, rare in speckle.
+        const std::uint64_t equalAbove = equalBytes(aboveBytes, cls);
+        const std::uint32_t first = equalAbove ? __builtin_ctzll(equalAbove) / 8 : 0;
+        const std::uint32_t joined = equalAbove ? labelsAbove[r.x0 + first] : 0u;
         own = joined ? joined : next;
         next += joined == 0;
-        if (((match[1] != 0) & (match[1] != own)) | ((match[2] != 0) & (match[2] != own)) |
-            ((match[3] != 0) & (match[3] != own))) {
-          for (std::uint32_t other : match)
-            if (other && other != own) {
-              detail::unite(parent, own, other);
-              united = true;
-            }
+        bool other = false;
+        for (int i = 1; i < 4; ++i)
+          other |= ((equalAbove >> (8 * i + 7)) & 1) & (labelsAbove[r.x0 + i] != own);
+        if (other) {
+          for (int i = 1; i < 4; ++i)
+            if (((equalAbove >> (8 * i + 7)) & 1) && labelsAbove[r.x0 + i] != own)
+              detail::unite(parent, own, labelsAbove[r.x0 + i]);
+          united = true;
         }
         // All four written: a pixel past the run is another run's, whose label is
         // written when that run comes (if ambiguous) or never read (if not).
         for (int i = 0; i < 4; ++i)
-          labelsHere[std::min(r.x0 + i, w - 1)] = own;
+          labelsHere[r.x0 + i] = own;
+        // Only member classes can win a vote; the other slots are never read.
         std::uint32_t* ownVotes = votes + static_cast<std::size_t>(own) * kMaxClasses;
-        for (int c = 0; c < kMaxClasses; ++c)
-          ownVotes[c] += static_cast<std::uint32_t>((packed >> (8 * c)) & 0xffu);
+        for (unsigned bits = cls; bits != 0; bits &= bits - 1) {
+          const unsigned c = static_cast<unsigned>(__builtin_ctz(bits));
+          const auto member = static_cast<ClassBits>(1u << c);
+          ownVotes[c] +=
+              countBytes(equalBytes(window, member)) + (left == member) + (right == member);
+        }
       } else {
         own = next++;
         std::uint32_t last = 0;  // the label above last united with
