@@ -39,7 +39,8 @@ LabelTally labelRuns(const RunList& fr, int height, LabelledRun* rows, std::size
       std::uint32_t label = kNoLabel;
       while (a->x1 + Reach <= r.x0)
         ++a;
-      for (const LabelledRun* k = a; k->x0 < r.x1 + Reach; ++k) {
+      const LabelledRun* k = a;
+      for (; k->x0 < r.x1 + Reach; ++k) {
         if (k->cls != r.cls) continue;
         if (label == kNoLabel) {
           label = k->label;
@@ -47,6 +48,14 @@ LabelTally labelRuns(const RunList& fr, int height, LabelledRun* rows, std::size
           detail::unite(parent, label, k->label);
           united = true;
         }
+      }
+      // The next run starts at r.x1 or later: with 4-connectivity, of the runs above
+      // just seen only the last can touch it, and only if it ends past r. Stepping
+      // there now (a select) leaves the skip loop above with nothing to do unless the
+      // row has gaps, instead of a data-dependent count of steps per run. (With
+      // 8-connectivity the one before can touch it diagonally too.)
+      if constexpr (Reach == 0) {
+        if (k != a) a = k - 1 + ((k - 1)->x1 <= r.x1);
       }
       const std::int64_t length = r.x1 - r.x0;
       const std::int64_t twiceSumX = (static_cast<std::int64_t>(r.x0) + r.x1 - 1) * length;
