@@ -5,6 +5,7 @@
 // classes grown by one and two cells, ambiguous where they meet).
 #include <algorithm>
 #include <benchmark/benchmark.h>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <opencv2/imgproc.hpp>
@@ -34,9 +35,23 @@ const bench::SyntheticScene& scene(int scale, bool halfAmbiguous) {
   return it->second;
 }
 
-const bench::SyntheticScene& speckleScene() {
-  static const bench::SyntheticScene s = bench::makeSpeckleScene();
-  return s;
+// Eight speckle frames (seeds 1-8, one table) taken in turn: on a single repeated
+// frame the branch predictor learns the frame's outcomes within a thousand rounds
+// and the labelling sweep runs twice as fast as on any new frame.
+constexpr int kSpeckleFrames = 8;
+
+const std::vector<bench::SyntheticScene>& speckleScenes() {
+  static const std::vector<bench::SyntheticScene> scenes = [] {
+    std::vector<bench::SyntheticScene> v;
+    for (int seed = 1; seed <= kSpeckleFrames; ++seed) {
+      v.push_back(bench::makeSpeckleScene(static_cast<std::uint32_t>(seed)));
+      // One table for all (a new table each frame would rebuild the classifier's
+      // reordered copy every frame); the seed moves only pixels.
+      if (!diff(v.front().table, v.back().table).empty()) std::abort();
+    }
+    return v;
+  }();
+  return scenes;
 }
 
 std::size_t ambiguousRuns(const RunList& runs) {
@@ -128,27 +143,53 @@ BENCHMARK(BM_Segment_Scene)->Apply(sceneArgs)->Unit(benchmark::kMicrosecond);
 void BM_Segment_Speckle(benchmark::State& state) {
   SegmenterOptions options;
   options.mode = modeOf(state.range(0));
-  segmentScene(state, speckleScene(), options);
+  const auto& scenes = speckleScenes();
+  const ColorTable& table = scenes.front().table;  // the frames share it
+  Segmenter segmenter(options);
+  Segmentation seg;
+  StageTimings sum;
+  std::size_t runs = 0, ambiguous = 0, blobs = 0, i = 0;
+  for (auto _ : state) {
+    const bench::SyntheticScene& s = scenes[i++ % scenes.size()];
+    (void)segmenter.segment(s.image.view(), table, seg);
+    sum += seg.timings;
+    benchmark::DoNotOptimize(seg.blobs.data());
+  }
+  // Per frame, averaged over the eight (counted outside the timed loop).
+  for (const auto& s : scenes) {
+    (void)segmenter.segment(s.image.view(), table, seg);
+    runs += seg.rawRuns.runs.size();
+    ambiguous += ambiguousRuns(seg.rawRuns);
+    blobs += seg.blobs.size();
+  }
+  reportStages(state, sum, state.iterations());
+  state.counters["runs"] = static_cast<double>(runs) / scenes.size();
+  state.counters["ambiguous_runs"] = static_cast<double>(ambiguous) / scenes.size();
+  state.counters["blobs"] = static_cast<double>(blobs) / scenes.size();
   state.SetLabel(modeName(options.mode));
 }
 BENCHMARK(BM_Segment_Speckle)->DenseRange(0, 2)->ArgName("mode")->Unit(benchmark::kMicrosecond);
 
 void BM_ClassifyOnly_Speckle(benchmark::State& state) {
-  const auto& s = speckleScene();
+  const auto& scenes = speckleScenes();
   ClassImage out;
   PixelClassifier classifier;
+  std::size_t i = 0;
   for (auto _ : state) {
-    classifier.classify(s.image.view(), s.table, out);
+    const bench::SyntheticScene& s = scenes[i++ % scenes.size()];
+    classifier.classify(s.image.view(), scenes.front().table, out);
     benchmark::DoNotOptimize(out.pixels.data());
   }
 }
 BENCHMARK(BM_ClassifyOnly_Speckle)->Unit(benchmark::kMicrosecond);
 
 void BM_CMVisionDesign_Speckle(benchmark::State& state) {
-  const auto& s = speckleScene();
+  const auto& scenes = speckleScenes();
   bench::CmvisionBaseline cmv;
+  std::size_t i = 0;
   for (auto _ : state) {
-    cmv.process(s.image.view(), s.table);
+    const bench::SyntheticScene& s = scenes[i++ % scenes.size()];
+    cmv.process(s.image.view(), scenes.front().table);
     benchmark::DoNotOptimize(cmv.regions().data());
   }
   state.counters["regions"] = static_cast<double>(cmv.regions().size());
