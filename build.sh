@@ -15,7 +15,8 @@ cd "$(dirname "$0")"
 # Everything a fresh Debian 12 machine lacks to build, test and run the project.
 PACKAGES=(
   g++ make cmake pkg-config git ca-certificates
-  zlib1g-dev libpng-dev libjpeg-dev nlohmann-json3-dev libcli11-dev
+  zlib1g-dev libpng-dev libjpeg-dev libbz2-dev libpugixml-dev libyaml-cpp-dev
+  nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev
   qtbase5-dev libqt5test5 fonts-dejavu-core xvfb xauth
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev

@@ -16,6 +16,17 @@ add_library(ctab_core STATIC
   src/formats/cdt_format.cpp
   src/formats/ctab_format.cpp
   src/formats/raw_format.cpp
+  src/formats/base64.cpp
+  src/formats/foreign_table.cpp
+  src/formats/foreign_formats.cpp
+  src/formats/ssl_vision_format.cpp
+  src/formats/nubots_lut_format.cpp
+  src/formats/nubots_yaml_format.cpp
+  src/formats/runswift_nnmc_format.cpp
+  src/formats/villa_col_format.cpp
+  src/formats/naoth_c64_format.cpp
+  src/formats/upenn_raw_format.cpp
+  src/formats/nbites_mtb_format.cpp
   src/segmentation/pixel_classifier.cpp
   src/segmentation/row_kernels_c.cpp
   src/segmentation/row_kernels_dispatch.cpp
@@ -45,5 +56,6 @@ add_library(ctab_core STATIC
 target_include_directories(ctab_core PUBLIC include PRIVATE src)
 target_link_libraries(ctab_core
   PUBLIC ctab_warnings Eigen3::Eigen
-  PRIVATE ZLIB::ZLIB PNG::PNG JPEG::JPEG nlohmann_json::nlohmann_json ctab_opencv)
+  PRIVATE ZLIB::ZLIB PNG::PNG JPEG::JPEG BZip2::BZip2 pugixml::pugixml yaml-cpp
+          nlohmann_json::nlohmann_json ctab_opencv)
 set_target_properties(ctab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,6 +1,9 @@
-// ctab convert IN OUT [--classes a,b,c]: between .ctab, .c64, .raw and .cdt.
+// ctab convert IN OUT: between our formats (.ctab, .c64, .raw, .cdt) and other teams'
+// (SSL-Vision, NUbots, rUNSWift, UT Austin Villa, NaoTH, UPennalizers, Northern Bites),
+// with the lossy steps' policies chosen by flags and reported in one line.
 #include <memory>
 
+#include "ctab/file_io.h"
 #include "ctab/table_io.h"
 
 #include "command.h"
@@ -12,20 +15,85 @@ struct ConvertOptions {
   std::string input;
   std::string output;
   std::string classes;
+  std::string format, inFormat, outFormat;
+  std::string classMap;
+  std::vector<std::string> drop;
+  std::string merge = "union";
+  std::string yMerge = "majority";
+  std::string priority;
+  std::string ambiguous = "priority";
 };
 
+// Whether a path's extension alone cannot say its format.
+bool ambiguousName(const std::string& path) {
+  const auto kind = formatFromPath(path);
+  return !kind || *kind == TableFormat::Raw || *kind == TableFormat::C64;
+}
+
+std::vector<std::string> splitList(const std::string& list) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const auto comma = list.find(',', start);
+    const std::string item =
+        list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (!item.empty()) out.push_back(item);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
 int runConvert(const ConvertOptions& options) {
-  if (!formatFromPath(options.output))
-    return fail(options.output + ": unknown table format (expected .ctab, .c64, .raw or .cdt)");
+  const std::string outFormat = !options.outFormat.empty()
+                                    ? options.outFormat
+                                    : (ambiguousName(options.output) ? options.format : "");
+  const std::string inFormat = !options.inFormat.empty()
+                                   ? options.inFormat
+                                   : (ambiguousName(options.input) ? options.format : "");
+  if (auto out = resolveFormat(options.output, outFormat); !out) return fail(out.error().message);
+  ForeignClassMap mapping;
+  if (!options.classMap.empty()) {
+    auto text = readFileBytes(options.classMap);
+    if (!text) return fail(text.error().message);
+    auto parsed = parseClassMap(std::string(text->begin(), text->end()), options.classMap);
+    if (!parsed) return fail(parsed.error().message);
+    mapping = std::move(parsed.value());
+  }
+  mapping.drop = options.drop;
+
   auto load = loadOptionsFromClassesFlag(options.classes);
   if (!load) return fail(load.error().message);
+  ConversionReport report;
+  load->format = inFormat;
+  load->import.mapping = mapping;
+  load->import.merge = options.merge == "majority" ? MergePolicy::Majority : MergePolicy::Union;
+  load->report = &report;
   auto doc = loadTable(options.input, load.value());
   if (!doc) return fail(doc.error().message);
   stampCreatedIfMissing(doc->metadata);
-  auto saved = saveTable(options.output, doc.value());
+
+  SaveOptions save;
+  save.format = outFormat;
+  save.exportOptions.mapping = mapping;
+  save.exportOptions.priority = splitList(options.priority);
+  save.exportOptions.ambiguous =
+      options.ambiguous == "none" ? AmbiguousPolicy::None : AmbiguousPolicy::Priority;
+  save.exportOptions.yMerge = options.yMerge == "priority" ? YMergePolicy::Priority
+                              : options.yMerge == "any"    ? YMergePolicy::Any
+                                                           : YMergePolicy::Majority;
+  save.report = &report;
+  auto saved = saveTable(options.output, doc.value(), save);
   if (!saved) return fail(saved.error().message);
   for (const std::string& warning : saved.value())
     warn(warning);
+  const bool foreign = resolveFormat(options.output, outFormat)->kind == TableFormat::Foreign ||
+                       doc->metadata.count("imported-from");
+  if (foreign) {
+    const std::string line = report.policyLine();
+    std::printf("%s -> %s: %s\n", options.input.c_str(), options.output.c_str(),
+                line.empty() ? "exact, no policy decided any cell" : line.c_str());
+  }
   return kExitOk;
 }
 
@@ -34,12 +102,42 @@ int runConvert(const ConvertOptions& options) {
 Command addConvertCommand(CLI::App& app) {
   auto options = std::make_shared<ConvertOptions>();
   CLI::App* sub = app.add_subcommand(
-      "convert", "Convert a table between .ctab, .c64, .raw and .cdt (chosen by extension).");
+      "convert",
+      "Convert a table between formats, chosen by extension: ours (.ctab, .c64, .raw, .cdt) and "
+      "other teams' (.xml SSL-Vision, .lut NUbots, .yaml NUbots, .nnmc[.bz2] rUNSWift, .col UT "
+      "Austin Villa, .mtb Northern Bites; NaoTH's .c64 by its size; UPennalizers' .raw with "
+      "--format upenn). Prints one line of how many cells each lossy policy decided.");
   sub->add_option("IN", options->input, "Table to read")->required();
   sub->add_option("OUT", options->output, "Table to write (replaced atomically)")->required();
   sub->add_option("--classes", options->classes,
                   "Class names, comma-separated, lowest bit first: names a .raw table's "
                   "classes, or replaces the input's");
+  std::string names;
+  for (const auto& n : formatNames())
+    names += (names.empty() ? "" : ", ") + n;
+  sub->add_option("--format", options->format,
+                  "Format of IN and/or OUT where the name cannot tell (.raw, .c64): " + names);
+  sub->add_option("--in-format", options->inFormat, "Format of IN, whatever its name");
+  sub->add_option("--out-format", options->outFormat, "Format of OUT, whatever its name");
+  sub->add_option("--class-map", options->classMap,
+                  "File of lines 'theirs = ours' mapping another team's classes to ours (both "
+                  "ways); the default maps by name");
+  sub->add_option("--drop", options->drop,
+                  "Leave a class out: theirs on import, ours on export (repeatable)");
+  sub->add_option("--merge", options->merge,
+                  "128^3 import: 8 cells into one by union (disagreement becomes ambiguous) or "
+                  "majority (default union)")
+      ->check(CLI::IsMember({"union", "majority"}));
+  sub->add_option("--y-merge", options->yMerge,
+                  "SSL-Vision export: 4 of our Y levels into one by majority, priority or any "
+                  "(default majority)")
+      ->check(CLI::IsMember({"majority", "priority", "any"}));
+  sub->add_option("--priority", options->priority,
+                  "Our classes, comma-separated, highest first: which member an ambiguous set "
+                  "becomes in a single-class format (default: the table's order)");
+  sub->add_option("--ambiguous", options->ambiguous,
+                  "Ambiguous sets a format cannot hold: resolved by --priority, or none")
+      ->check(CLI::IsMember({"priority", "none"}));
   return {sub, [options]() { return runConvert(*options); }};
 }
 

@@ -24,12 +24,39 @@ std::string lowerExtension(const std::string& path) {
 
 }  // namespace
 
+namespace {
+
+bool endsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+// The foreign format whose extension ends the path (longest endings first).
+const ForeignFormat* foreignByExtension(const std::string& path) {
+  const std::string name = lower(path);
+  for (const ForeignFormat* f : foreignFormats())
+    for (const std::string& ext : f->extensions)
+      if (f != &naothFormat() && endsWith(name, "." + ext)) return f;
+  return nullptr;
+}
+
+const char* kKnownExtensions =
+    "expected .ctab, .c64, .raw, .cdt, .xml, .lut, .yaml, .nnmc(.bz2), .col or .mtb";
+
+}  // namespace
+
 std::optional<TableFormat> formatFromPath(const std::string& path) {
   const std::string ext = lowerExtension(path);
   if (ext == "ctab") return TableFormat::Ctab;
   if (ext == "c64") return TableFormat::C64;
   if (ext == "raw") return TableFormat::Raw;
   if (ext == "cdt") return TableFormat::Cdt;
+  if (foreignByExtension(path)) return TableFormat::Foreign;
   return std::nullopt;
 }
 
@@ -43,15 +70,77 @@ const char* formatName(TableFormat format) {
       return "raw 262144-byte table";
     case TableFormat::Cdt:
       return "colour detection table .cdt";
+    case TableFormat::Foreign:
+      return "another team's table";
   }
   return "?";
 }
 
+std::string FileFormat::name() const {
+  switch (kind) {
+    case TableFormat::Ctab:
+      return "ctab";
+    case TableFormat::C64:
+      return "bhuman";
+    case TableFormat::Raw:
+      return "raw";
+    case TableFormat::Cdt:
+      return "cdt";
+    case TableFormat::Foreign:
+      return foreign->spec.name;
+  }
+  return "?";
+}
+
+std::string FileFormat::title() const {
+  return kind == TableFormat::Foreign ? foreign->spec.title : formatName(kind);
+}
+
+std::vector<std::string> formatNames() {
+  std::vector<std::string> names{"ctab", "bhuman", "raw", "cdt"};
+  for (const ForeignFormat* f : foreignFormats())
+    names.push_back(f->spec.name);
+  return names;
+}
+
+Result<FileFormat> resolveFormat(const std::string& path, const std::string& forced) {
+  if (!forced.empty()) {
+    for (TableFormat f : {TableFormat::Ctab, TableFormat::C64, TableFormat::Raw, TableFormat::Cdt})
+      if (FileFormat{f, nullptr}.name() == forced || (forced == "c64" && f == TableFormat::C64))
+        return FileFormat{f, nullptr};
+    if (const ForeignFormat* f = foreignFormatNamed(forced))
+      return FileFormat{TableFormat::Foreign, f};
+    std::string all;
+    for (const auto& n : formatNames())
+      all += (all.empty() ? "" : ", ") + n;
+    return Error{"--format " + forced + ": unknown format (one of " + all + ")"};
+  }
+  const auto kind = formatFromPath(path);
+  if (!kind) return fileError(path, std::string("unknown table format (") + kKnownExtensions + ")");
+  if (*kind == TableFormat::Foreign) return FileFormat{*kind, foreignByExtension(path)};
+  return FileFormat{*kind, nullptr};
+}
+
 namespace {
 
-Result<TableDocument> decodeByFormat(TableFormat format, const std::string& path,
-                                     const Bytes& bytes, const LoadOptions& options) {
-  switch (format) {
+// A .c64 is B-Human's run-length file unless it is exactly one byte per cell and does
+// not read as runs. (Its size does not tell: B-Human's 5-byte records plus the 4-byte
+// end marker leave the same remainder mod 5 as 262,144.)
+FileFormat settleC64(const FileFormat& format, const Bytes& bytes, const std::string& path) {
+  if (format.kind != TableFormat::C64 || bytes.size() != static_cast<std::size_t>(kTableCells))
+    return format;
+  if (decodeC64(bytes, path).ok()) return format;
+  return FileFormat{TableFormat::Foreign, &naothFormat()};
+}
+
+}  // namespace
+
+namespace {
+
+Result<TableDocument> decodeByFormat(const FileFormat& format, const std::string& path,
+                                     const Bytes& bytes, const LoadOptions& options,
+                                     ConversionReport& report) {
+  switch (format.kind) {
     case TableFormat::Ctab:
       return decodeCtab(bytes, path);
     case TableFormat::C64:
@@ -63,6 +152,12 @@ Result<TableDocument> decodeByFormat(TableFormat format, const std::string& path
       if (!parsed) return parsed.error();
       return TableDocument{parsed->cdt.classes(), parsed->cdt.rasterize(), parsed->metadata};
     }
+    case TableFormat::Foreign: {
+      const ForeignFormat& f = *format.foreign;
+      auto grid = f.decode(bytes, path, f.spec);
+      if (!grid) return grid.error();
+      return importForeign(f.spec, grid.value(), options.import, path, report);
+    }
   }
   return fileError(path, "unknown table format");
 }
@@ -70,11 +165,16 @@ Result<TableDocument> decodeByFormat(TableFormat format, const std::string& path
 }  // namespace
 
 Result<TableDocument> loadTable(const std::string& path, const LoadOptions& options) {
-  const auto format = formatFromPath(path);
-  if (!format) return fileError(path, "unknown table format (expected .ctab, .c64, .raw or .cdt)");
+  if (!formatFromPath(path) && options.format.empty())
+    return fileError(path, std::string("unknown table format (") + kKnownExtensions + ")");
   auto bytes = readFileBytes(path);
   if (!bytes) return bytes.error();
-  auto doc = decodeByFormat(*format, path, bytes.value(), options);
+  auto format = resolveFormat(path, options.format);
+  if (!format) return format.error();
+  if (options.format.empty()) format = settleC64(format.value(), bytes.value(), path);
+  ConversionReport scratch;
+  ConversionReport& report = options.report ? *options.report : scratch;
+  auto doc = decodeByFormat(format.value(), path, bytes.value(), options, report);
   if (!doc || !options.classes) return doc;
   // The given names replace the file's own; they must name every bit in use.
   doc->classes = *options.classes;
@@ -84,12 +184,30 @@ Result<TableDocument> loadTable(const std::string& path, const LoadOptions& opti
   return doc;
 }
 
-Result<SaveWarnings> saveTable(const std::string& path, const TableDocument& doc) {
-  const auto format = formatFromPath(path);
-  if (!format) return fileError(path, "unknown table format (expected .ctab, .c64, .raw or .cdt)");
+Result<SaveWarnings> saveTable(const std::string& path, const TableDocument& doc,
+                               const SaveOptions& options) {
+  const auto format = resolveFormat(path, options.format);
+  if (!format) return format.error();
+  ConversionReport scratch;
+  ConversionReport& report = options.report ? *options.report : scratch;
   SaveWarnings warnings;
   Bytes bytes;
-  switch (*format) {
+  switch (format->kind) {
+    case TableFormat::Foreign: {
+      const ForeignFormat& f = *format->foreign;
+      auto grid = exportForeign(f.spec, doc, options.exportOptions, path, report);
+      if (!grid) return grid.error();
+      auto encoded = f.encode(grid.value(), path, f.spec);
+      if (!encoded) return encoded.error();
+      bytes = std::move(encoded.value());
+      warnings.insert(warnings.end(), report.warnings.begin(), report.warnings.end());
+      // The stamps every save and import set are no user's notes: not worth a warning.
+      const bool notes = std::any_of(doc.metadata.begin(), doc.metadata.end(), [](const auto& kv) {
+        return kv.first != "created" && kv.first != "imported-from";
+      });
+      if (notes) warnings.push_back(path + ": " + f.spec.title + " keeps no metadata");
+      break;
+    }
     case TableFormat::Ctab:
       bytes = encodeCtab(doc);
       break;

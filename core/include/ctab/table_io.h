@@ -6,19 +6,45 @@
 #include <vector>
 
 #include "ctab/formats/cdt_format.h"
+#include "ctab/formats/foreign_formats.h"
 #include "ctab/table_document.h"
 
 namespace ctab {
 
-enum class TableFormat { Ctab, C64, Raw, Cdt };
+/// Foreign: another team's format (ctab/formats/foreign_formats.h).
+enum class TableFormat { Ctab, C64, Raw, Cdt, Foreign };
 
-/// @brief The format of a path's extension (.ctab, .c64, .raw, .cdt; any case).
+/// @brief The format of a path's extension (.ctab, .c64, .raw, .cdt, and the foreign
+/// formats' own: .xml, .lut, .yaml, .nnmc, .col, .mtb; any case).
 std::optional<TableFormat> formatFromPath(const std::string& path);
 const char* formatName(TableFormat format);
+
+/// @brief A file's format exactly: ours, or which foreign one.
+struct FileFormat {
+  TableFormat kind = TableFormat::Ctab;
+  const ForeignFormat* foreign = nullptr;
+  /// @brief As --format names it ("ctab", "bhuman", "raw", "cdt", "nubots-lut", ...).
+  std::string name() const;
+  std::string title() const;
+};
+
+/// @brief Every --format name, for help texts.
+std::vector<std::string> formatNames();
+
+/// @brief The format to read or write `path` in: `forced` (a --format name) when given,
+/// else by extension (.c64: B-Human's). On loading, a .c64 of exactly 262,144 bytes
+/// that does not read as B-Human's runs is NaoTH's.
+Result<FileFormat> resolveFormat(const std::string& path, const std::string& forced);
 
 struct LoadOptions {
   /// Class names for formats that carry none (.raw) or to replace B-Human's (.c64).
   std::optional<ClassSet> classes;
+  /// A --format name where the extension or size is ambiguous.
+  std::string format;
+  /// Foreign formats: the class mapping and the 128^3 merge policy.
+  ImportOptions import;
+  /// When given, receives the policies' counts and the warnings.
+  ConversionReport* report = nullptr;
 };
 
 Result<TableDocument> loadTable(const std::string& path, const LoadOptions& options = {});
@@ -27,8 +53,18 @@ Result<TableDocument> loadTable(const std::string& path, const LoadOptions& opti
 /// one line per loss, for the user to see.
 using SaveWarnings = std::vector<std::string>;
 
+struct SaveOptions {
+  /// A --format name where the extension is ambiguous (.raw, .c64).
+  std::string format;
+  /// Foreign formats: the class mapping and the lossy steps' policies.
+  ExportOptions exportOptions;
+  /// When given, receives the policies' counts.
+  ConversionReport* report = nullptr;
+};
+
 /// @brief Saves atomically; an existing file is replaced only by a complete new one.
-Result<SaveWarnings> saveTable(const std::string& path, const TableDocument& doc);
+Result<SaveWarnings> saveTable(const std::string& path, const TableDocument& doc,
+                               const SaveOptions& options = {});
 
 /// @brief A .cdt file as its rectangles (loadTable() gives their rasterization).
 Result<CdtDocument> loadCdt(const std::string& path);

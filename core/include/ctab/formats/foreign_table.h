@@ -1,0 +1,146 @@
+// Other teams' colour tables (../shared/spec/foreign-formats.md): what every format
+// shares. A format is described as data (its grid, its axis order, its classes and the
+// values that stand for them); decoding a file gives its grid of values, and the
+// conversion to and from our 64^3 bitset cells is done once, here, for all of them.
+//
+// Conversions that lose something are policies the caller chooses, and each one
+// counts the cells it decided, for the one line of report the user sees.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ctab/file_io.h"
+#include "ctab/table_document.h"
+
+namespace ctab {
+
+/// @brief One of a format's classes: its own name (as in that team's code) and the
+/// names of ours it stands for, the first being the class an import creates.
+struct ForeignClass {
+  std::string name;
+  std::vector<std::string> ours;
+};
+
+/// @brief A cell value of a one-value-per-cell format and the classes it means: one,
+/// or two for the few values that stand for a pair (NUbots' pink_orange).
+struct ForeignValue {
+  std::uint8_t value = 0;
+  std::vector<int> classes;  // indices into ForeignSpec::classes
+};
+
+enum class ForeignAxisOrder {
+  YSlowest,   ///< [Y][Cb][Cr], as ours
+  CrSlowest,  ///< [Cr][Cb][Y] (rUNSWift, Northern Bites)
+};
+
+/// @brief A format's grid and value coding.
+struct ForeignSpec {
+  std::string name;   ///< as --format takes it, e.g. "nubots-lut"
+  std::string title;  ///< for messages, e.g. "NUbots .lut"
+  int bitsY = 6, bitsCb = 6, bitsCr = 6;
+  ForeignAxisOrder order = ForeignAxisOrder::YSlowest;
+  std::vector<ForeignClass> classes;
+  /// Bitmask formats: class i is bit `bits[i]` of the cell (any combination allowed).
+  /// Otherwise each cell is one of `values`, or `empty`.
+  bool bitmask = false;
+  std::vector<std::uint8_t> bits;
+  std::uint8_t ignoredBits = 0;  ///< bits with no meaning for classification (tool state)
+  std::vector<ForeignValue> values;
+  std::uint8_t empty = 0;
+
+  int cellCount() const { return 1 << (bitsY + bitsCb + bitsCr); }
+  /// @brief The grid index of a cell of the grid's own resolution.
+  std::uint32_t index(int y, int cb, int cr) const;
+};
+
+/// @brief A file's cells on its own grid (one byte each, in the format's index order).
+struct ForeignGrid {
+  std::vector<std::uint8_t> cells;
+  /// Set by formats whose files say their own resolution (NUbots' YAML): 0 keeps
+  /// the spec's.
+  int bitsY = 0, bitsCb = 0, bitsCr = 0;
+};
+
+/// @brief Class names mapped across a format boundary: lines `theirs = ours` of a
+/// --class-map file, and classes of either side to leave out.
+struct ForeignClassMap {
+  std::vector<std::pair<std::string, std::string>> pairs;  ///< (theirs, ours)
+  std::vector<std::string> drop;  ///< names of theirs (import) or ours (export)
+};
+
+/// @brief Reads a class-map file's text: `theirs = ours` per line, # comments.
+Result<ForeignClassMap> parseClassMap(const std::string& text, const std::string& path);
+
+/// @brief How 8 cells of a 128^3 grid (or any finer grid) become one of ours.
+enum class MergePolicy {
+  Union,     ///< every class kept; disagreement becomes an ambiguous set
+  Majority,  ///< the most frequent value (ties: the first of them)
+};
+
+/// @brief How several of our Y levels become one of a coarser grid (SSL-Vision: 4).
+enum class YMergePolicy {
+  Majority,  ///< the most frequent value, empty included (ties: the first)
+  Priority,  ///< the highest-priority class present in any of them
+  Any,       ///< the most frequent non-empty value: a class in any level survives
+};
+
+/// @brief What becomes of an ambiguous set that a format cannot store.
+enum class AmbiguousPolicy {
+  Priority,  ///< its member first in the priority list
+  None,      ///< the cell is left empty
+};
+
+struct ImportOptions {
+  ForeignClassMap mapping;
+  MergePolicy merge = MergePolicy::Union;
+};
+
+struct ExportOptions {
+  ForeignClassMap mapping;
+  /// Our class names, highest priority first; classes not listed follow in the
+  /// table's order. Empty: the table's order.
+  std::vector<std::string> priority;
+  AmbiguousPolicy ambiguous = AmbiguousPolicy::Priority;
+  YMergePolicy yMerge = YMergePolicy::Majority;
+};
+
+/// @brief How many cells a lossy step decided, e.g. {"--merge union", 1204}, and the
+/// warnings of a conversion, one line each.
+struct ConversionReport {
+  struct Decided {
+    std::string policy;
+    std::size_t cells = 0;
+  };
+  std::vector<Decided> decided;
+  std::vector<std::string> warnings;
+
+  void count(const std::string& policy, std::size_t cells);
+  /// @brief "--merge union decided 1204 cells, --priority 56" or "" when nothing was.
+  std::string policyLine() const;
+};
+
+/// @brief A foreign grid as our table: classes that occur, in the format's order,
+/// named by the mapping or by their first counterpart of ours.
+Result<TableDocument> importForeign(const ForeignSpec& spec, const ForeignGrid& grid,
+                                    const ImportOptions& options, const std::string& path,
+                                    ConversionReport& report);
+
+/// @brief Our table on a format's grid. Fails, naming them, on classes in use that map
+/// to none of the format's (unless dropped).
+Result<ForeignGrid> exportForeign(const ForeignSpec& spec, const TableDocument& doc,
+                                  const ExportOptions& options, const std::string& path,
+                                  ConversionReport& report);
+
+/// @brief Names equal for mapping: case, spaces, '_' and '-' ignored ("Field Green"
+/// matches "field_green").
+bool sameClassName(const std::string& a, const std::string& b);
+
+/// @brief For export: the index of the format's class that our class `ours` maps to,
+/// by the mapping or else by name; -1 when none, -2 when the mapping drops it.
+int foreignClassFor(const ForeignSpec& spec, const ForeignClassMap& mapping,
+                    const std::string& ours);
+
+}  // namespace ctab

@@ -1,0 +1,88 @@
+// SSL-Vision's YUV LUT (spec section 2): an XML file whose one `Var` (name "LUT Data",
+// type "blob") holds base64 of 131,072 bytes, of which the first 65,536 are the cells
+// of a 16x64x64 grid (Y in 4 bits, Y slowest) and the rest are zero.
+#include <pugixml.hpp>
+
+#include "ctab/formats/foreign_formats.h"
+
+#include "base64.h"
+
+namespace ctab {
+namespace {
+
+constexpr std::size_t kBufferBytes = 131072;  // twice the cells: SSL-Vision's allocation
+constexpr std::size_t kLineLength = 72;
+
+Result<ForeignGrid> decodeSslXml(const Bytes& bytes, const std::string& path,
+                                 const ForeignSpec& spec) {
+  if (bytes.empty()) return fileError(path, "file is empty");
+  pugi::xml_document xml;
+  const pugi::xml_parse_result parsed = xml.load_buffer(bytes.data(), bytes.size());
+  if (!parsed)
+    return fileError(path, std::string("broken XML at byte ") + std::to_string(parsed.offset) +
+                               ": " + parsed.description());
+  const pugi::xml_node root = xml.child("VarXML");
+  if (!root) return fileError(path, "no VarXML element: not an SSL-Vision LUT");
+  pugi::xml_node lut;
+  for (const pugi::xpath_node& n : root.select_nodes(".//Var"))
+    if (std::string(n.node().attribute("name").value()) == "LUT Data" &&
+        std::string(n.node().attribute("type").value()) == "blob")
+      lut = n.node();
+  if (!lut) return fileError(path, "no Var named \"LUT Data\" of type blob");
+  std::string problem;
+  const auto data = detail::decodeBase64(lut.text().get(), problem);
+  if (!data) return fileError(path, "broken base64 in the LUT: " + problem);
+  if (data->size() != kBufferBytes)
+    return fileError(path, "the LUT holds " + std::to_string(data->size()) +
+                               " bytes; SSL-Vision's has exactly 131072");
+  const auto cells = static_cast<std::size_t>(spec.cellCount());
+  for (std::size_t i = cells; i < kBufferBytes; ++i)
+    if ((*data)[i] != 0)
+      return fileError(path, "byte " + std::to_string(i) +
+                                 " of the LUT is not zero (the second half is unused)");
+  return ForeignGrid{Bytes(data->begin(), data->begin() + static_cast<std::ptrdiff_t>(cells))};
+}
+
+// The layout SSL-Vision's own writer produces: BOM, declaration, VarXML with one Var,
+// base64 broken after every 72 characters.
+Result<Bytes> encodeSslXml(const ForeignGrid& grid, const std::string&, const ForeignSpec&) {
+  std::vector<std::uint8_t> buffer(grid.cells);
+  buffer.resize(kBufferBytes, 0);
+  std::string text = "\xEF\xBB\xBF<?xml version=\"1.0\" encoding=\"utf-8\"?>\n<VarXML>\n";
+  text += "\t<Var name=\"LUT Data\" type=\"blob\">";
+  text += detail::encodeBase64(buffer, kLineLength);
+  text += "</Var>\n</VarXML>\n";
+  return Bytes(text.begin(), text.end());
+}
+
+}  // namespace
+
+const ForeignFormat& sslVisionFormat() {
+  static const ForeignFormat format{
+      {"ssl-vision",
+       "SSL-Vision LUT",
+       4,
+       6,
+       6,
+       ForeignAxisOrder::YSlowest,
+       {{"Field Green", {"green"}},
+        {"Orange", {"orange"}},
+        {"Yellow", {"yellow"}},
+        {"Blue", {"blue", "skyblue"}},
+        {"Pink", {"pink", "red", "magenta"}},
+        {"Cyan", {"cyan"}},
+        {"Green", {"team_green"}},
+        {"White", {"white"}},
+        {"Black", {"black"}}},
+       false,
+       {},
+       0,
+       {{1, {0}}, {2, {1}}, {3, {2}}, {4, {3}}, {5, {4}}, {6, {5}}, {7, {6}}, {8, {7}}, {9, {8}}},
+       0},
+      {"xml"},
+      decodeSslXml,
+      encodeSslXml};
+  return format;
+}
+
+}  // namespace ctab
