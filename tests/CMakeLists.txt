@@ -17,6 +17,7 @@ add_executable(ctab_core_tests
   core/test_ctab_format.cpp
   core/test_c64_format.cpp
   core/test_raw_format.cpp
+  core/test_foreign_formats.cpp
   core/test_table_io.cpp
   core/test_image.cpp
   core/test_row_kernels.cpp
@@ -33,7 +34,7 @@ add_executable(ctab_core_tests
 # The row kernels are internal to the core; their tests reach into core/src.
 target_include_directories(ctab_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_SOURCE_DIR}/core/src)
-target_link_libraries(ctab_core_tests PRIVATE ctab_core GTest::gtest_main)
+target_link_libraries(ctab_core_tests PRIVATE ctab_core BZip2::BZip2 GTest::gtest_main)
 target_compile_definitions(ctab_core_tests PRIVATE
   CTAB_SHARED_DIR="${CTAB_SHARED_DIR}"
   CTAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

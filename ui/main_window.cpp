@@ -350,8 +350,7 @@ void MainWindow::dropEvent(QDropEvent* event) {
     if (format == ctab::TableFormat::Ctab) {
       if (maybeSave()) openTable(path);
     } else if (!QFileInfo(path).isDir() && format) {
-      if (ctab::Status s = document_->importFrom(path); !s)
-        showError(QString::fromStdString(s.error().message));
+      importTableFile(path, "");
     } else {
       frames << path;
     }

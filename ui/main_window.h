@@ -99,6 +99,12 @@ class MainWindow : public QMainWindow {
   void openFolderDialog();
   void importTable();
   void exportTable();
+  // Reads another format into the document, after the user accepted its report.
+  void importTableFile(const QString& path, const std::string& format);
+  // Whether the user accepts the cells a lossy conversion's policies decided (true at
+  // once when none did).
+  bool confirmConversion(const QString& title, const QString& path,
+                         const ctab::ConversionReport& report);
   void editMetadata();
   void copyClassesDialog();
   void compareDialog();

@@ -32,8 +32,43 @@ const char* const kOpenFilter =
 bool isCdtPath(const QString& path) {
   return ctab::formatFromPath(path.toStdString()) == ctab::TableFormat::Cdt;
 }
-const char* const kForeignFilter = QT_TRANSLATE_NOOP(
-    "MainWindow", "B-Human run-length (*.c64);;Raw cells (*.raw);;Colour Detection Table (*.cdt)");
+// Import and export: our other formats and every other team's. The filter chosen
+// settles the two names that several formats share (.raw and .c64).
+struct ForeignFilter {
+  const char* filter;
+  const char* format;  // the --format name it forces, or "" (the extension decides)
+};
+const ForeignFilter kForeignFilters[] = {
+    {QT_TRANSLATE_NOOP("MainWindow", "B-Human run-length (*.c64)"), "bhuman"},
+    {QT_TRANSLATE_NOOP("MainWindow", "Raw cells (*.raw)"), "raw"},
+    {QT_TRANSLATE_NOOP("MainWindow", "Colour Detection Table (*.cdt)"), ""},
+    {QT_TRANSLATE_NOOP("MainWindow", "SSL-Vision LUT (*.xml)"), ""},
+    {QT_TRANSLATE_NOOP("MainWindow", "NUbots LUT (*.lut)"), ""},
+    {QT_TRANSLATE_NOOP("MainWindow", "NUbots LookUpTable (*.yaml *.yml)"), ""},
+    {QT_TRANSLATE_NOOP("MainWindow", "rUNSWift NNMC (*.nnmc *.bz2)"), ""},
+    {QT_TRANSLATE_NOOP("MainWindow", "UT Austin Villa (*.col)"), ""},
+    {QT_TRANSLATE_NOOP("MainWindow", "NaoTH colortable (*.c64)"), "naoth"},
+    {QT_TRANSLATE_NOOP("MainWindow", "UPennalizers LUT (*.raw)"), "upenn"},
+    {QT_TRANSLATE_NOOP("MainWindow", "Northern Bites (*.mtb)"), ""},
+};
+
+QString foreignFilters() {
+  QStringList list;
+  for (const ForeignFilter& f : kForeignFilters)
+    list << MainWindow::tr(f.filter);
+  list << MainWindow::tr("All files (*)");
+  return list.join(";;");
+}
+
+// The format a chosen filter forces on a path whose extension several formats share;
+// "" lets the extension (and for a .c64, its content) decide.
+std::string forcedFormat(const QString& selectedFilter, const QString& path) {
+  const auto kind = ctab::formatFromPath(path.toStdString());
+  const bool shared = kind == ctab::TableFormat::Raw || kind == ctab::TableFormat::C64;
+  for (const ForeignFilter& f : kForeignFilters)
+    if (shared && MainWindow::tr(f.filter) == selectedFilter) return f.format;
+  return "";
+}
 }  // namespace
 
 void MainWindow::showError(const QString& message) {
@@ -133,11 +168,34 @@ bool MainWindow::maybeSave() {
 }
 
 void MainWindow::importTable() {
-  const QString path =
-      QFileDialog::getOpenFileName(this, tr("Import table"), QString(), tr(kForeignFilter));
+  QString selected;
+  const QString path = QFileDialog::getOpenFileName(this, tr("Import table"), QString(),
+                                                    foreignFilters(), &selected);
   if (path.isEmpty()) return;
+  importTableFile(path, forcedFormat(selected, path));
+}
+
+bool MainWindow::confirmConversion(const QString& title, const QString& path,
+                                   const ctab::ConversionReport& report) {
+  if (report.decided.empty()) return true;
+  QMessageBox box(QMessageBox::Question, title,
+                  tr("%1 cannot be converted exactly: %2.")
+                      .arg(QFileInfo(path).fileName(), QString::fromStdString(report.policyLine())),
+                  QMessageBox::Ok | QMessageBox::Cancel, this);
+  box.setObjectName("conversionReportBox");
+  box.setInformativeText(
+      tr("The defaults decided them (union of 128-level cells, the table's class order for "
+         "ambiguous sets, majority of Y levels); ctab convert offers the other policies."));
+  box.button(QMessageBox::Ok)->setText(title);
+  return box.exec() == QMessageBox::Ok;
+}
+
+void MainWindow::importTableFile(const QString& path, const std::string& format) {
   ctab::LoadOptions options;
-  if (ctab::formatFromPath(path.toStdString()) == ctab::TableFormat::Raw) {
+  options.format = format;
+  const bool raw = format == "raw" || (format.empty() && ctab::formatFromPath(path.toStdString()) ==
+                                                             ctab::TableFormat::Raw);
+  if (raw) {
     // A .raw table has no names: ask for them, the document's own as the default.
     QStringList names;
     for (const auto& c : document_->classes().all())
@@ -154,22 +212,40 @@ void MainWindow::importTable() {
     }
     options.classes = classes.value();
   }
-  if (ctab::Status s = document_->importFrom(path, options); !s)
-    showError(QString::fromStdString(s.error().message));
+  ctab::ConversionReport report;
+  options.report = &report;
+  auto loaded = ctab::loadTable(path.toStdString(), options);
+  if (!loaded) {
+    showError(QString::fromStdString(loaded.error().message));
+    return;
+  }
+  if (!confirmConversion(tr("Import"), path, report)) return;
+  document_->importDocument(loaded.value(), QFileInfo(path).fileName());
+  statusBar()->showMessage(tr("Imported %1").arg(path), 4000);
 }
 
 void MainWindow::exportTable() {
   QString selected;
   const QString path = QFileDialog::getSaveFileName(this, tr("Export table"), QString(),
-                                                    tr(kForeignFilter), &selected);
+                                                    foreignFilters(), &selected);
   if (path.isEmpty()) return;
-  const auto saved = document_->exportTo(path);
-  if (!saved) {
-    showError(QString::fromStdString(saved.error().message));
+  ctab::ConversionReport report;
+  ctab::SaveOptions options;
+  options.format = forcedFormat(selected, path);
+  options.report = &report;
+  const auto encoded = document_->encodeExport(path, options);
+  if (!encoded) {
+    showError(QString::fromStdString(encoded.error().message));
+    return;
+  }
+  if (!confirmConversion(tr("Export"), path, report)) return;
+  if (ctab::Status written = ctab::writeFileAtomically(path.toStdString(), encoded->bytes);
+      !written) {
+    showError(QString::fromStdString(written.error().message));
     return;
   }
   QStringList lost;
-  for (const std::string& w : saved.value())
+  for (const std::string& w : encoded->warnings)
     lost << QString::fromStdString(w);
   if (!lost.isEmpty())
     QMessageBox::information(

@@ -13,10 +13,11 @@ namespace {
 struct InfoOptions {
   std::string file;
   std::string classes;
+  std::string format;
   bool json = false;
 };
 
-nlohmann::json toJson(const std::string& path, TableFormat format, const TableDocument& doc,
+nlohmann::json toJson(const std::string& path, const FileFormat& format, const TableDocument& doc,
                       const TableStats& stats) {
   nlohmann::json classes = nlohmann::json::array();
   for (int c = 0; c < doc.classes.size(); ++c)
@@ -29,7 +30,7 @@ nlohmann::json toJson(const std::string& path, TableFormat format, const TableDo
   for (const auto& [bits, cells] : stats.ambiguousSets)
     sets.push_back({{"set", doc.classes.describe(bits)}, {"bits", bits}, {"cells", cells}});
   return {{"file", path},
-          {"format", formatName(format)},
+          {"format", format.title()},
           {"classes", classes},
           {"none", stats.none},
           {"ambiguous", stats.ambiguous},
@@ -37,9 +38,9 @@ nlohmann::json toJson(const std::string& path, TableFormat format, const TableDo
           {"metadata", doc.metadata}};
 }
 
-void printText(const std::string& path, TableFormat format, const TableDocument& doc,
+void printText(const std::string& path, const FileFormat& format, const TableDocument& doc,
                const TableStats& stats) {
-  std::printf("%s: %s\n", path.c_str(), formatName(format));
+  std::printf("%s: %s\n", path.c_str(), format.title().c_str());
   std::printf("classes: %d\n", doc.classes.size());
   std::printf("  %-3s  %-12s %-8s %8s %13s\n", "bit", "name", "colour", "cells", "in ambiguous");
   for (int c = 0; c < doc.classes.size(); ++c)
@@ -60,17 +61,23 @@ Command addInfoCommand(CLI::App& app) {
   auto options = std::make_shared<InfoOptions>();
   CLI::App* sub = app.add_subcommand(
       "info", "Print a table's classes, cells per class, ambiguous cells and metadata.");
-  sub->add_option("FILE", options->file, "Table: .ctab, .c64, .raw or .cdt")->required();
+  sub->add_option("FILE", options->file,
+                  "Table: .ctab, .c64, .raw, .cdt or another team's (see ctab convert)")
+      ->required();
+  sub->add_option("--format", options->format,
+                  "Format where the name cannot tell (e.g. upenn for a UPennalizers .raw)");
   sub->add_option("--classes", options->classes,
                   "Class names, comma-separated, lowest bit first (for .raw; replaces others')");
   sub->add_flag("--json", options->json, "Print JSON instead of text");
   return {sub, [options]() {
             auto load = loadOptionsFromClassesFlag(options->classes);
             if (!load) return fail(load.error().message);
+            FileFormat format;
+            load->format = options->format;
+            load->formatRead = &format;
             auto doc = loadTable(options->file, load.value());
             if (!doc) return fail(doc.error().message);
             const TableStats stats = computeStats(doc->table);
-            const TableFormat format = *formatFromPath(options->file);
             if (options->json)
               std::printf("%s\n",
                           toJson(options->file, format, doc.value(), stats).dump(2).c_str());

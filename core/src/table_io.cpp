@@ -172,6 +172,7 @@ Result<TableDocument> loadTable(const std::string& path, const LoadOptions& opti
   auto format = resolveFormat(path, options.format);
   if (!format) return format.error();
   if (options.format.empty()) format = settleC64(format.value(), bytes.value(), path);
+  if (options.formatRead) *options.formatRead = format.value();
   ConversionReport scratch;
   ConversionReport& report = options.report ? *options.report : scratch;
   auto doc = decodeByFormat(format.value(), path, bytes.value(), options, report);
@@ -184,8 +185,8 @@ Result<TableDocument> loadTable(const std::string& path, const LoadOptions& opti
   return doc;
 }
 
-Result<SaveWarnings> saveTable(const std::string& path, const TableDocument& doc,
-                               const SaveOptions& options) {
+Result<EncodedTable> encodeTable(const std::string& path, const TableDocument& doc,
+                                 const SaveOptions& options) {
   const auto format = resolveFormat(path, options.format);
   if (!format) return format.error();
   ConversionReport scratch;
@@ -239,9 +240,16 @@ Result<SaveWarnings> saveTable(const std::string& path, const TableDocument& doc
       break;
     }
   }
-  Status written = writeFileAtomically(path, bytes);
+  return EncodedTable{std::move(bytes), std::move(warnings)};
+}
+
+Result<SaveWarnings> saveTable(const std::string& path, const TableDocument& doc,
+                               const SaveOptions& options) {
+  auto encoded = encodeTable(path, doc, options);
+  if (!encoded) return encoded.error();
+  Status written = writeFileAtomically(path, encoded->bytes);
   if (!written) return written.error();
-  return warnings;
+  return std::move(encoded->warnings);
 }
 
 Result<CdtDocument> loadCdt(const std::string& path) {

@@ -76,6 +76,59 @@ TEST(Cli, ConvertRoundTripsThroughEveryFormat) {
   EXPECT_NE(info.out.find("created: 20"), std::string::npos) << info.out;
 }
 
+TEST(Cli, ConvertToOtherTeamsFormatsReportsEachPolicyInOneLine) {
+  ScratchDir dir;
+  TableDocument doc{ClassSet::fromNames({"orange", "red", "white"}).value(), ColorTable(), {}};
+  (void)doc.table.setCell(100, 0b011);  // orange|red: no code in Villa's format
+  (void)doc.table.setCell(200, 0b100);
+  ASSERT_TRUE(saveTable(dir.file("t.ctab"), doc).ok());
+  const CliRun villa =
+      ctab(dir, {"convert", dir.file("t.ctab"), dir.file("t.col"), "--priority", "red"});
+  ASSERT_EQ(villa.exitCode, 0) << villa.err;
+  EXPECT_EQ(villa.out,
+            dir.file("t.ctab") + " -> " + dir.file("t.col") + ": --priority decided 1 cell\n");
+  // Read back: red went to Villa's PINK, which imports as pink.
+  const CliRun back = ctab(dir, {"convert", dir.file("t.col"), dir.file("back.ctab")});
+  ASSERT_EQ(back.exitCode, 0) << back.err;
+  EXPECT_NE(back.out.find("exact, no policy decided any cell"), std::string::npos) << back.out;
+  auto read = loadTable(dir.file("back.ctab"));
+  ASSERT_TRUE(read.ok());
+  EXPECT_EQ(read->classes.describe(read->table.cell(100)), "pink");
+
+  // A class map file renames on the way in; --drop leaves a class out.
+  std::ofstream(dir.file("map.txt")) << "# theirs = ours\nPINK = red\n";
+  const CliRun mapped = ctab(dir, {"convert", dir.file("t.col"), dir.file("m.ctab"), "--class-map",
+                                   dir.file("map.txt"), "--drop", "WHITE"});
+  ASSERT_EQ(mapped.exitCode, 0) << mapped.err;
+  auto m = loadTable(dir.file("m.ctab"));
+  ASSERT_TRUE(m.ok());
+  EXPECT_EQ(m->classes.describe(m->table.cell(100)), "red");
+  EXPECT_EQ(m->table.cell(200), 0);
+
+  // The 262,144-byte layouts are told apart by --format.
+  ASSERT_EQ(
+      ctab(dir, {"convert", dir.file("t.ctab"), dir.file("u.raw"), "--format", "upenn"}).exitCode,
+      0);
+  const CliRun asUpenn =
+      ctab(dir, {"convert", dir.file("u.raw"), dir.file("u.ctab"), "--format", "upenn"});
+  ASSERT_EQ(asUpenn.exitCode, 0) << asUpenn.err;
+  auto u = loadTable(dir.file("u.ctab"));
+  ASSERT_TRUE(u.ok());
+  EXPECT_EQ(u->classes.describe(u->table.cell(100)), "orange|pink");  // a bitmask keeps the set
+
+  const CliRun unknown =
+      ctab(dir, {"convert", dir.file("t.ctab"), dir.file("x.raw"), "--format", "nope"});
+  EXPECT_EQ(unknown.exitCode, 2);
+  EXPECT_EQ(lineCount(unknown.err), 1) << unknown.err;
+  EXPECT_NE(unknown.err.find("--format nope: unknown format"), std::string::npos) << unknown.err;
+  std::ofstream(dir.file("bad.txt")) << "no equals sign\n";
+  const CliRun badMap = ctab(
+      dir, {"convert", dir.file("t.col"), dir.file("y.ctab"), "--class-map", dir.file("bad.txt")});
+  EXPECT_EQ(badMap.exitCode, 2);
+  EXPECT_NE(badMap.err.find(dir.file("bad.txt") + ": line 1"), std::string::npos) << badMap.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("y.ctab")));
+}
+
 TEST(Cli, ConvertWarnsAboutWhatTheTargetFormatCannotKeep) {
   ScratchDir dir;
   TableDocument doc;

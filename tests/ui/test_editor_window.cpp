@@ -7,6 +7,7 @@
 #include <QDialogButtonBox>
 #include <QFile>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
@@ -301,6 +302,62 @@ class TestEditorWindow : public QObject {
     pressKey(window_.get(), Qt::Key_Z, Qt::ControlModifier);
     QCOMPARE(ctab::computeStats(window_->document()->table()).none,
              std::uint32_t(ctab::kTableCells));
+  }
+
+  // Another team's format through the dialogs: the policies' report is shown before
+  // anything is written, Cancel writes nothing, and the file reads back.
+  void exportToAnotherTeamsFormatShowsTheReportFirst() {
+    ctab::TableDocument doc{
+        ctab::ClassSet::fromNames({"orange", "red", "yellow"}).value(), ctab::ColorTable(), {}};
+    (void)doc.table.setCell(1, 0b011);  // orange|red: NUbots' pink_orange
+    (void)doc.table.setCell(3, 0b110);  // red|yellow: no NUbots code, a policy decides
+    (void)doc.table.setCell(5, 0b100);
+    const QString source = dir_.filePath("mixed.ctab");
+    QVERIFY(ctab::saveTable(source.toStdString(), doc).ok());
+    QVERIFY(window_->openTable(source));
+    const QString lut = dir_.filePath("nubots.lut");
+    QString shown;
+    answerNextDialog([&](QWidget* modal) {
+      auto* dialog = qobject_cast<QFileDialog*>(modal);
+      QVERIFY(dialog);
+      dialog->selectFile(lut);
+      answerNextDialog([&](QWidget* box) {
+        QCOMPARE(box->objectName(), QString("conversionReportBox"));
+        shown = qobject_cast<QMessageBox*>(box)->text();
+        qobject_cast<QMessageBox*>(box)->button(QMessageBox::Cancel)->click();
+      });
+      static_cast<QDialog*>(dialog)->accept();
+    });
+    pressKey(window_.get(), Qt::Key_E, Qt::ControlModifier);
+    QVERIFY2(shown.contains("--priority decided 1 cell"), qPrintable(shown));
+    QVERIFY(!QFileInfo::exists(lut));
+
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    answerNextDialog([&](QWidget* modal) {
+      auto* dialog = qobject_cast<QFileDialog*>(modal);
+      QVERIFY(dialog);
+      dialog->selectFile(lut);
+      answerNextDialog(
+          [](QWidget* box) { qobject_cast<QMessageBox*>(box)->button(QMessageBox::Ok)->click(); });
+      static_cast<QDialog*>(dialog)->accept();
+    });
+    pressKey(window_.get(), Qt::Key_E, Qt::ControlModifier);
+    QVERIFY(QFileInfo::exists(lut));
+    auto back = ctab::loadTable(lut.toStdString());
+    QVERIFY2(back.ok(), back.ok() ? "" : back.error().message.c_str());
+    QCOMPARE(QString::fromStdString(back->classes.describe(back->table.cell(1))),
+             QString("pink|orange"));
+    QCOMPARE(QString::fromStdString(back->classes.describe(back->table.cell(3))), QString("pink"));
+
+    // Imported through the dialog: exact, so no question; one undo step.
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    pressKey(window_.get(), Qt::Key_N, Qt::ControlModifier);
+    answerFileDialog(lut);
+    pressKey(window_.get(), Qt::Key_I, Qt::ControlModifier);
+    QVERIFY(window_->document()->table() == back->table);
+    QVERIFY(window_->document()->classes() == back->classes);
   }
 
   void metadataEditsAreUndoable() {

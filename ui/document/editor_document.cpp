@@ -85,17 +85,26 @@ ctab::Result<ctab::SaveWarnings> EditorDocument::exportTo(const QString& path) c
   return ctab::saveTable(path.toStdString(), doc_);
 }
 
+ctab::Result<ctab::EncodedTable> EditorDocument::encodeExport(
+    const QString& path, const ctab::SaveOptions& options) const {
+  return ctab::encodeTable(path.toStdString(), doc_, options);
+}
+
 ctab::Status EditorDocument::importFrom(const QString& path, const ctab::LoadOptions& options) {
   auto loaded = ctab::loadTable(path.toStdString(), options);
   if (!loaded) return loaded.error();
+  importDocument(loaded.value(), QFileInfo(path).fileName());
+  return {};
+}
+
+void EditorDocument::importDocument(const ctab::TableDocument& imported, const QString& fileName) {
+  const ctab::TableDocument* loaded = &imported;
   DocumentStep step;
   step.changes = ctab::diff(doc_.table, loaded->table);
   if (loaded->classes != doc_.classes) step.classes = std::make_pair(doc_.classes, loaded->classes);
   // Imported cells are free cells: the import leaves CDT mode (undo brings it back).
   if (cdt_) step.setCdtChange(cdt_, DocumentStep::OptionalCdt{});
-  undo_.push(
-      new TableEditCommand(this, std::move(step), tr("Import %1").arg(QFileInfo(path).fileName())));
-  return {};
+  undo_.push(new TableEditCommand(this, std::move(step), tr("Import %1").arg(fileName)));
 }
 
 namespace {

@@ -51,8 +51,13 @@ class EditorDocument : public QObject {
   ctab::Result<ctab::SaveWarnings> saveAs(const QString& path);
   /// Writes a copy in another format; the document's file and state stay.
   ctab::Result<ctab::SaveWarnings> exportTo(const QString& path) const;
+  /// The bytes exportTo() would write and its report, unwritten (to show first).
+  ctab::Result<ctab::EncodedTable> encodeExport(const QString& path,
+                                                const ctab::SaveOptions& options) const;
   /// Replaces the cells (and classes) by a file's, as one undoable command.
   ctab::Status importFrom(const QString& path, const ctab::LoadOptions& options = {});
+  /// The same with a table already read (after the user saw its report).
+  void importDocument(const ctab::TableDocument& doc, const QString& fileName);
 
   /// A brush dab on colours of the image (stroke: see TableEditCommand).
   void paintColours(int stroke, const std::vector<ctab::Ycbcr>& colours, int radius,

@@ -45,6 +45,8 @@ struct LoadOptions {
   ImportOptions import;
   /// When given, receives the policies' counts and the warnings.
   ConversionReport* report = nullptr;
+  /// When given, receives the format the file was read as.
+  FileFormat* formatRead = nullptr;
 };
 
 Result<TableDocument> loadTable(const std::string& path, const LoadOptions& options = {});
@@ -61,6 +63,17 @@ struct SaveOptions {
   /// When given, receives the policies' counts.
   ConversionReport* report = nullptr;
 };
+
+/// @brief A table as the bytes of a file, and what that format could not keep.
+struct EncodedTable {
+  Bytes bytes;
+  SaveWarnings warnings;
+};
+
+/// @brief The file saveTable() would write, without writing it: for showing the
+/// report before the user accepts.
+Result<EncodedTable> encodeTable(const std::string& path, const TableDocument& doc,
+                                 const SaveOptions& options = {});
 
 /// @brief Saves atomically; an existing file is replaced only by a complete new one.
 Result<SaveWarnings> saveTable(const std::string& path, const TableDocument& doc,
