@@ -43,10 +43,11 @@ void MainWindow::createActions() {
   a_.save = makeAction(tr("&Save"), {K::Save}, tr("Save the table (.ctab)"));
   a_.saveAs =
       makeAction(tr("Save &As..."), {K("Ctrl+Shift+S")}, tr("Save the table under another name"));
-  a_.importTable = makeAction(tr("&Import..."), {K("Ctrl+I")},
-                              tr("Replace the cells by a .c64, .raw or .cdt table (undoable)"));
-  a_.exportTable =
-      makeAction(tr("&Export..."), {K("Ctrl+E")}, tr("Write the table as .c64, .raw or .cdt"));
+  a_.importTable = makeAction(
+      tr("&Import..."), {K("Ctrl+I")},
+      tr("Replace the cells by a .c64, .raw or .cdt table or another team's (undoable)"));
+  a_.exportTable = makeAction(tr("&Export..."), {K("Ctrl+E")},
+                              tr("Write the table as .c64, .raw, .cdt or another team's format"));
   a_.metadata = makeAction(tr("&Metadata..."), {}, tr("Venue, lighting, camera, author, notes"));
   a_.quit = makeAction(tr("&Quit"), {K::Quit}, {});
   a_.openFrames = makeAction(tr("Open &Frames..."), {K("Ctrl+Shift+O")},

@@ -89,7 +89,7 @@ int runConvert(const ConvertOptions& options) {
     warn(warning);
   const bool foreign = resolveFormat(options.output, outFormat)->kind == TableFormat::Foreign ||
                        doc->metadata.count("imported-from");
-  if (foreign) {
+  if (foreign || !report.decided.empty()) {
     const std::string line = report.policyLine();
     std::printf("%s -> %s: %s\n", options.input.c_str(), options.output.c_str(),
                 line.empty() ? "exact, no policy decided any cell" : line.c_str());

@@ -45,6 +45,14 @@ const ForeignFormat* foreignByExtension(const std::string& path) {
   return nullptr;
 }
 
+// Whether metadata holds more than the stamps every save and import set (those are no
+// user's notes, not worth a warning when a format drops them).
+bool hasNotes(const Metadata& metadata) {
+  return std::any_of(metadata.begin(), metadata.end(), [](const auto& kv) {
+    return kv.first != "created" && kv.first != "imported-from";
+  });
+}
+
 const char* kKnownExtensions =
     "expected .ctab, .c64, .raw, .cdt, .xml, .lut, .yaml, .nnmc(.bz2), .col or .mtb";
 
@@ -144,7 +152,8 @@ Result<TableDocument> decodeByFormat(const FileFormat& format, const std::string
     case TableFormat::Ctab:
       return decodeCtab(bytes, path);
     case TableFormat::C64:
-      return decodeC64(bytes, path, options.classes ? &*options.classes : nullptr);
+      return decodeC64(bytes, path, options.classes ? &*options.classes : nullptr, options.import,
+                       &report);
     case TableFormat::Raw:
       return decodeRaw(bytes, path, options.classes.value_or(ClassSet::defaults()));
     case TableFormat::Cdt: {
@@ -202,24 +211,19 @@ Result<EncodedTable> encodeTable(const std::string& path, const TableDocument& d
       if (!encoded) return encoded.error();
       bytes = std::move(encoded.value());
       warnings.insert(warnings.end(), report.warnings.begin(), report.warnings.end());
-      // The stamps every save and import set are no user's notes: not worth a warning.
-      const bool notes = std::any_of(doc.metadata.begin(), doc.metadata.end(), [](const auto& kv) {
-        return kv.first != "created" && kv.first != "imported-from";
-      });
-      if (notes) warnings.push_back(path + ": " + f.spec.title + " keeps no metadata");
+      if (hasNotes(doc.metadata))
+        warnings.push_back(path + ": " + f.spec.title + " keeps no metadata");
       break;
     }
     case TableFormat::Ctab:
       bytes = encodeCtab(doc);
       break;
     case TableFormat::C64: {
-      auto encoded = encodeC64(doc.table, path);
+      auto encoded = encodeC64(doc, path, options.exportOptions, &report);
       if (!encoded) return encoded.error();
       bytes = std::move(encoded.value());
-      if (doc.classes != ClassSet::bhuman())
-        warnings.push_back(path + ": .c64 keeps no class names: value c is bit c-1 (" +
-                           doc.classes.describe(doc.classes.validBits()) + ")");
-      if (!doc.metadata.empty()) warnings.push_back(path + ": .c64 keeps no metadata");
+      warnings.insert(warnings.end(), report.warnings.begin(), report.warnings.end());
+      if (hasNotes(doc.metadata)) warnings.push_back(path + ": .c64 keeps no metadata");
       break;
     }
     case TableFormat::Raw:

@@ -55,11 +55,10 @@ TEST(Cli, InfoOnBhumansTablePrintsItsRealCounts) {
 TEST(Cli, ConvertRoundTripsThroughEveryFormat) {
   ScratchDir dir;
   std::mt19937 rng(4);
-  TableDocument doc;
-  doc.table = test::randomTable(rng, 7, true);
-  doc.metadata = {{"venue", "hall 3"}};
+  // B-Human's classes: .c64 maps classes by name into its enum.
+  TableDocument doc{ClassSet::bhuman(), test::randomTable(rng, 7, true), {{"venue", "hall 3"}}};
   ASSERT_TRUE(saveTable(dir.file("start.ctab"), doc).ok());
-  const std::string names = "orange,yellow,skyblue,red,blue,green,white";
+  const std::string names = "orange,yellow,blue,white,green,black,red,robotBlue";
   ASSERT_EQ(ctab(dir, {"convert", dir.file("start.ctab"), dir.file("a.c64")}).exitCode, 0);
   ASSERT_EQ(ctab(dir, {"convert", dir.file("a.c64"), dir.file("b.raw")}).exitCode, 0);
   const CliRun last =

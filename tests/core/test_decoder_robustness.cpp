@@ -60,7 +60,7 @@ TEST(DecoderRobustness, CtabC64RawAndCdtSurviveRandomDamage) {
   std::mt19937 rng(77);
   const TableDocument doc = sampleDoc();
   const Bytes ctab = encodeCtab(doc);
-  const Bytes c64 = encodeC64(doc.table, "t.c64").value();
+  const Bytes c64 = encodeC64({ClassSet::bhuman(), doc.table, {}}, "t.c64").value();
   const Bytes raw = encodeRaw(doc.table);
   const std::string cdtText =
       formatCdt({ColorDetectionTable::fromTable(doc.table, doc.classes), doc.metadata});

@@ -31,13 +31,14 @@ TEST(TableIo, FormatComesFromTheExtension) {
 
 TEST(TableIo, CtabToC64ToCtabKeepsEveryCell) {
   ScratchDir dir;
-  const TableDocument doc = sample(1);
+  TableDocument doc = sample(1);
+  doc.classes = ClassSet::bhuman();  // .c64 maps classes by name into B-Human's enum
   ASSERT_TRUE(saveTable(dir.file("a.ctab"), doc).ok());
   auto a = loadTable(dir.file("a.ctab"));
   ASSERT_TRUE(a.ok());
   auto warnings = saveTable(dir.file("b.c64"), a.value());
   ASSERT_TRUE(warnings.ok()) << warnings.error().message;
-  EXPECT_FALSE(warnings->empty());  // class names and metadata are not kept by .c64
+  EXPECT_FALSE(warnings->empty());  // metadata is not kept by .c64
   LoadOptions names;
   names.classes = doc.classes;
   auto b = loadTable(dir.file("b.c64"), names);
@@ -141,10 +142,11 @@ TEST(TableIo, AFailedSaveLeavesTheOldFileAndNoTemporary) {
   EXPECT_NE(failed.error().message.find(path + ": cannot save"), std::string::npos);
   ::rmdir(blocker.c_str());
   EXPECT_EQ(loadTable(path)->table, old.table);
-  // A .c64 that cannot be encoded is never started: nothing appears on disk.
-  TableDocument bitSeven;
-  bitSeven.table.setCell(0, 0x81);
-  EXPECT_FALSE(saveTable(dir.file("x.c64"), bitSeven).ok());
+  // A .c64 that cannot be encoded is never started: nothing appears on disk (skyblue
+  // has no B-Human class).
+  TableDocument skyblue;
+  (void)skyblue.table.setCell(0, static_cast<ClassBits>(1u << *skyblue.classes.indexOf("skyblue")));
+  EXPECT_FALSE(saveTable(dir.file("x.c64"), skyblue).ok());
   EXPECT_FALSE(std::filesystem::exists(dir.file("x.c64")));
   std::size_t entries = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir.path()))

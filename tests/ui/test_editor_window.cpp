@@ -276,14 +276,21 @@ class TestEditorWindow : public QObject {
   }
 
   void exportAndImportThroughTheFileDialogs() {
-    QVERIFY(window_->openTable(sourcePath("resources/default.ctab")));
+    // A table in B-Human's classes (.c64 maps classes by name), orange|yellow included.
+    ctab::TableDocument doc{ctab::ClassSet::bhuman(), ctab::ColorTable(), {}};
+    for (std::uint32_t i = 0; i < 5; ++i)
+      (void)doc.table.setCell(1000 * i, static_cast<ctab::ClassBits>(1u << i));
+    (void)doc.table.setCell(7, 0b11);
+    const QString source = dir_.filePath("bhuman.ctab");
+    QVERIFY(ctab::saveTable(source.toStdString(), doc).ok());
+    QVERIFY(window_->openTable(source));
     const ctab::ColorTable painted = window_->document()->table();
     const QString exported = dir_.filePath("exported.c64");
     QString report;
     answerFileDialog(exported, &report);
     pressKey(window_.get(), Qt::Key_E, Qt::ControlModifier);
-    // B-Human's format keeps no class names or metadata: the export says so.
-    QVERIFY2(report.contains(exported), qPrintable(report));
+    // B-Human's 2009 robot gives the ambiguous cell no meaning: the export says so.
+    QVERIFY2(report.contains(exported) && report.contains("ambiguous"), qPrintable(report));
     auto written = ctab::loadTable(exported.toStdString());
     QVERIFY2(written.ok(), written.ok() ? "" : written.error().message.c_str());
     QVERIFY(written->table == painted);

@@ -6,31 +6,72 @@ namespace ctab {
 namespace {
 
 constexpr std::uint8_t kAmbiguousFlag = 0x80;
+constexpr ClassBits kRobotBlue = 0x80;  // enum value 8: bit 7, the flag's own bit
 
-// B-Human's cell value -> our bitset; nullopt for values their format does not define.
+int bitCount(unsigned v) {
+  return __builtin_popcount(v);
+}
+
+// B-Human's cell value -> its classes (bit c-1 for enum value c); nullopt for values
+// their format does not define. 0x80 with at most one other bit includes robotBlue:
+// a set of one class alone is never written so.
 std::optional<ClassBits> bitsOfValue(std::uint8_t value) {
   if (value == 0) return ClassBits{0};
   if (value <= kMaxClasses) return static_cast<ClassBits>(1u << (value - 1));
-  if ((value & kAmbiguousFlag) && (value & ~kAmbiguousFlag))
-    return static_cast<ClassBits>(value & ~kAmbiguousFlag);
-  return std::nullopt;
+  if (!(value & kAmbiguousFlag)) return std::nullopt;
+  const auto others = static_cast<ClassBits>(value & ~kAmbiguousFlag);
+  return bitCount(others) <= 1 ? static_cast<ClassBits>(others | kRobotBlue) : others;
+}
+
+std::string plural(std::size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
 }  // namespace
 
+const ForeignSpec& bhumanSpec() {
+  static const ForeignSpec spec{"bhuman",
+                                "B-Human .c64",
+                                6,
+                                6,
+                                6,
+                                ForeignAxisOrder::YSlowest,
+                                {{"orange", {"orange"}},
+                                 {"yellow", {"yellow"}},
+                                 {"blue", {"blue"}},
+                                 {"white", {"white"}},
+                                 {"green", {"green"}},
+                                 {"black", {"black"}},
+                                 {"red", {"red"}},
+                                 {"robotBlue", {"robotBlue"}}},
+                                true,
+                                {0x01, 0x02, 0x04, 0x08, 0x10, 0x20, 0x40, 0x80},
+                                0,
+                                {},
+                                0};
+  return spec;
+}
+
 Result<TableDocument> decodeC64(const Bytes& bytes, const std::string& path,
-                                const ClassSet* classes) {
+                                const ClassSet* classes, const ImportOptions& options,
+                                ConversionReport* report) {
   if (bytes.empty()) return fileError(path, "file is empty");
+  ConversionReport scratch;
+  ConversionReport& out = report ? *report : scratch;
   detail::ByteReader r(bytes.data(), bytes.size());
   std::vector<ClassBits> cells;
   cells.reserve(kTableCells);
-  while (true) {
+  // B-Human's loader stops once the runs cover the table: what follows (normally the
+  // end marker) it never reads.
+  while (cells.size() < static_cast<std::size_t>(kTableCells)) {
     if (!r.has(4))
       return fileError(path, "truncated: ends after " + std::to_string(cells.size()) +
-                                 " of 262144 cells, without the end marker");
+                                 " of 262144 cells, inside a run record");
     const std::size_t recordAt = r.offset();
     const std::uint32_t length = r.u32();
-    if (length == 0) break;
+    if (length == 0)
+      return fileError(
+          path, "end marker after only " + std::to_string(cells.size()) + " of 262144 cells");
     if (!r.has(1))
       return fileError(
           path, "truncated: the record at byte " + std::to_string(recordAt) + " has no class byte");
@@ -45,48 +86,109 @@ Result<TableDocument> decodeC64(const Bytes& bytes, const std::string& path,
                                  std::to_string(recordAt + 4));
     cells.insert(cells.end(), length, *bits);
   }
-  if (cells.size() != static_cast<std::size_t>(kTableCells))
-    return fileError(path,
-                     "end marker after only " + std::to_string(cells.size()) + " of 262144 cells");
-  if (r.remaining() != 0)
-    return fileError(path,
-                     std::to_string(r.remaining()) + " unexpected bytes after the end marker");
-  TableDocument doc{classes ? *classes : ClassSet::bhuman(), ColorTable(std::move(cells)), {}};
-  if (const ClassBits unknown = unknownBits(doc))
-    return fileError(path, "cells use class bits " + doc.classes.describe(unknown) +
-                               " beyond the " + std::to_string(doc.classes.size()) +
-                               " classes given");
+  const std::size_t rest = r.remaining();
+  const std::string loads = "; B-Human's loader reads it unchanged, and so did this one";
+  if (rest == 0) {
+    out.warnings.push_back(path + ": the end marker after the 262144 cells is missing" + loads);
+  } else if (rest < 4) {
+    out.warnings.push_back(path + ": the end marker is cut short (" + std::to_string(rest) +
+                           " of its 4 bytes)" + loads);
+  } else if (r.u32() != 0) {
+    out.warnings.push_back(path + ": the " + plural(rest, "byte", "bytes") +
+                           " after the 262144 cells are not the end marker" + loads);
+  } else if (rest > 4) {
+    out.warnings.push_back(path + ": " + plural(rest - 4, "byte follows", "bytes follow") +
+                           " the end marker" + loads);
+  }
+  if (classes) {  // --classes: value c is our bit c-1 under the names given
+    TableDocument doc{*classes, ColorTable(std::move(cells)), {}};
+    if (const ClassBits unknown = unknownBits(doc))
+      return fileError(path, "cells use class bits " + doc.classes.describe(unknown) +
+                                 " beyond the " + std::to_string(doc.classes.size()) +
+                                 " classes given");
+    return doc;
+  }
+  auto doc = importForeign(bhumanSpec(), ForeignGrid{Bytes(cells.begin(), cells.end())}, options,
+                           path, out);
+  if (doc) doc->metadata.erase("imported-from");  // one of our own formats
   return doc;
 }
 
-Result<Bytes> encodeC64(const ColorTable& table, const std::string& path) {
-  detail::ByteWriter w;
-  const ClassBits* cells = table.data();
-  for (std::uint32_t i = 0; i < kTableCells;) {
-    const ClassBits bits = cells[i];
-    std::uint32_t end = i + 1;
-    while (end < kTableCells && cells[end] == bits)
-      ++end;
-    std::uint8_t value;
-    if (bits == 0) {
-      value = 0;
-    } else if (!isAmbiguous(bits)) {
-      int bit = 0;
-      while (!(bits & (1u << bit)))
-        ++bit;
-      value = static_cast<std::uint8_t>(bit + 1);
-    } else if (bits & kAmbiguousFlag) {
-      return fileError(path, "cannot save as .c64: cell " + std::to_string(i) +
-                                 " holds an ambiguous set with class bit 7, which B-Human's "
-                                 "format cannot encode");
-    } else {
-      value = static_cast<std::uint8_t>(kAmbiguousFlag | bits);
+Result<Bytes> encodeC64(const TableDocument& doc, const std::string& path,
+                        const ExportOptions& options, ConversionReport* report) {
+  ConversionReport scratch;
+  ConversionReport& out = report ? *report : scratch;
+  // The 2009 robot matches cells against single classes only: ambiguous cells mean
+  // nothing there (and values of 9 or more read out of bounds).
+  TableDocument work = doc;
+  std::vector<int> rank(static_cast<std::size_t>(kMaxClasses), kMaxClasses);
+  int next = 0;
+  for (const std::string& name : options.priority) {
+    const auto bit = doc.classes.indexOf(name);
+    if (!bit) return Error{"--priority: the table has no class '" + name + "'"};
+    if (rank[static_cast<std::size_t>(*bit)] == kMaxClasses)
+      rank[static_cast<std::size_t>(*bit)] = next++;
+  }
+  for (int b = 0; b < kMaxClasses; ++b)
+    if (rank[static_cast<std::size_t>(b)] == kMaxClasses)
+      rank[static_cast<std::size_t>(b)] = next++;
+  std::vector<ClassBits> cells(doc.table.data(), doc.table.data() + kTableCells);
+  std::size_t ambiguous = 0;
+  for (ClassBits& c : cells) {
+    if (!isAmbiguous(c)) continue;
+    ++ambiguous;
+    if (options.ambiguous == AmbiguousPolicy::None) {
+      c = 0;
+    } else if (!options.priority.empty()) {
+      int best = -1;
+      for (int b = 0; b < kMaxClasses; ++b)
+        if ((c & (1u << b)) &&
+            (best < 0 || rank[static_cast<std::size_t>(b)] < rank[static_cast<std::size_t>(best)]))
+          best = b;
+      c = static_cast<ClassBits>(1u << best);
     }
+  }
+  if (options.ambiguous == AmbiguousPolicy::None)
+    out.count("--ambiguous none", ambiguous);
+  else if (!options.priority.empty())
+    out.count("--priority", ambiguous);
+  else if (ambiguous > 0)
+    out.warnings.push_back(
+        path + ": " +
+        plural(ambiguous, "cell holds an ambiguous set", "cells hold ambiguous sets") +
+        ", which B-Human's 2009 code gives no meaning: resolve them with "
+        "--priority or --ambiguous none");
+  work.table = ColorTable(std::move(cells));
+  auto grid = exportForeign(bhumanSpec(), work, options, path, out);
+  if (!grid) return grid.error();
+
+  detail::ByteWriter w;
+  std::size_t lostRobotBlue = 0;
+  auto valueOf = [&](ClassBits m) -> std::uint8_t {
+    if (m == 0) return 0;
+    if (!isAmbiguous(m)) return static_cast<std::uint8_t>(__builtin_ctz(m) + 1);
+    const auto others = static_cast<ClassBits>(m & ~kRobotBlue);
+    if ((m & kRobotBlue) && bitCount(others) >= 2) ++lostRobotBlue;
+    return static_cast<std::uint8_t>(kAmbiguousFlag | others);
+  };
+  const std::vector<std::uint8_t>& g = grid->cells;
+  for (std::uint32_t i = 0; i < kTableCells;) {
+    const std::uint8_t m = g[i];
+    std::uint32_t end = i + 1;
+    while (end < kTableCells && g[end] == m)
+      ++end;
+    const std::uint8_t value = valueOf(m);
+    if (m & kRobotBlue && isAmbiguous(m) && bitCount(m & ~kRobotBlue) >= 2)
+      lostRobotBlue += end - i - 1;  // valueOf counted the run's first cell
     w.u32(end - i);
     w.u8(value);
     i = end;
   }
   w.u32(0);
+  if (lostRobotBlue > 0)
+    out.warnings.push_back(path + ": " + plural(lostRobotBlue, "cell holds", "cells hold") +
+                           " robotBlue with two or more other classes; B-Human's format cannot "
+                           "say so and robotBlue is lost there");
   return std::move(w.bytes());
 }
 

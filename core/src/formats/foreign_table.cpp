@@ -269,6 +269,9 @@ Result<ForeignGrid> exportForeign(const ForeignSpec& spec, const TableDocument& 
   ClassBits used = 0;
   for (int i = 0; i < kTableCells; ++i)
     used = static_cast<ClassBits>(used | doc.table.cell(static_cast<std::uint32_t>(i)));
+  if (const ClassBits unknown = static_cast<ClassBits>(used & ~doc.classes.validBits()))
+    return fileError(
+        path, "cells use class bits " + doc.classes.describe(unknown) + " that name no class");
   // Each of our classes' counterpart.
   std::vector<int> target(static_cast<std::size_t>(kMaxClasses), -2);
   std::vector<std::string> unmapped;
