@@ -41,6 +41,14 @@ inline Result<LoadOptions> loadOptionsFromClassesFlag(const std::string& classes
   return load;
 }
 
+/// --table FILE[:NAME]: the file's table NAME (a .ctab holding several), or its first.
+inline Result<TableDocument> loadTableSpec(const std::string& spec) {
+  const auto [file, name] = splitTableSpec(spec);
+  LoadOptions load;
+  load.table = name;
+  return loadTable(file, load);
+}
+
 /// One line on stderr: "ctab: <message>". Returns kExitFailure for `return fail(...)`.
 inline int fail(const std::string& message) {
   std::cerr << "ctab: " << message << "\n";

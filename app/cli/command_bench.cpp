@@ -31,7 +31,7 @@ double median(std::vector<double> v) {
 int runBench(const BenchOptions& options) {
   auto format = parseFrameFormat(options.frames);
   if (!format) return fail(format.error().message);
-  auto doc = loadTable(options.table);
+  auto doc = loadTableSpec(options.table);
   if (!doc) return fail(doc.error().message);
   std::vector<LoadedImage> frames;
   for (const std::string& input : options.inputs) {
@@ -109,7 +109,10 @@ Command addBenchCommand(CLI::App& app) {
       "bench",
       "Time every segmentation mode per stage on the inputs (median ms per frame, one "
       "thread), beside a classify-only pass of the same run.");
-  sub->add_option("--table", options->table, "Colour table (.ctab, .c64, .raw, .cdt)")->required();
+  sub->add_option("--table", options->table,
+                  "Colour table (.ctab, .c64, .raw, .cdt, other teams'); FILE:NAME picks a table "
+                  "of a .ctab set")
+      ->required();
   addSegmentFlags(*sub, options->flags, false);
   addFrameOptions(*sub, options->frames);
   sub->add_option("--rounds", options->rounds, "Timed rounds over all inputs (default 15)")

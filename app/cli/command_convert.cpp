@@ -22,6 +22,7 @@ struct ConvertOptions {
   std::string yMerge = "majority";
   std::string priority;
   std::string ambiguous = "priority";
+  std::string table;
 };
 
 // Whether a path's extension alone cannot say its format.
@@ -69,8 +70,25 @@ int runConvert(const ConvertOptions& options) {
   load->import.mapping = mapping;
   load->import.merge = options.merge == "majority" ? MergePolicy::Majority : MergePolicy::Union;
   load->report = &report;
+  // A set of tables stays a set from .ctab to .ctab unless --table picks one.
+  FileFormat inFormatRead;
+  load->formatRead = &inFormatRead;
+  auto set = loadTableSet(options.input, load.value());
+  if (!set) return fail(set.error().message);
+  const bool keepSet = options.table.empty() && set->tables.size() > 1 &&
+                       resolveFormat(options.output, outFormat)->kind == TableFormat::Ctab;
+  if (keepSet) {
+    stampCreatedIfMissing(set->metadata);
+    auto saved = saveTableSet(options.output, set.value());
+    if (!saved) return fail(saved.error().message);
+    return kExitOk;
+  }
+  load->table = options.table;
   auto doc = loadTable(options.input, load.value());
   if (!doc) return fail(doc.error().message);
+  if (options.table.empty() && set->tables.size() > 1)
+    warn(options.input + " holds " + std::to_string(set->tables.size()) + " tables (" +
+         set->names() + "); wrote the first, pick another with --table NAME");
   stampCreatedIfMissing(doc->metadata);
 
   SaveOptions save;
@@ -135,6 +153,9 @@ Command addConvertCommand(CLI::App& app) {
   sub->add_option("--priority", options->priority,
                   "Our classes, comma-separated, highest first: which member an ambiguous set "
                   "becomes in a single-class format (default: the table's order)");
+  sub->add_option("--table", options->table,
+                  "The table of a .ctab set to convert (default: all of them into a .ctab, "
+                  "else the first)");
   sub->add_option("--ambiguous", options->ambiguous,
                   "Ambiguous sets a format cannot hold: resolved by --priority, or none")
       ->check(CLI::IsMember({"priority", "none"}));

@@ -42,7 +42,7 @@ void printEvaluation(const char* mode, const Evaluation& e, const ClassSet& clas
 int runEval(const EvalOptions& options) {
   auto format = parseFrameFormat(options.frames);
   if (!format) return fail(format.error().message);
-  auto doc = loadTable(options.table);
+  auto doc = loadTableSpec(options.table);
   if (!doc) return fail(doc.error().message);
   const ClassSet& classes = doc->classes;
   const auto ballIndex = classes.indexOf(options.ball);
@@ -92,7 +92,10 @@ Command addEvalCommand(CLI::App& app) {
       "eval",
       "Score a table on labelled frames in every mode: per class pixel precision, recall and "
       "IoU; pixel accuracy, mean IoU and ball detection per mode.");
-  sub->add_option("--table", options->table, "Colour table (.ctab, .c64, .raw, .cdt)")->required();
+  sub->add_option("--table", options->table,
+                  "Colour table (.ctab, .c64, .raw, .cdt, other teams'); FILE:NAME picks a table "
+                  "of a .ctab set")
+      ->required();
   addTruthOptions(*sub, options->truth);
   addSegmentFlags(*sub, options->flags, false);
   addFrameOptions(*sub, options->frames);

@@ -14,11 +14,12 @@ struct InfoOptions {
   std::string file;
   std::string classes;
   std::string format;
+  std::string table;
   bool json = false;
 };
 
-nlohmann::json toJson(const std::string& path, const FileFormat& format, const TableDocument& doc,
-                      const TableStats& stats) {
+nlohmann::json toJson(const std::string& path, const FileFormat& format, const TableSet& set,
+                      const TableDocument& doc, const TableStats& stats) {
   nlohmann::json classes = nlohmann::json::array();
   for (int c = 0; c < doc.classes.size(); ++c)
     classes.push_back({{"bit", c},
@@ -29,18 +30,26 @@ nlohmann::json toJson(const std::string& path, const FileFormat& format, const T
   nlohmann::json sets = nlohmann::json::array();
   for (const auto& [bits, cells] : stats.ambiguousSets)
     sets.push_back({{"set", doc.classes.describe(bits)}, {"bits", bits}, {"cells", cells}});
-  return {{"file", path},
-          {"format", format.title()},
-          {"classes", classes},
-          {"none", stats.none},
-          {"ambiguous", stats.ambiguous},
-          {"ambiguous_sets", sets},
-          {"metadata", doc.metadata}};
+  nlohmann::json tables = nlohmann::json::array();
+  for (const NamedTable& t : set.tables)
+    tables.push_back({{"name", t.name},
+                      {"classified_cells", kTableCells - computeStats(t.table).none},
+                      {"metadata", t.metadata}});
+  return {{"file", path},           {"format", format.title()}, {"tables", tables},
+          {"classes", classes},     {"none", stats.none},       {"ambiguous", stats.ambiguous},
+          {"ambiguous_sets", sets}, {"metadata", doc.metadata}};
 }
 
-void printText(const std::string& path, const FileFormat& format, const TableDocument& doc,
-               const TableStats& stats) {
+void printText(const std::string& path, const FileFormat& format, const TableSet& set,
+               const std::string& shown, const TableDocument& doc, const TableStats& stats) {
   std::printf("%s: %s\n", path.c_str(), format.title().c_str());
+  if (set.tables.size() > 1 || !set.tables[0].name.empty()) {
+    std::printf("tables: %zu\n", set.tables.size());
+    for (const NamedTable& t : set.tables)
+      std::printf("  %-16s %8u classified cells%s\n", t.name.c_str(),
+                  kTableCells - computeStats(t.table).none,
+                  t.name == shown || (shown.empty() && &t == &set.tables[0]) ? "  (below)" : "");
+  }
   std::printf("classes: %d\n", doc.classes.size());
   std::printf("  %-3s  %-12s %-8s %8s %13s\n", "bit", "name", "colour", "cells", "in ambiguous");
   for (int c = 0; c < doc.classes.size(); ++c)
@@ -68,6 +77,9 @@ Command addInfoCommand(CLI::App& app) {
                   "Format where the name cannot tell (e.g. upenn for a UPennalizers .raw)");
   sub->add_option("--classes", options->classes,
                   "Class names, comma-separated, lowest bit first (for .raw; replaces others')");
+  sub->add_option("--table", options->table,
+                  "Of a .ctab holding several tables, the one whose cells are counted (default: "
+                  "the first)");
   sub->add_flag("--json", options->json, "Print JSON instead of text");
   return {sub, [options]() {
             auto load = loadOptionsFromClassesFlag(options->classes);
@@ -75,14 +87,18 @@ Command addInfoCommand(CLI::App& app) {
             FileFormat format;
             load->format = options->format;
             load->formatRead = &format;
+            auto set = loadTableSet(options->file, load.value());
+            if (!set) return fail(set.error().message);
+            load->table = options->table;
             auto doc = loadTable(options->file, load.value());
             if (!doc) return fail(doc.error().message);
             const TableStats stats = computeStats(doc->table);
             if (options->json)
-              std::printf("%s\n",
-                          toJson(options->file, format, doc.value(), stats).dump(2).c_str());
+              std::printf(
+                  "%s\n",
+                  toJson(options->file, format, set.value(), doc.value(), stats).dump(2).c_str());
             else
-              printText(options->file, format, doc.value(), stats);
+              printText(options->file, format, set.value(), options->table, doc.value(), stats);
             return kExitOk;
           }};
 }

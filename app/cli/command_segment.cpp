@@ -78,7 +78,7 @@ class Progress {
 int runSegment(const SegmentCommandOptions& options) {
   auto format = parseFrameFormat(options.frames);
   if (!format) return fail(format.error().message);
-  auto doc = loadTable(options.table);
+  auto doc = loadTableSpec(options.table);
   if (!doc) return fail(doc.error().message);
   // Two inputs with one stem would overwrite each other's outputs.
   std::map<std::string, std::string> stems;
@@ -175,7 +175,10 @@ Command addSegmentCommand(CLI::App& app) {
       "segment",
       "Segment frames with a colour table. Writes, per input S, into --out: S.labels.pgm "
       "(resolved class bitsets), S.raw.pgm (raw classes), S.blobs.json and S.png.");
-  sub->add_option("--table", options->table, "Colour table (.ctab, .c64, .raw, .cdt)")->required();
+  sub->add_option("--table", options->table,
+                  "Colour table (.ctab, .c64, .raw, .cdt, other teams'); FILE:NAME picks a table "
+                  "of a .ctab set")
+      ->required();
   sub->add_option("--out", options->out, "Output directory (created if missing)")->required();
   addSegmentFlags(*sub, options->flags, true);
   addFrameOptions(*sub, options->frames);

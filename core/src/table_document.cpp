@@ -12,6 +12,40 @@ ClassBits unknownBits(const TableDocument& doc) {
   return static_cast<ClassBits>(used & ~doc.classes.validBits());
 }
 
+std::optional<std::size_t> TableSet::indexOf(const std::string& name) const {
+  for (std::size_t i = 0; i < tables.size(); ++i)
+    if (tables[i].name == name) return i;
+  return std::nullopt;
+}
+
+std::string TableSet::names() const {
+  std::string out;
+  for (const NamedTable& t : tables)
+    out += (out.empty() ? "" : ", ") + (t.name.empty() ? std::string("(unnamed)") : t.name);
+  return out;
+}
+
+TableDocument documentOf(const TableSet& set, std::size_t index) {
+  TableDocument doc{set.classes, set.tables.at(index).table, set.metadata};
+  for (const auto& [key, value] : set.tables[index].metadata)
+    doc.metadata[key] = value;
+  return doc;
+}
+
+TableSet setOf(const TableDocument& doc, const std::string& name) {
+  return TableSet{doc.classes, doc.metadata, {NamedTable{name, doc.table, {}}}};
+}
+
+std::optional<std::string> invalidTableName(const TableSet& set, const std::string& name) {
+  if (name.empty()) return std::string("a table of a set needs a name");
+  if (auto bad = invalidClassName(name)) {
+    std::string why = *bad;  // "class name '...' ..." said of a table
+    return why.replace(0, 5, "table");
+  }
+  if (set.indexOf(name)) return "two tables are called '" + name + "'";
+  return std::nullopt;
+}
+
 void stampCreatedIfMissing(Metadata& metadata) {
   if (metadata.count("created")) return;
   const std::time_t now = std::time(nullptr);

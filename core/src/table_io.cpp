@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 
 #include "ctab/file_io.h"
 #include "ctab/formats/c64_format.h"
@@ -149,8 +150,16 @@ Result<TableDocument> decodeByFormat(const FileFormat& format, const std::string
                                      const Bytes& bytes, const LoadOptions& options,
                                      ConversionReport& report) {
   switch (format.kind) {
-    case TableFormat::Ctab:
-      return decodeCtab(bytes, path);
+    case TableFormat::Ctab: {
+      auto set = decodeCtabSet(bytes, path);
+      if (!set) return set.error();
+      if (options.table.empty()) return documentOf(set.value(), 0);
+      const auto index = set->indexOf(options.table);
+      if (!index)
+        return fileError(path,
+                         "has no table '" + options.table + "' (its tables: " + set->names() + ")");
+      return documentOf(set.value(), *index);
+    }
     case TableFormat::C64:
       return decodeC64(bytes, path, options.classes ? &*options.classes : nullptr, options.import,
                        &report);
@@ -181,6 +190,9 @@ Result<TableDocument> loadTable(const std::string& path, const LoadOptions& opti
   auto format = resolveFormat(path, options.format);
   if (!format) return format.error();
   if (options.format.empty()) format = settleC64(format.value(), bytes.value(), path);
+  if (!options.table.empty() && format->kind != TableFormat::Ctab)
+    return fileError(
+        path, "holds one table; a table name (" + options.table + ") picks one of a .ctab's");
   if (options.formatRead) *options.formatRead = format.value();
   ConversionReport scratch;
   ConversionReport& report = options.report ? *options.report : scratch;
@@ -254,6 +266,51 @@ Result<SaveWarnings> saveTable(const std::string& path, const TableDocument& doc
   Status written = writeFileAtomically(path, encoded->bytes);
   if (!written) return written.error();
   return std::move(encoded->warnings);
+}
+
+Result<TableSet> loadTableSet(const std::string& path, const LoadOptions& options) {
+  FileFormat format;
+  LoadOptions first = options;
+  first.table.clear();
+  first.formatRead = &format;
+  auto doc = loadTable(path, first);
+  if (!doc) return doc.error();
+  if (options.formatRead) *options.formatRead = format;
+  if (format.kind != TableFormat::Ctab || options.classes) return setOf(doc.value());
+  auto bytes = readFileBytes(path);
+  if (!bytes) return bytes.error();
+  return decodeCtabSet(bytes.value(), path);
+}
+
+Result<SaveWarnings> saveTableSet(const std::string& path, const TableSet& set,
+                                  const SaveOptions& options) {
+  if (set.tables.empty()) return fileError(path, "a table set without tables cannot be saved");
+  const auto format = resolveFormat(path, options.format);
+  if (!format) return format.error();
+  if (format->kind != TableFormat::Ctab) {
+    if (set.tables.size() > 1)
+      return fileError(path, format->title() + " holds one table; this set has " +
+                                 std::to_string(set.tables.size()) + " (" + set.names() +
+                                 "): pick one");
+    return saveTable(path, documentOf(set, 0), options);
+  }
+  if (set.tables.size() > 1 || !set.tables[0].name.empty()) {  // a set's one table may be unnamed
+    TableSet seen;
+    for (const NamedTable& t : set.tables) {
+      if (auto bad = invalidTableName(seen, t.name)) return fileError(path, *bad);
+      seen.tables.push_back({t.name, {}, {}});
+    }
+  }
+  Status written = writeFileAtomically(path, encodeCtabSet(set));
+  if (!written) return written.error();
+  return SaveWarnings{};
+}
+
+std::pair<std::string, std::string> splitTableSpec(const std::string& spec) {
+  const auto colon = spec.rfind(':');
+  std::error_code ec;
+  if (colon == std::string::npos || std::filesystem::exists(spec, ec)) return {spec, ""};
+  return {spec.substr(0, colon), spec.substr(colon + 1)};
 }
 
 Result<CdtDocument> loadCdt(const std::string& path) {

@@ -128,6 +128,57 @@ TEST(Cli, ConvertToOtherTeamsFormatsReportsEachPolicyInOneLine) {
   EXPECT_FALSE(std::filesystem::exists(dir.file("y.ctab")));
 }
 
+TEST(Cli, TableSetsAreListedAndOneIsPickedByName) {
+  ScratchDir dir;
+  TableSet set;
+  set.classes = ClassSet::fromNames({"orange", "green"}).value();
+  NamedTable top{"top", ColorTable(), {{"camera", "top"}}};
+  (void)top.table.setCell(100, 1);
+  (void)top.table.setCell(101, 1);
+  NamedTable bottom{"bottom", ColorTable(), {}};
+  (void)bottom.table.setCell(7, 2);
+  set.tables = {top, bottom};
+  ASSERT_TRUE(saveTableSet(dir.file("robot.ctab"), set).ok());
+
+  const CliRun info = ctab(dir, {"info", dir.file("robot.ctab")});
+  ASSERT_EQ(info.exitCode, 0) << info.err;
+  EXPECT_NE(info.out.find("tables: 2"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("top                     2 classified cells  (below)"), std::string::npos)
+      << info.out;
+  EXPECT_NE(info.out.find("bottom                  1 classified cells"), std::string::npos);
+  const CliRun json = ctab(dir, {"info", "--json", "--table", "bottom", dir.file("robot.ctab")});
+  ASSERT_EQ(json.exitCode, 0) << json.err;
+  const auto j = nlohmann::json::parse(json.out);
+  EXPECT_EQ(j["tables"].size(), 2u);
+  EXPECT_EQ(j["tables"][1]["name"], "bottom");
+  EXPECT_EQ(j["none"], kTableCells - 1);
+
+  // convert --table picks one; .ctab to .ctab without it keeps the set.
+  ASSERT_EQ(ctab(dir, {"convert", dir.file("robot.ctab"), dir.file("b.ctab"), "--table", "bottom"})
+                .exitCode,
+            0);
+  auto b = loadTable(dir.file("b.ctab"));
+  ASSERT_TRUE(b.ok());
+  EXPECT_EQ(b->table, bottom.table);
+  ASSERT_EQ(ctab(dir, {"convert", dir.file("robot.ctab"), dir.file("copy.ctab")}).exitCode, 0);
+  auto copy = loadTableSet(dir.file("copy.ctab"));
+  ASSERT_TRUE(copy.ok());
+  EXPECT_EQ(copy->names(), "top, bottom");
+
+  // segment --table FILE:NAME.
+  const CliRun seg =
+      ctab(dir, {"segment", "--table", dir.file("robot.ctab") + ":bottom", "--out", dir.file("out"),
+                 std::string(CTAB_SOURCE_DIR) + "/sample_images/scene_001.png"});
+  EXPECT_EQ(seg.exitCode, 0) << seg.err;
+  const CliRun missing =
+      ctab(dir, {"segment", "--table", dir.file("robot.ctab") + ":side", "--out", dir.file("out2"),
+                 std::string(CTAB_SOURCE_DIR) + "/sample_images/scene_001.png"});
+  EXPECT_EQ(missing.exitCode, 2);
+  EXPECT_EQ(lineCount(missing.err), 1) << missing.err;
+  EXPECT_NE(missing.err.find("has no table 'side' (its tables: top, bottom)"), std::string::npos)
+      << missing.err;
+}
+
 TEST(Cli, ConvertWarnsAboutWhatTheTargetFormatCannotKeep) {
   ScratchDir dir;
   TableDocument doc;

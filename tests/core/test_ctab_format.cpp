@@ -143,3 +143,110 @@ TEST(CtabFormat, UnknownSectionsOfANewerMinorVersionAreSkipped) {
 
 }  // namespace
 }  // namespace ctab
+
+namespace ctab {
+namespace {
+
+TableSet topAndBottom() {
+  std::mt19937 rng(31);
+  TableSet set;
+  set.metadata = {{"venue", "RoboCup 2027"}};
+  set.tables.push_back({"top", test::randomTable(rng, 7, true), {{"camera", "top"}}});
+  set.tables.push_back({"bottom", test::randomTable(rng, 7, true), {{"camera", "bottom"}}});
+  set.tables.push_back({"bottom-night", test::randomTable(rng, 7, false), {}});
+  return set;
+}
+
+// The sections of a .ctab, walked as a version 1.0 reader walks them (tag, length,
+// body), independently of the decoder.
+std::vector<std::pair<std::string, Bytes>> sectionsOf(const Bytes& file) {
+  std::vector<std::pair<std::string, Bytes>> out;
+  std::size_t at = 16;
+  while (at + 8 <= file.size() - 4) {
+    const std::string tag(file.begin() + static_cast<long>(at),
+                          file.begin() + static_cast<long>(at) + 4);
+    std::uint32_t length = 0;
+    for (int i = 0; i < 4; ++i)
+      length |= static_cast<std::uint32_t>(file[at + 4 + static_cast<std::size_t>(i)]) << (8 * i);
+    out.emplace_back(tag, Bytes(file.begin() + static_cast<long>(at + 8),
+                                file.begin() + static_cast<long>(at + 8 + length)));
+    at += 8 + length;
+    if (tag == "END ") break;
+  }
+  return out;
+}
+
+TEST(CtabFormat, ASetOfTablesRoundTripsWithItsNamesAndMetadata) {
+  const TableSet set = topAndBottom();
+  const Bytes bytes = encodeCtabSet(set);
+  auto back = decodeCtabSet(bytes, "robot.ctab");
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(back->classes, set.classes);
+  EXPECT_EQ(back->metadata, set.metadata);
+  ASSERT_EQ(back->tables.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(back->tables[i].name, set.tables[i].name);
+    EXPECT_EQ(back->tables[i].table, set.tables[i].table);
+    EXPECT_EQ(back->tables[i].metadata, set.tables[i].metadata);
+  }
+  EXPECT_EQ(back->names(), "top, bottom, bottom-night");
+  // One table's document: the set's classes, its cells, both metadata.
+  const TableDocument bottom = documentOf(back.value(), 1);
+  EXPECT_EQ(bottom.table, set.tables[1].table);
+  EXPECT_EQ(bottom.metadata.at("camera"), "bottom");
+  EXPECT_EQ(bottom.metadata.at("venue"), "RoboCup 2027");
+}
+
+TEST(CtabFormat, AVersionOneReaderFindsTheFirstTableWhereItLooks) {
+  const TableSet set = topAndBottom();
+  const Bytes bytes = encodeCtabSet(set);
+  EXPECT_EQ(bytes[8], 1);   // major 1: readers of 1.x read it
+  EXPECT_EQ(bytes[10], 1);  // minor 1: named tables
+  std::vector<std::string> tags;
+  Bytes cell;
+  for (const auto& [tag, body] : sectionsOf(bytes)) {
+    tags.push_back(tag);
+    if (tag == "CELL") cell = body;
+  }
+  EXPECT_EQ(tags,
+            (std::vector<std::string>{"CLAS", "META", "CELL", "TNAM", "TABL", "TABL", "END "}));
+  // The CELL section a 1.0 reader decodes (it skips TNAM and TABL) is the first table.
+  ASSERT_GT(cell.size(), 8u);
+  std::vector<ClassBits> cells(kTableCells);
+  uLongf length = static_cast<uLongf>(cells.size());
+  ASSERT_EQ(
+      ::uncompress(cells.data(), &length, cell.data() + 8, static_cast<uLong>(cell.size() - 8)),
+      Z_OK);
+  EXPECT_EQ(ColorTable(std::move(cells)), set.tables[0].table);
+  // And one unnamed table is written exactly as version 1.0.
+  const Bytes single = encodeCtab(documentOf(set, 0));
+  EXPECT_EQ(single[10], 0);
+  for (const auto& [tag, body] : sectionsOf(single))
+    EXPECT_TRUE(tag != "TNAM" && tag != "TABL") << tag;
+  auto first = decodeCtab(bytes, "robot.ctab");
+  ASSERT_TRUE(first.ok());
+  EXPECT_EQ(first->table, set.tables[0].table);
+}
+
+TEST(CtabFormat, BadTableSetsAreRefusedWithOneLine) {
+  TableSet twins = topAndBottom();
+  twins.tables[1].name = "top";
+  auto dup = decodeCtabSet(encodeCtabSet(twins), "t.ctab");
+  ASSERT_FALSE(dup.ok());
+  EXPECT_EQ(dup.error().message, "t.ctab: damaged: two tables are called 'top'");
+  TableSet unnamed = topAndBottom();
+  unnamed.tables[2].name = "";
+  auto noName = decodeCtabSet(encodeCtabSet(unnamed), "t.ctab");
+  ASSERT_FALSE(noName.ok());
+  EXPECT_NE(noName.error().message.find("needs a name"), std::string::npos);
+  TableSet wideBits = topAndBottom();
+  (void)wideBits.tables[2].table.setCell(9, 0x80);  // bit 7: no eighth class
+  auto bits = decodeCtabSet(encodeCtabSet(wideBits), "t.ctab");
+  ASSERT_FALSE(bits.ok());
+  EXPECT_NE(bits.error().message.find("cells of table bottom-night use class bits"),
+            std::string::npos)
+      << bits.error().message;
+}
+
+}  // namespace
+}  // namespace ctab

@@ -2,7 +2,9 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "ctab/class_set.h"
 #include "ctab/color_table.h"
@@ -18,6 +20,37 @@ struct TableDocument {
   ColorTable table;
   Metadata metadata;
 };
+
+/// @brief One table of a set: e.g. a robot's top or bottom camera, or a venue.
+struct NamedTable {
+  std::string name;  ///< 1..32 of A-Za-z0-9_- , unique in its set
+  ColorTable table;
+  Metadata metadata;  ///< its own, beside the set's
+};
+
+/// @brief What a .ctab holds: tables sharing one class set and the set's metadata.
+/// A set of one table is the plain TableDocument of the previous format version.
+struct TableSet {
+  ClassSet classes = ClassSet::defaults();
+  Metadata metadata;
+  std::vector<NamedTable> tables;
+
+  /// @brief The index of the table called `name`, or nullopt.
+  std::optional<std::size_t> indexOf(const std::string& name) const;
+  /// @brief "top, bottom": the names in order, for messages.
+  std::string names() const;
+};
+
+/// @brief Table `index` of a set as a document: the set's classes, the table's cells,
+/// the set's metadata overlaid by the table's own.
+TableDocument documentOf(const TableSet& set, std::size_t index);
+
+/// @brief A set of one table (named `name`) from a document.
+TableSet setOf(const TableDocument& doc, const std::string& name = "");
+
+/// @brief Why `name` cannot name one more table of `set` (empty, not A-Za-z0-9_-, or
+/// taken), or nullopt. (Only a set's one table may be unnamed.)
+std::optional<std::string> invalidTableName(const TableSet& set, const std::string& name);
 
 /// @brief Sets metadata "created" to the current UTC time (ISO 8601) unless present.
 void stampCreatedIfMissing(Metadata& metadata);

@@ -47,6 +47,8 @@ struct LoadOptions {
   ConversionReport* report = nullptr;
   /// When given, receives the format the file was read as.
   FileFormat* formatRead = nullptr;
+  /// A .ctab holding several tables: the one to read (default: its first).
+  std::string table;
 };
 
 Result<TableDocument> loadTable(const std::string& path, const LoadOptions& options = {});
@@ -78,6 +80,19 @@ Result<EncodedTable> encodeTable(const std::string& path, const TableDocument& d
 /// @brief Saves atomically; an existing file is replaced only by a complete new one.
 Result<SaveWarnings> saveTable(const std::string& path, const TableDocument& doc,
                                const SaveOptions& options = {});
+
+/// @brief Every table of a file: a .ctab's set, or any other format's one table
+/// (named after nothing: a set of one).
+Result<TableSet> loadTableSet(const std::string& path, const LoadOptions& options = {});
+
+/// @brief Saves a set of tables as a .ctab, atomically. Fails for other formats when
+/// the set holds more than one table (export one with saveTable()).
+Result<SaveWarnings> saveTableSet(const std::string& path, const TableSet& set,
+                                  const SaveOptions& options = {});
+
+/// @brief "FILE:NAME" as ctab segment --table takes it: the file and the table name
+/// (empty when none). A path that exists as given is taken whole, colons and all.
+std::pair<std::string, std::string> splitTableSpec(const std::string& spec);
 
 /// @brief A .cdt file as its rectangles (loadTable() gives their rasterization).
 Result<CdtDocument> loadCdt(const std::string& path);

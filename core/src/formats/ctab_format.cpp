@@ -80,6 +80,23 @@ Result<Metadata> readMetadata(ByteReader r, const std::string& path) {
   return metadata;
 }
 
+// A TNAM or TABL section's name and metadata; `r` is left at what follows.
+Result<NamedTable> readNameAndMetadata(ByteReader& r, const std::string& path) {
+  auto cut = [&] { return fileError(path, "damaged: a table section is cut short"); };
+  if (!r.has(1)) return cut();
+  const std::size_t nameLength = r.u8();
+  if (!r.has(nameLength + 4)) return cut();
+  NamedTable t;
+  t.name = r.str(nameLength);
+  const std::uint32_t metaLength = r.u32();
+  if (!r.has(metaLength)) return cut();
+  auto meta = readMetadata(ByteReader(r.here(), metaLength), path);
+  if (!meta) return meta.error();
+  t.metadata = std::move(meta.value());
+  r.skip(metaLength);
+  return t;
+}
+
 Result<ColorTable> readCells(ByteReader r, const std::string& path) {
   if (!r.has(8)) return fileError(path, "damaged: cell section is cut short");
   const int yBits = r.u8(), cbBits = r.u8(), crBits = r.u8();
@@ -106,33 +123,10 @@ Result<ColorTable> readCells(ByteReader r, const std::string& path) {
 
 }  // namespace
 
-Bytes encodeCtab(const TableDocument& doc) {
-  ByteWriter w;
-  w.raw(kMagic, sizeof kMagic);
-  w.u16(kCtabMajorVersion);
-  w.u16(kCtabMinorVersion);
-  const std::size_t fileSizeAt = w.size();
-  w.u32(0);
+namespace {
 
-  std::size_t lengthAt;
-  beginSection(w, "CLAS", lengthAt);
-  w.u8(static_cast<std::uint8_t>(doc.classes.size()));
-  for (const BaseClass& c : doc.classes.all()) {
-    w.u8(c.color.r);
-    w.u8(c.color.g);
-    w.u8(c.color.b);
-    w.u8(static_cast<std::uint8_t>(c.name.size()));
-    w.raw(c.name);
-  }
-  endSection(w, lengthAt);
-
-  if (!doc.metadata.empty()) {
-    beginSection(w, "META", lengthAt);
-    w.raw(nlohmann::json(doc.metadata).dump());
-    endSection(w, lengthAt);
-  }
-
-  beginSection(w, "CELL", lengthAt);
+// The body of a CELL section, and of a TABL section after its name and metadata.
+void writeCells(ByteWriter& w, const ColorTable& table) {
   w.u8(kTableBitsPerChannel);
   w.u8(kTableBitsPerChannel);
   w.u8(kTableBitsPerChannel);
@@ -141,9 +135,65 @@ Bytes encodeCtab(const TableDocument& doc) {
   uLongf packedLength = ::compressBound(kTableCells);
   std::vector<std::uint8_t> packed(packedLength);
   // Level 6: within 20% of level 9 on real tables at a quarter of the time.
-  ::compress2(packed.data(), &packedLength, doc.table.data(), kTableCells, 6);
+  ::compress2(packed.data(), &packedLength, table.data(), kTableCells, 6);
   w.raw(packed.data(), packedLength);
+}
+
+void writeNameAndMetadata(ByteWriter& w, const NamedTable& t) {
+  w.u8(static_cast<std::uint8_t>(t.name.size()));
+  w.raw(t.name);
+  const std::string json = t.metadata.empty() ? "{}" : nlohmann::json(t.metadata).dump();
+  w.u32(static_cast<std::uint32_t>(json.size()));
+  w.raw(json);
+}
+
+}  // namespace
+
+Bytes encodeCtabSet(const TableSet& set) {
+  const bool named =
+      set.tables.size() > 1 ||
+      (!set.tables.empty() && (!set.tables[0].name.empty() || !set.tables[0].metadata.empty()));
+  ByteWriter w;
+  w.raw(kMagic, sizeof kMagic);
+  w.u16(kCtabMajorVersion);
+  // A file of one unnamed table is exactly version 1.0.
+  w.u16(named ? kCtabMinorVersion : 0);
+  const std::size_t fileSizeAt = w.size();
+  w.u32(0);
+
+  std::size_t lengthAt;
+  beginSection(w, "CLAS", lengthAt);
+  w.u8(static_cast<std::uint8_t>(set.classes.size()));
+  for (const BaseClass& c : set.classes.all()) {
+    w.u8(c.color.r);
+    w.u8(c.color.g);
+    w.u8(c.color.b);
+    w.u8(static_cast<std::uint8_t>(c.name.size()));
+    w.raw(c.name);
+  }
   endSection(w, lengthAt);
+
+  if (!set.metadata.empty()) {
+    beginSection(w, "META", lengthAt);
+    w.raw(nlohmann::json(set.metadata).dump());
+    endSection(w, lengthAt);
+  }
+
+  // The first table where a 1.0 reader looks for the file's one table.
+  beginSection(w, "CELL", lengthAt);
+  writeCells(w, set.tables.empty() ? ColorTable() : set.tables[0].table);
+  endSection(w, lengthAt);
+  if (named) {
+    beginSection(w, "TNAM", lengthAt);
+    writeNameAndMetadata(w, set.tables[0]);
+    endSection(w, lengthAt);
+    for (std::size_t i = 1; i < set.tables.size(); ++i) {
+      beginSection(w, "TABL", lengthAt);
+      writeNameAndMetadata(w, set.tables[i]);
+      writeCells(w, set.tables[i].table);
+      endSection(w, lengthAt);
+    }
+  }
 
   beginSection(w, "END ", lengthAt);
   endSection(w, lengthAt);
@@ -153,7 +203,11 @@ Bytes encodeCtab(const TableDocument& doc) {
   return std::move(w.bytes());
 }
 
-Result<TableDocument> decodeCtab(const Bytes& bytes, const std::string& path) {
+Bytes encodeCtab(const TableDocument& doc) {
+  return encodeCtabSet(setOf(doc));
+}
+
+Result<TableSet> decodeCtabSet(const Bytes& bytes, const std::string& path) {
   if (bytes.empty()) return fileError(path, "file is empty");
   const std::size_t magicSeen = std::min(bytes.size(), sizeof kMagic);
   if (std::memcmp(bytes.data(), kMagic, magicSeen) != 0)
@@ -193,6 +247,8 @@ Result<TableDocument> decodeCtab(const Bytes& bytes, const std::string& path) {
   std::optional<ClassSet> classes;
   std::optional<Metadata> metadata;
   std::optional<ColorTable> table;
+  std::optional<NamedTable> firstName;  // TNAM: the first table's name and metadata
+  std::vector<NamedTable> more;         // TABL: the further tables
   bool ended = false;
   while (!ended) {
     if (!r.has(8)) return fileError(path, "damaged: section table ends without an END section");
@@ -214,6 +270,17 @@ Result<TableDocument> decodeCtab(const Bytes& bytes, const std::string& path) {
       auto read = readCells(body, path);
       if (!read) return read.error();
       table = std::move(read.value());
+    } else if (sectionTag == tag("TNAM") || sectionTag == tag("TABL")) {
+      auto named = readNameAndMetadata(body, path);
+      if (!named) return named.error();
+      if (sectionTag == tag("TNAM")) {
+        firstName = std::move(named.value());
+      } else {
+        auto cells = readCells(body, path);
+        if (!cells) return cells.error();
+        named->table = std::move(cells.value());
+        more.push_back(std::move(named.value()));
+      }
     } else if (sectionTag == tag("END ")) {
       ended = true;
     }
@@ -221,11 +288,33 @@ Result<TableDocument> decodeCtab(const Bytes& bytes, const std::string& path) {
   }
   if (!classes) return fileError(path, "damaged: no class section (CLAS)");
   if (!table) return fileError(path, "damaged: no cell section (CELL)");
-  TableDocument doc{std::move(*classes), std::move(*table), metadata.value_or(Metadata{})};
-  if (const ClassBits unknown = unknownBits(doc))
-    return fileError(path, "cells use class bits " + doc.classes.describe(unknown) + " but only " +
-                               std::to_string(doc.classes.size()) + " classes are defined");
-  return doc;
+  if (!more.empty() && !firstName)
+    return fileError(path, "damaged: tables without a first name (TNAM)");
+  TableSet set{std::move(*classes), metadata.value_or(Metadata{}), {}};
+  NamedTable first = firstName.value_or(NamedTable{});
+  if (!first.name.empty())
+    if (auto bad = invalidTableName(TableSet{}, first.name))
+      return fileError(path, "damaged: " + *bad);
+  first.table = std::move(*table);
+  set.tables.push_back(std::move(first));
+  for (NamedTable& t : more) {
+    if (auto bad = invalidTableName(set, t.name)) return fileError(path, "damaged: " + *bad);
+    set.tables.push_back(std::move(t));
+  }
+  if (set.tables.size() > 1 && set.tables[0].name.empty())
+    return fileError(path, "damaged: the first of several tables has no name");
+  for (const NamedTable& t : set.tables)
+    if (const ClassBits unknown = unknownBits({set.classes, t.table, {}}))
+      return fileError(path, "cells" + (t.name.empty() ? std::string() : " of table " + t.name) +
+                                 " use class bits " + set.classes.describe(unknown) + " but only " +
+                                 std::to_string(set.classes.size()) + " classes are defined");
+  return set;
+}
+
+Result<TableDocument> decodeCtab(const Bytes& bytes, const std::string& path) {
+  auto set = decodeCtabSet(bytes, path);
+  if (!set) return set.error();
+  return documentOf(set.value(), 0);
 }
 
 }  // namespace ctab

@@ -10,12 +10,21 @@
 namespace ctab {
 
 constexpr std::uint16_t kCtabMajorVersion = 1;  ///< readers reject a newer major version
-constexpr std::uint16_t kCtabMinorVersion = 0;  ///< newer minors only add sections
+/// Newer minors only add sections. 1: named tables (TNAM, TABL), written only when a
+/// file holds more than one table or names its table.
+constexpr std::uint16_t kCtabMinorVersion = 1;
 
 /// @brief The bytes of a .ctab file (zlib-compressed cells, CRC-32 at the end).
 Bytes encodeCtab(const TableDocument& doc);
 
-/// @brief Parses a .ctab file; path only names the file in error messages.
+/// @brief The bytes of a .ctab file holding a set of tables. Its first table is where
+/// version 1.0 readers find a file's one table.
+Bytes encodeCtabSet(const TableSet& set);
+
+/// @brief Parses a .ctab file: its first table; path only names the file in errors.
 Result<TableDocument> decodeCtab(const Bytes& bytes, const std::string& path);
+
+/// @brief Parses a .ctab file with all its tables.
+Result<TableSet> decodeCtabSet(const Bytes& bytes, const std::string& path);
 
 }  // namespace ctab
