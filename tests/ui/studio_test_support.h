@@ -95,12 +95,14 @@ inline void dropFiles(QWidget* target, const QStringList& paths) {
 }
 
 /// Runs `answer` on the next modal dialog as soon as it appears. The watcher can be
-/// deleted to stop waiting (it deletes itself once it has answered).
-inline QPointer<QTimer> answerNextDialog(std::function<void(QWidget*)> answer) {
+/// deleted to stop waiting (it deletes itself once it has answered). `after`: a dialog
+/// still closing (a file dialog that asks more once accepted), never answered.
+inline QPointer<QTimer> answerNextDialog(std::function<void(QWidget*)> answer,
+                                         const QWidget* after = nullptr) {
   auto* timer = new QTimer;
   timer->setInterval(10);
-  QObject::connect(timer, &QTimer::timeout, [timer, answer] {
-    if (QWidget* modal = QApplication::activeModalWidget()) {
+  QObject::connect(timer, &QTimer::timeout, [timer, answer, after] {
+    if (QWidget* modal = QApplication::activeModalWidget(); modal && modal != after) {
       timer->stop();
       timer->deleteLater();
       answer(modal);

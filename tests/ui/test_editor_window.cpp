@@ -50,10 +50,13 @@ void answerFileDialog(const QString& path, QString* report = nullptr) {
     QVERIFY(dialog);
     dialog->selectFile(path);
     if (report)
-      answerNextDialog([report](QWidget* box) {
-        *report = qobject_cast<QMessageBox*>(box) ? qobject_cast<QMessageBox*>(box)->text() : "?";
-        box->close();
-      });
+      answerNextDialog(
+          [report](QWidget* box) {
+            *report =
+                qobject_cast<QMessageBox*>(box) ? qobject_cast<QMessageBox*>(box)->text() : "?";
+            box->close();
+          },
+          dialog);
     static_cast<QDialog*>(dialog)->accept();  // QFileDialog::accept, as Enter does
   });
 }
@@ -328,11 +331,13 @@ class TestEditorWindow : public QObject {
       auto* dialog = qobject_cast<QFileDialog*>(modal);
       QVERIFY(dialog);
       dialog->selectFile(lut);
-      answerNextDialog([&](QWidget* box) {
-        QCOMPARE(box->objectName(), QString("conversionReportBox"));
-        shown = qobject_cast<QMessageBox*>(box)->text();
-        qobject_cast<QMessageBox*>(box)->button(QMessageBox::Cancel)->click();
-      });
+      answerNextDialog(
+          [&](QWidget* box) {
+            QCOMPARE(box->objectName(), QString("conversionReportBox"));
+            shown = qobject_cast<QMessageBox*>(box)->text();
+            qobject_cast<QMessageBox*>(box)->button(QMessageBox::Cancel)->click();
+          },
+          dialog);
       static_cast<QDialog*>(dialog)->accept();
     });
     pressKey(window_.get(), Qt::Key_E, Qt::ControlModifier);
@@ -346,7 +351,12 @@ class TestEditorWindow : public QObject {
       QVERIFY(dialog);
       dialog->selectFile(lut);
       answerNextDialog(
-          [](QWidget* box) { qobject_cast<QMessageBox*>(box)->button(QMessageBox::Ok)->click(); });
+          [](QWidget* box) {
+            auto* question = qobject_cast<QMessageBox*>(box);
+            QVERIFY(question);
+            question->button(QMessageBox::Ok)->click();
+          },
+          dialog);
       static_cast<QDialog*>(dialog)->accept();
     });
     pressKey(window_.get(), Qt::Key_E, Qt::ControlModifier);
@@ -365,6 +375,27 @@ class TestEditorWindow : public QObject {
     pressKey(window_.get(), Qt::Key_I, Qt::ControlModifier);
     QVERIFY(window_->document()->table() == back->table);
     QVERIFY(window_->document()->classes() == back->classes);
+  }
+
+  // Until tables are tabs, a .ctab of several opens its first table as a copy, and
+  // nothing saves one table over the set.
+  void aSetOfTablesIsNeverOverwrittenByOneTable() {
+    ctab::TableSet set;
+    set.tables.push_back({"top", ctab::ColorTable(), {}});
+    set.tables.push_back({"bottom", ctab::ColorTable(), {}});
+    (void)set.tables[0].table.setCell(3, 1);
+    const QString path = dir_.filePath("robot.ctab");
+    QVERIFY(ctab::saveTableSet(path.toStdString(), set).ok());
+    QVERIFY(window_->openTable(path));
+    QVERIFY(window_->document()->table() == set.tables[0].table);
+    QVERIFY(window_->document()->path().isEmpty());
+    const auto saved = window_->document()->saveAs(path);
+    QVERIFY(!saved.ok());
+    QVERIFY2(QString::fromStdString(saved.error().message).contains("holds 2 tables"),
+             saved.error().message.c_str());
+    auto still = ctab::loadTableSet(path.toStdString());
+    QVERIFY(still.ok());
+    QCOMPARE(still->tables.size(), std::size_t(2));
   }
 
   void metadataEditsAreUndoable() {

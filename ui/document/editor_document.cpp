@@ -48,9 +48,20 @@ ctab::Status EditorDocument::open(const QString& path, const ctab::LoadOptions& 
   auto loaded = ctab::loadTable(path.toStdString(), options);
   if (!loaded) return loaded.error();
   // Only our own format is the document's file; other formats are imported copies
-  // that Save must not overwrite in a lossy format unasked.
-  reset(std::move(loaded.value()), format == ctab::TableFormat::Ctab ? absolute : QString());
+  // that Save must not overwrite in a lossy format unasked. So is a .ctab of several
+  // tables (until the editor shows them as tabs): the first is edited, and saving it
+  // over the set would drop the others.
+  const bool ownFile = format == ctab::TableFormat::Ctab && tablesIn(path) <= 1;
+  reset(std::move(loaded.value()), ownFile ? absolute : QString());
   return {};
+}
+
+std::size_t EditorDocument::tablesIn(const QString& path) {
+  if (ctab::formatFromPath(path.toStdString()) != ctab::TableFormat::Ctab ||
+      !QFileInfo::exists(path))
+    return 0;
+  auto set = ctab::loadTableSet(path.toStdString());
+  return set ? set->tables.size() : 0;
 }
 
 ctab::Result<ctab::SaveWarnings> EditorDocument::saveAs(const QString& path) {
@@ -58,6 +69,10 @@ ctab::Result<ctab::SaveWarnings> EditorDocument::saveAs(const QString& path) {
   if (asCdt && !cdt_)
     return ctab::Error{path.toStdString() +
                        ": a .cdt document holds rectangles: switch to CDT mode first, or export"};
+  if (const std::size_t tables = tablesIn(path); tables > 1)
+    return ctab::Error{path.toStdString() + ": holds " + std::to_string(tables) +
+                       " tables; the editor saves one table and would drop the others: "
+                       "choose another file"};
   ctab::Metadata metadata = doc_.metadata;
   ctab::stampCreatedIfMissing(metadata);
   ctab::Result<ctab::SaveWarnings> saved = ctab::SaveWarnings{};

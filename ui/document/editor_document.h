@@ -54,6 +54,8 @@ class EditorDocument : public QObject {
   /// The bytes exportTo() would write and its report, unwritten (to show first).
   ctab::Result<ctab::EncodedTable> encodeExport(const QString& path,
                                                 const ctab::SaveOptions& options) const;
+  /// How many tables the .ctab at path holds (0: none there, or not a .ctab).
+  static std::size_t tablesIn(const QString& path);
   /// Replaces the cells (and classes) by a file's, as one undoable command.
   ctab::Status importFrom(const QString& path, const ctab::LoadOptions& options = {});
   /// The same with a table already read (after the user saw its report).

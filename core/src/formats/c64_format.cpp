@@ -121,17 +121,9 @@ Result<Bytes> encodeC64(const TableDocument& doc, const std::string& path,
   // The 2009 robot matches cells against single classes only: ambiguous cells mean
   // nothing there (and values of 9 or more read out of bounds).
   TableDocument work = doc;
-  std::vector<int> rank(static_cast<std::size_t>(kMaxClasses), kMaxClasses);
-  int next = 0;
-  for (const std::string& name : options.priority) {
-    const auto bit = doc.classes.indexOf(name);
-    if (!bit) return Error{"--priority: the table has no class '" + name + "'"};
-    if (rank[static_cast<std::size_t>(*bit)] == kMaxClasses)
-      rank[static_cast<std::size_t>(*bit)] = next++;
-  }
-  for (int b = 0; b < kMaxClasses; ++b)
-    if (rank[static_cast<std::size_t>(b)] == kMaxClasses)
-      rank[static_cast<std::size_t>(b)] = next++;
+  auto ranks = priorityRanks(doc.classes, options.priority);
+  if (!ranks) return ranks.error();
+  const std::vector<int>& rank = ranks.value();
   std::vector<ClassBits> cells(doc.table.data(), doc.table.data() + kTableCells);
   std::size_t ambiguous = 0;
   for (ClassBits& c : cells) {

@@ -246,6 +246,22 @@ Result<TableDocument> importForeign(const ForeignSpec& formatSpec, const Foreign
   return doc;
 }
 
+Result<std::vector<int>> priorityRanks(const ClassSet& classes,
+                                       const std::vector<std::string>& priority) {
+  std::vector<int> rank(static_cast<std::size_t>(kMaxClasses), kMaxClasses);
+  int next = 0;
+  for (const std::string& name : priority) {
+    const auto bit = classes.indexOf(name);
+    if (!bit) return Error{"--priority: the table has no class '" + name + "'"};
+    if (rank[static_cast<std::size_t>(*bit)] == kMaxClasses)
+      rank[static_cast<std::size_t>(*bit)] = next++;
+  }
+  for (int b = 0; b < kMaxClasses; ++b)
+    if (rank[static_cast<std::size_t>(b)] == kMaxClasses)
+      rank[static_cast<std::size_t>(b)] = next++;
+  return rank;
+}
+
 int foreignClassFor(const ForeignSpec& spec, const ForeignClassMap& mapping,
                     const std::string& ours) {
   if (listed(mapping.drop, ours)) return -2;
@@ -294,18 +310,9 @@ Result<ForeignGrid> exportForeign(const ForeignSpec& spec, const TableDocument& 
       report.warnings.push_back(path + ": " + joined(into) + " all become " + spec.title + "'s " +
                                 spec.classes[i].name);
   }
-  // Priority: the listed classes first, then the rest in the table's order.
-  std::vector<int> rank(static_cast<std::size_t>(kMaxClasses), kMaxClasses);
-  int next = 0;
-  for (const std::string& name : options.priority) {
-    const auto bit = doc.classes.indexOf(name);
-    if (!bit) return Error{"--priority: the table has no class '" + name + "'"};
-    if (rank[static_cast<std::size_t>(*bit)] == kMaxClasses)
-      rank[static_cast<std::size_t>(*bit)] = next++;
-  }
-  for (int b = 0; b < doc.classes.size(); ++b)
-    if (rank[static_cast<std::size_t>(b)] == kMaxClasses)
-      rank[static_cast<std::size_t>(b)] = next++;
+  auto ranks = priorityRanks(doc.classes, options.priority);
+  if (!ranks) return ranks.error();
+  const std::vector<int>& rank = ranks.value();
 
   const std::uint8_t emptyValue = spec.bitmask ? 0 : spec.empty;
   // Our byte -> their value, and whether a policy had to decide it.

@@ -134,6 +134,11 @@ Result<ForeignGrid> exportForeign(const ForeignSpec& spec, const TableDocument& 
                                   const ExportOptions& options, const std::string& path,
                                   ConversionReport& report);
 
+/// @brief Per class bit, its place in a --priority list (0 first): the listed classes
+/// first, the rest after them in the table's order. Fails on a name not in `classes`.
+Result<std::vector<int>> priorityRanks(const ClassSet& classes,
+                                       const std::vector<std::string>& priority);
+
 /// @brief Names equal for mapping: case, spaces, '_' and '-' ignored ("Field Green"
 /// matches "field_green").
 bool sameClassName(const std::string& a, const std::string& b);
