@@ -123,8 +123,9 @@ Command addConvertCommand(CLI::App& app) {
       "convert",
       "Convert a table between formats, chosen by extension: ours (.ctab, .c64, .raw, .cdt) and "
       "other teams' (.xml SSL-Vision, .lut NUbots, .yaml NUbots, .nnmc[.bz2] rUNSWift, .col UT "
-      "Austin Villa, .mtb Northern Bites; NaoTH's .c64 by its size; UPennalizers' .raw with "
-      "--format upenn). Prints one line of how many cells each lossy policy decided.");
+      "Austin Villa, .mtb Northern Bites; NaoTH's .c64 when it is 262,144 bytes that are "
+      "not B-Human's runs; UPennalizers' .raw with --format upenn). Prints one line of how many "
+      "cells each lossy policy decided.");
   sub->add_option("IN", options->input, "Table to read")->required();
   sub->add_option("OUT", options->output, "Table to write (replaced atomically)")->required();
   sub->add_option("--classes", options->classes,
@@ -141,7 +142,8 @@ Command addConvertCommand(CLI::App& app) {
                   "File of lines 'theirs = ours' mapping another team's classes to ours (both "
                   "ways); the default maps by name");
   sub->add_option("--drop", options->drop,
-                  "Leave a class out: theirs on import, ours on export (repeatable)");
+                  "Leave a class out: theirs on import, ours on export (repeatable)")
+      ->allow_extra_args(false);  // one name per --drop: the positionals stay positionals
   sub->add_option("--merge", options->merge,
                   "128^3 import: 8 cells into one by union (disagreement becomes ambiguous) or "
                   "majority (default union)")

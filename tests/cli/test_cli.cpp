@@ -96,8 +96,8 @@ TEST(Cli, ConvertToOtherTeamsFormatsReportsEachPolicyInOneLine) {
 
   // A class map file renames on the way in; --drop leaves a class out.
   std::ofstream(dir.file("map.txt")) << "# theirs = ours\nPINK = red\n";
-  const CliRun mapped = ctab(dir, {"convert", dir.file("t.col"), dir.file("m.ctab"), "--class-map",
-                                   dir.file("map.txt"), "--drop", "WHITE"});
+  const CliRun mapped = ctab(dir, {"convert", "--drop", "WHITE", dir.file("t.col"),
+                                   dir.file("m.ctab"), "--class-map", dir.file("map.txt")});
   ASSERT_EQ(mapped.exitCode, 0) << mapped.err;
   auto m = loadTable(dir.file("m.ctab"));
   ASSERT_TRUE(m.ok());
