@@ -7,6 +7,9 @@
 
 #include <QApplication>
 #include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLineEdit>
 #include <QMimeData>
 #include <QPointer>
 #include <QSettings>
@@ -110,6 +113,22 @@ inline QPointer<QTimer> answerNextDialog(std::function<void(QWidget*)> answer,
   });
   timer->start();
   return timer;
+}
+
+/// Chooses `path` in a file dialog and accepts it, as a user typing the name and
+/// pressing Enter. (QFileDialog::selectFile() leaves the name alone while its line
+/// edit has focus, which it gets at some point after the dialog shows: a test that
+/// used it answered an empty name now and then.) A dialog still open afterwards is
+/// closed as accepted, so that no test can hang on it.
+inline void acceptFileDialog(QFileDialog* dialog, const QString& path) {
+  const QFileInfo info(path);
+  dialog->setDirectory(info.absolutePath());
+  if (auto* name = dialog->findChild<QLineEdit*>("fileNameEdit"))
+    name->setText(info.fileName());
+  else
+    dialog->selectFile(path);
+  static_cast<QDialog*>(dialog)->accept();
+  if (dialog->isVisible()) static_cast<QDialog*>(dialog)->done(QDialog::Accepted);
 }
 
 /// Lets the preview catch up with every edit.

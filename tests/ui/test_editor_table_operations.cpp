@@ -115,14 +115,15 @@ class TestEditorTableOperations : public QObject {
     answerNextDialog([otherPath](QWidget* modal) {
       auto* files = qobject_cast<QFileDialog*>(modal);
       QVERIFY(files);
-      files->selectFile(otherPath);
-      answerNextDialog([](QWidget* d) {
-        for (QCheckBox* box : d->findChildren<QCheckBox*>())
-          box->setChecked(box->objectName() == "copy_orange");
-        d->findChild<QRadioButton*>("copyReplace")->setChecked(true);
-        d->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
-      });
-      static_cast<QDialog*>(files)->accept();
+      answerNextDialog(
+          [](QWidget* d) {
+            for (QCheckBox* box : d->findChildren<QCheckBox*>())
+              box->setChecked(box->objectName() == "copy_orange");
+            d->findChild<QRadioButton*>("copyReplace")->setChecked(true);
+            d->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+          },
+          files);
+      acceptFileDialog(files, otherPath);
     });
     action("Copy Classes From...")->trigger();
     QVERIFY(window_->document()->table() == want);
@@ -151,12 +152,13 @@ class TestEditorTableOperations : public QObject {
     answerNextDialog([otherPath, &summary](QWidget* modal) {
       auto* files = qobject_cast<QFileDialog*>(modal);
       QVERIFY(files);
-      files->selectFile(otherPath);
-      answerNextDialog([&summary](QWidget* box) {
-        summary = qobject_cast<QMessageBox*>(box)->text();
-        box->close();
-      });
-      static_cast<QDialog*>(files)->accept();
+      answerNextDialog(
+          [&summary](QWidget* box) {
+            summary = qobject_cast<QMessageBox*>(box)->text();
+            box->close();
+          },
+          files);
+      acceptFileDialog(files, otherPath);
     });
     action("Compare With...")->trigger();
     // The same report as ctab diff gives for the two files.

@@ -48,7 +48,6 @@ void answerFileDialog(const QString& path, QString* report = nullptr) {
   answerNextDialog([path, report](QWidget* modal) {
     auto* dialog = qobject_cast<QFileDialog*>(modal);
     QVERIFY(dialog);
-    dialog->selectFile(path);
     if (report)
       answerNextDialog(
           [report](QWidget* box) {
@@ -57,7 +56,7 @@ void answerFileDialog(const QString& path, QString* report = nullptr) {
             box->close();
           },
           dialog);
-    static_cast<QDialog*>(dialog)->accept();  // QFileDialog::accept, as Enter does
+    acceptFileDialog(dialog, path);  // QFileDialog::accept, as Enter does
   });
 }
 
@@ -330,7 +329,6 @@ class TestEditorWindow : public QObject {
     answerNextDialog([&](QWidget* modal) {
       auto* dialog = qobject_cast<QFileDialog*>(modal);
       QVERIFY(dialog);
-      dialog->selectFile(lut);
       answerNextDialog(
           [&](QWidget* box) {
             QCOMPARE(box->objectName(), QString("conversionReportBox"));
@@ -338,7 +336,7 @@ class TestEditorWindow : public QObject {
             qobject_cast<QMessageBox*>(box)->button(QMessageBox::Cancel)->click();
           },
           dialog);
-      static_cast<QDialog*>(dialog)->accept();
+      acceptFileDialog(dialog, lut);
     });
     pressKey(window_.get(), Qt::Key_E, Qt::ControlModifier);
     QVERIFY2(shown.contains("--priority decided 1 cell"), qPrintable(shown));
@@ -349,7 +347,6 @@ class TestEditorWindow : public QObject {
     answerNextDialog([&](QWidget* modal) {
       auto* dialog = qobject_cast<QFileDialog*>(modal);
       QVERIFY(dialog);
-      dialog->selectFile(lut);
       answerNextDialog(
           [](QWidget* box) {
             auto* question = qobject_cast<QMessageBox*>(box);
@@ -357,7 +354,7 @@ class TestEditorWindow : public QObject {
             question->button(QMessageBox::Ok)->click();
           },
           dialog);
-      static_cast<QDialog*>(dialog)->accept();
+      acceptFileDialog(dialog, lut);
     });
     pressKey(window_.get(), Qt::Key_E, Qt::ControlModifier);
     QVERIFY(QFileInfo::exists(lut));
