@@ -18,6 +18,8 @@ add_executable(ctab_core_tests
   core/test_c64_format.cpp
   core/test_raw_format.cpp
   core/test_foreign_formats.cpp
+  core/test_foreign_policies.cpp
+  core/test_foreign_damage.cpp
   core/test_table_io.cpp
   core/test_image.cpp
   core/test_row_kernels.cpp

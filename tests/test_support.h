@@ -70,6 +70,30 @@ inline ColorTable randomTable(std::mt19937& rng, int classes, bool ambiguous,
   return ColorTable(std::move(cells));
 }
 
+// Flips, overwrites, inserts and cuts bytes.
+inline Bytes mutate(const Bytes& good, std::mt19937& rng) {
+  Bytes b = good;
+  const int edits = 1 + static_cast<int>(rng() % 4);
+  for (int e = 0; e < edits && !b.empty(); ++e) {
+    const std::size_t at = rng() % b.size();
+    switch (rng() % 4) {
+      case 0:
+        b[at] ^= static_cast<std::uint8_t>(1u << (rng() % 8));
+        break;
+      case 1:
+        b[at] = static_cast<std::uint8_t>(rng());
+        break;
+      case 2:
+        b.insert(b.begin() + static_cast<long>(at), static_cast<std::uint8_t>(rng()));
+        break;
+      default:
+        b.resize(at);
+        break;
+    }
+  }
+  return b;
+}
+
 inline void writeBytes(const std::string& path, const Bytes& bytes) {
   ASSERT_TRUE(writeFileAtomically(path, bytes).ok()) << path;
 }

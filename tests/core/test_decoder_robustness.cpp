@@ -15,6 +15,8 @@
 namespace ctab {
 namespace {
 
+using test::mutate;
+
 // A failure must be one line that names the file.
 template <typename R>
 void expectNamedError(const R& result, const std::string& path) {
@@ -22,30 +24,6 @@ void expectNamedError(const R& result, const std::string& path) {
   const std::string& m = result.error().message;
   EXPECT_EQ(m.rfind(path, 0), 0u) << m;
   EXPECT_EQ(m.find('\n'), std::string::npos) << m;
-}
-
-// Flips, overwrites, inserts and cuts bytes.
-Bytes mutate(const Bytes& good, std::mt19937& rng) {
-  Bytes b = good;
-  const int edits = 1 + static_cast<int>(rng() % 4);
-  for (int e = 0; e < edits && !b.empty(); ++e) {
-    const std::size_t at = rng() % b.size();
-    switch (rng() % 4) {
-      case 0:
-        b[at] ^= static_cast<std::uint8_t>(1u << (rng() % 8));
-        break;
-      case 1:
-        b[at] = static_cast<std::uint8_t>(rng());
-        break;
-      case 2:
-        b.insert(b.begin() + static_cast<long>(at), static_cast<std::uint8_t>(rng()));
-        break;
-      default:
-        b.resize(at);
-        break;
-    }
-  }
-  return b;
 }
 
 TableDocument sampleDoc() {

@@ -1,0 +1,179 @@
+// Other teams' formats: the lossy steps' policies and the cells each decided, class
+// mapping by name, by class map and by --drop.
+#include <gtest/gtest.h>
+
+#include "foreign_test_support.h"
+
+namespace ctab {
+namespace {
+
+using namespace test;  // the foreign-format helpers (foreign_test_support.h)
+
+// Our cell (25, 30, 50) from eight NUbots sub-cells: five orange, three yellow.
+Bytes nubotsDisagreeing() {
+  Bytes lut(2097152, 0);
+  const std::size_t subs[] = {826980, 826981, 827108, 827109, 843364, 843365, 843492, 843493};
+  for (int i = 0; i < 8; ++i)
+    lut[subs[i]] = i < 5 ? 6 : 8;
+  return lut;
+}
+
+TEST(ForeignFormats, ImportMergesDisagreeingSubCellsByTheChosenPolicyAndCountsThem) {
+  LoadOptions unionMerge;
+  ConversionReport report;
+  unionMerge.report = &report;
+  auto u = loaded("a.lut", nubotsDisagreeing(), unionMerge);
+  ASSERT_TRUE(u.ok()) << u.error().message;
+  EXPECT_EQ(classNamesOf(u->table.cell(kOrangeCell), u->classes),
+            (std::set<std::string>{"orange", "yellow"}));
+  EXPECT_EQ(report.policyLine(), "--merge union decided 1 cell");
+
+  LoadOptions majority;
+  ConversionReport report2;
+  majority.import.merge = MergePolicy::Majority;
+  majority.report = &report2;
+  auto m = loaded("a.lut", nubotsDisagreeing(), majority);
+  ASSERT_TRUE(m.ok());
+  EXPECT_EQ(classNamesOf(m->table.cell(kOrangeCell), m->classes),
+            (std::set<std::string>{"orange"}));
+  EXPECT_EQ(report2.policyLine(), "--merge majority decided 1 cell");
+}
+
+TEST(ForeignFormats, AmbiguousSetsBecomeDedicatedCodesOrFollowThePriority) {
+  TableDocument doc{ClassSet::fromNames({"orange", "red", "yellow"}).value(), ColorTable(), {}};
+  (void)doc.table.setCell(1, 0b011);  // orange|red
+  (void)doc.table.setCell(2, 0b101);  // orange|yellow
+  (void)doc.table.setCell(3, 0b110);  // red|yellow: no code anywhere
+  // NUbots: pink_orange (5) and yellow_orange (7) have codes; red|yellow does not.
+  ConversionReport report;
+  const Bytes lut = exported("t.lut", doc, {}, &report);
+  auto at = [](const Bytes& b, std::uint32_t ours) {
+    const CellCoord c = cellCoord(ours);
+    return b[static_cast<std::size_t>(((2 * c.y) << 14) | ((2 * c.cb) << 7) | (2 * c.cr))];
+  };
+  EXPECT_EQ(at(lut, 1), 5);
+  EXPECT_EQ(at(lut, 2), 7);
+  EXPECT_EQ(at(lut, 3), 4);  // the table's order: red before yellow; red is NUbots' pink
+  EXPECT_EQ(report.policyLine(), "--priority decided 1 cell");
+
+  SaveOptions yellowFirst;
+  yellowFirst.exportOptions.priority = {"yellow"};
+  EXPECT_EQ(at(exported("t.lut", doc, yellowFirst), 3), 8);
+  // Villa has no pairs: every set is decided.
+  ConversionReport villaReport;
+  const Bytes col = exported("t.col", doc, yellowFirst, &villaReport);
+  EXPECT_EQ(at(col, 1), 3);  // orange
+  EXPECT_EQ(at(col, 2), 6);  // yellow first
+  EXPECT_EQ(villaReport.policyLine(), "--priority decided 3 cells");
+  SaveOptions none;
+  none.exportOptions.ambiguous = AmbiguousPolicy::None;
+  ConversionReport noneReport;
+  const Bytes cleared = exported("t.col", doc, none, &noneReport);
+  EXPECT_EQ(at(cleared, 1), 0);
+  EXPECT_EQ(noneReport.policyLine(), "--ambiguous none decided 3 cells");
+}
+
+TEST(ForeignFormats, SslVisionExportMergesYLevelsByTheChosenPolicy) {
+  // One SSL cell over our Y levels 0-3: orange, orange, yellow, none.
+  TableDocument doc{ClassSet::fromNames({"orange", "yellow"}).value(), ColorTable(), {}};
+  (void)doc.table.setCell(cellIndex(CellCoord{0, 5, 5}), 1);
+  (void)doc.table.setCell(cellIndex(CellCoord{1, 5, 5}), 1);
+  (void)doc.table.setCell(cellIndex(CellCoord{2, 5, 5}), 2);
+  auto sslValue = [](const TableDocument& d, YMergePolicy policy, std::vector<std::string> priority,
+                     ConversionReport& report) {
+    ExportOptions o;
+    o.yMerge = policy;
+    o.priority = std::move(priority);
+    auto grid = exportForeign(sslVisionFormat().spec, d, o, "t.xml", report);
+    EXPECT_TRUE(grid.ok());
+    return grid->cells[sslVisionFormat().spec.index(0, 5, 5)];
+  };
+  ConversionReport r1, r2, r3;
+  EXPECT_EQ(sslValue(doc, YMergePolicy::Majority, {}, r1), 2);          // Orange
+  EXPECT_EQ(sslValue(doc, YMergePolicy::Priority, {"yellow"}, r2), 3);  // Yellow
+  EXPECT_EQ(sslValue(doc, YMergePolicy::Any, {}, r3), 2);
+  EXPECT_EQ(r1.policyLine(), "--y-merge majority decided 1 cell");
+  // A lone class in one of four levels: majority drops it, any keeps it.
+  TableDocument lone{ClassSet::fromNames({"orange"}).value(), ColorTable(), {}};
+  (void)lone.table.setCell(cellIndex(CellCoord{3, 5, 5}), 1);
+  ConversionReport r4, r5;
+  EXPECT_EQ(sslValue(lone, YMergePolicy::Majority, {}, r4), 0);
+  EXPECT_EQ(sslValue(lone, YMergePolicy::Any, {}, r5), 2);
+}
+
+TEST(ForeignFormats, ClassesMapByNameByClassMapOrAreDropped) {
+  // Our default classes in Villa's: skyblue and blue both become BLUE (with a warning),
+  // red becomes PINK.
+  TableDocument doc;
+  (void)doc.table.setCell(10, 1u << *doc.classes.indexOf("skyblue"));
+  (void)doc.table.setCell(11, 1u << *doc.classes.indexOf("blue"));
+  (void)doc.table.setCell(12, 1u << *doc.classes.indexOf("red"));
+  ConversionReport report;
+  auto grid = exportForeign(villaFormat().spec, doc, {}, "t.col", report);
+  ASSERT_TRUE(grid.ok()) << grid.error().message;
+  ASSERT_EQ(report.warnings.size(), 1u);
+  EXPECT_NE(report.warnings[0].find("skyblue, blue all become"), std::string::npos);
+
+  // A class with no counterpart is refused by name, unless mapped or dropped.
+  TableDocument black{ClassSet::fromNames({"orange", "black"}).value(), ColorTable(), {}};
+  (void)black.table.setCell(5, 2);
+  ConversionReport r;
+  auto refused = exportForeign(villaFormat().spec, black, {}, "t.col", r);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().message.rfind("t.col: class black has no counterpart", 0), 0u)
+      << refused.error().message;
+  ExportOptions dropped;
+  dropped.mapping.drop = {"black"};
+  EXPECT_TRUE(exportForeign(villaFormat().spec, black, dropped, "t.col", r).ok());
+  auto map =
+      parseClassMap("# Villa's robot white is our black here\nROBOT_WHITE = black\n", "m.txt");
+  ASSERT_TRUE(map.ok()) << map.error().message;
+  ExportOptions mapped;
+  mapped.mapping = map.value();
+  auto viaMap = exportForeign(villaFormat().spec, black, mapped, "t.col", r);
+  ASSERT_TRUE(viaMap.ok());
+  EXPECT_EQ(viaMap->cells[villaFormat().spec.index(0, 0, 10)], 7);  // our cell 5 = (0,0,5)
+
+  // On import the same file maps their class to ours.
+  ForeignGrid robotWhite{Bytes(2097152, 0)};
+  robotWhite.cells[7] = 7;
+  ConversionReport ri;
+  ImportOptions in;
+  in.mapping = map.value();
+  auto imported = importForeign(villaFormat().spec, robotWhite, in, "t.col", ri);
+  ASSERT_TRUE(imported.ok()) << imported.error().message;
+  EXPECT_EQ(imported->classes.at(0).name, "black");
+
+  EXPECT_FALSE(parseClassMap("orange\n", "m.txt").ok());
+  EXPECT_EQ(parseClassMap("a = b|c\n", "m.txt").error().message.rfind("m.txt: line 1", 0), 0u);
+}
+
+TEST(ForeignFormats, MoreThanEightClassesAreNamedAndCanBeDropped) {
+  // NaoTH has ten real classes: a file using all of them does not fit.
+  Bytes c64(262144, 0);
+  for (int v = 1; v <= 10; ++v)
+    c64[static_cast<std::size_t>(v) * 1000] = static_cast<std::uint8_t>(v);
+  auto tooMany = loaded("colortable.c64", c64);
+  ASSERT_FALSE(tooMany.ok());
+  const std::string& m = tooMany.error().message;
+  EXPECT_NE(m.find("10 classes occur (orange, yellow, skyblue, white, red, blue, green, black, "
+                   "pink, gray)"),
+            std::string::npos)
+      << m;
+  LoadOptions drop;
+  drop.import.mapping.drop = {"gray", "pink"};
+  auto fits = loaded("colortable.c64", c64, drop);
+  ASSERT_TRUE(fits.ok()) << fits.error().message;
+  EXPECT_EQ(fits->classes.size(), 8);
+  EXPECT_EQ(fits->table.cell(9000), 0);  // pink dropped
+  // Or mapped together: skyblue and blue as one class.
+  LoadOptions merged;
+  merged.import.mapping.pairs = {{"skyblue", "blue"}, {"gray", "black"}};
+  auto together = loaded("colortable.c64", c64, merged);
+  ASSERT_TRUE(together.ok()) << together.error().message;
+  EXPECT_EQ(together->classes.size(), 8);
+  EXPECT_EQ(together->table.cell(3000), together->table.cell(6000));
+}
+
+}  // namespace
+}  // namespace ctab
