@@ -156,12 +156,10 @@ Result<Bytes> encodeC64(const TableDocument& doc, const std::string& path,
 
   detail::ByteWriter w;
   std::size_t lostRobotBlue = 0;
-  auto valueOf = [&](ClassBits m) -> std::uint8_t {
+  auto valueOf = [](ClassBits m) -> std::uint8_t {
     if (m == 0) return 0;
     if (!isAmbiguous(m)) return static_cast<std::uint8_t>(__builtin_ctz(m) + 1);
-    const auto others = static_cast<ClassBits>(m & ~kRobotBlue);
-    if ((m & kRobotBlue) && bitCount(others) >= 2) ++lostRobotBlue;
-    return static_cast<std::uint8_t>(kAmbiguousFlag | others);
+    return static_cast<std::uint8_t>(kAmbiguousFlag | (m & ~kRobotBlue));
   };
   const std::vector<std::uint8_t>& g = grid->cells;
   for (std::uint32_t i = 0; i < kTableCells;) {
@@ -170,8 +168,7 @@ Result<Bytes> encodeC64(const TableDocument& doc, const std::string& path,
     while (end < kTableCells && g[end] == m)
       ++end;
     const std::uint8_t value = valueOf(m);
-    if (m & kRobotBlue && isAmbiguous(m) && bitCount(m & ~kRobotBlue) >= 2)
-      lostRobotBlue += end - i - 1;  // valueOf counted the run's first cell
+    if ((m & kRobotBlue) && bitCount(m & ~kRobotBlue) >= 2) lostRobotBlue += end - i;
     w.u32(end - i);
     w.u8(value);
     i = end;
