@@ -269,17 +269,19 @@ Result<SaveWarnings> saveTable(const std::string& path, const TableDocument& doc
 }
 
 Result<TableSet> loadTableSet(const std::string& path, const LoadOptions& options) {
-  FileFormat format;
+  const auto format = resolveFormat(path, options.format);
+  if (format && format->kind == TableFormat::Ctab && !options.classes) {
+    // Read once, as the set it is (loadTable() would decode it to pick one table).
+    auto bytes = readFileBytes(path);
+    if (!bytes) return bytes.error();
+    if (options.formatRead) *options.formatRead = format.value();
+    return decodeCtabSet(bytes.value(), path);
+  }
   LoadOptions first = options;
   first.table.clear();
-  first.formatRead = &format;
   auto doc = loadTable(path, first);
   if (!doc) return doc.error();
-  if (options.formatRead) *options.formatRead = format;
-  if (format.kind != TableFormat::Ctab || options.classes) return setOf(doc.value());
-  auto bytes = readFileBytes(path);
-  if (!bytes) return bytes.error();
-  return decodeCtabSet(bytes.value(), path);
+  return setOf(doc.value());
 }
 
 Result<SaveWarnings> saveTableSet(const std::string& path, const TableSet& set,
