@@ -4,6 +4,7 @@ set(CMAKE_AUTOMOC ON)
 
 add_library(ctab_ui STATIC
   document/editor_document.cpp
+  document/editor_document_tables.cpp
   document/table_edit_command.cpp
   document/frame_library.cpp
   document/autosave.cpp
@@ -35,6 +36,7 @@ add_library(ctab_ui STATIC
   main_window_actions.cpp
   main_window_files.cpp
   main_window_table.cpp
+  main_window_tables.cpp
   studio_app.cpp
   # Headers with Q_OBJECT are listed so AUTOMOC finds them beside their sources.
   document/editor_document.h

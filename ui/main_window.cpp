@@ -60,7 +60,6 @@ MainWindow::MainWindow(QWidget* parent)
       minBlobArea_(new QSpinBox(this)) {
   setObjectName("mainWindow");
   setAcceptDrops(true);
-  setCentralWidget(imageArea_);
   imageArea_->setTool(imageTool_);
   imageArea_->setClasses(&document_->classes());
   statusBar()->addWidget(hoverLabel_, 1);
@@ -91,6 +90,7 @@ MainWindow::MainWindow(QWidget* parent)
   createDocks();
   createActions();
   createMenusAndToolbars();
+  createTableTabs();
 
   connect(imageRadius_, qOverload<int>(&QSpinBox::valueChanged), brush_,
           &BrushState::setImageRadius);
@@ -142,6 +142,7 @@ MainWindow::MainWindow(QWidget* parent)
   restoreSettings();
   syncBrushControls();
   updateTitle();
+  updateUndoActions();
   refreshProblems();
   imageArea_->primary()->setFocus();
 }
@@ -191,8 +192,10 @@ void MainWindow::showEvent(QShowEvent* event) {
 }
 
 void MainWindow::updateTitle() {
-  setWindowTitle(QString("%1%2%3 \u2014 Colortable Studio")
-                     .arg(document_->displayName(), document_->isModified() ? "*" : "",
+  const QString table = document_->tableName(document_->currentTable());
+  setWindowTitle(QString("%1%2%3%4 \u2014 Colortable Studio")
+                     .arg(document_->displayName(), table.isEmpty() ? QString() : " : " + table,
+                          document_->isModified() ? "*" : "",
                           document_->isCdtMode() ? tr(" [CDT]") : QString()));
 }
 

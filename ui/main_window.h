@@ -3,6 +3,7 @@
 // the core, every piece of the window in its own class.
 #pragma once
 
+#include <map>
 #include <optional>
 
 #include <QMainWindow>
@@ -22,6 +23,7 @@ class QListWidget;
 class QMenu;
 class QSlider;
 class QSpinBox;
+class QTabBar;
 
 namespace studio {
 
@@ -58,6 +60,8 @@ class MainWindow : public QMainWindow {
   SliceOverview* overview() const { return overview_; }
   HelpOverlay* helpOverlay() const { return help_; }
   QLabel* hoverLabel() const { return hoverLabel_; }
+  /// The document's tables, one tab each (hidden for a single unnamed table).
+  QTabBar* tableTabs() const { return tableTabs_; }
 
   /// Opens a table as the document; shows the error and keeps the document on failure.
   bool openTable(const QString& path);
@@ -108,6 +112,25 @@ class MainWindow : public QMainWindow {
   void editMetadata();
   void copyClassesDialog();
   void compareDialog();
+  // main_window_tables.cpp
+  void createTableTabs();
+  void rebuildTableTabs();
+  /// Shows the current table: its frames come back, the other's are kept aside.
+  void showCurrentTable();
+  /// Where the settings keep the frames last opened for the current table of the
+  /// current file ("" for a table without a file or a name).
+  QString tableFramesKey() const;
+  void rememberTableFrames();
+  void addTableDialog(bool copyCurrent);
+  void renameTableDialog(int index);
+  void removeTableDialog(int index);
+  void rebuildTableMenus();
+  void copyClassesFromTable(int index);
+  void compareWithTable(int index);
+  /// The comparison's summary in a box, whichever table it is with.
+  void showComparison(const QString& name);
+  void copyClassesFrom(const ctab::TableDocument& source, const QString& name);
+  void updateUndoActions();
   void addRecentFile(const QString& path);
   void rebuildRecentMenu();
   std::optional<RawFrameFormat> askRawFormat(const QString& folder, const QString& sample);
@@ -149,6 +172,12 @@ class MainWindow : public QMainWindow {
   ClassPalette* palette_;
   HelpOverlay* help_;
   QLabel* hoverLabel_;
+  QTabBar* tableTabs_ = nullptr;
+  /// The frames of the tables not shown, by table id.
+  std::map<int, FrameLibrary::Contents> parkedFrames_;
+  int shownTableId_ = 0;
+  QMenu* copyFromTableMenu_ = nullptr;
+  QMenu* compareWithTableMenu_ = nullptr;
   QSpinBox* imageRadius_;
   QSpinBox* colourRadius_;
   QSlider* opacity_;
@@ -167,6 +196,7 @@ class MainWindow : public QMainWindow {
 
   struct Actions {
     QAction *newTable, *open, *save, *saveAs, *importTable, *exportTable, *metadata, *quit;
+    QAction *addTable, *duplicateTable, *renameTable, *removeTable, *nextTable, *previousTable;
     QAction *openFrames, *openFolder, *nextFrame, *previousFrame;
     QAction *undo, *redo;
     QAction *growClass, *shrinkClass, *clearClass, *clearAll, *copyClasses, *compare, *endCompare;

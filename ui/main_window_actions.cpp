@@ -10,7 +10,6 @@
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QToolBar>
-#include <QUndoStack>
 
 #include "document/editor_document.h"
 #include "main_window.h"
@@ -56,16 +55,48 @@ void MainWindow::createActions() {
   a_.nextFrame = makeAction(tr("&Next Frame"), {K(Qt::Key_PageDown)}, {});
   a_.previousFrame = makeAction(tr("&Previous Frame"), {K(Qt::Key_PageUp)}, {});
 
-  QUndoStack* stack = document_->undoStack();
-  a_.undo = stack->createUndoAction(this, tr("&Undo"));
-  a_.undo->setShortcuts({K::Undo});
+  // The current table's history (each table has its own).
+  a_.undo = makeAction(tr("&Undo"), {K::Undo}, {});
   a_.undo->setToolTip(
-      tr("Undo the last stroke or edit  (%1)").arg(K(K::Undo).toString(K::NativeText)));
-  addAction(a_.undo);
-  a_.redo = stack->createRedoAction(this, tr("&Redo"));
-  a_.redo->setShortcuts({K("Ctrl+Shift+Z"), K("Ctrl+Y")});
+      tr("Undo the table's last stroke or edit  (%1)").arg(K(K::Undo).toString(K::NativeText)));
+  a_.redo = makeAction(tr("&Redo"), {K("Ctrl+Shift+Z"), K("Ctrl+Y")}, {});
   a_.redo->setToolTip(tr("Redo  (Ctrl+Shift+Z)"));
-  addAction(a_.redo);
+  auto step = [this](bool undoing) {
+    const QString why = undoing ? document_->undoBlocker() : document_->redoBlocker();
+    if (!why.isEmpty()) {
+      statusBar()->showMessage(why, 8000);
+      QApplication::beep();
+      return;
+    }
+    undoing ? document_->undo() : document_->redo();
+  };
+  connect(a_.undo, &QAction::triggered, this, [step] { step(true); });
+  connect(a_.redo, &QAction::triggered, this, [step] { step(false); });
+
+  a_.addTable = makeAction(tr("Add &Table..."), {K("Ctrl+T")},
+                           tr("A new empty table in this document, e.g. for another camera"));
+  a_.duplicateTable = makeAction(tr("D&uplicate Table..."), {},
+                                 tr("A new table with this table's cells, to adapt"));
+  a_.renameTable = makeAction(tr("Re&name Table..."), {}, tr("Rename the current table"));
+  a_.removeTable =
+      makeAction(tr("Remo&ve Table"), {}, tr("Remove the current table from the document"));
+  a_.nextTable = makeAction(tr("Ne&xt Table"), {K("Ctrl+Tab"), K(Qt::CTRL | Qt::Key_PageDown)},
+                            tr("Show the next table of the document"));
+  a_.previousTable =
+      makeAction(tr("Pre&vious Table"), {K("Ctrl+Shift+Tab"), K(Qt::CTRL | Qt::Key_PageUp)},
+                 tr("Show the previous table of the document"));
+  connect(a_.addTable, &QAction::triggered, this, [this] { addTableDialog(false); });
+  connect(a_.duplicateTable, &QAction::triggered, this, [this] { addTableDialog(true); });
+  connect(a_.renameTable, &QAction::triggered, this,
+          [this] { renameTableDialog(document_->currentTable()); });
+  connect(a_.removeTable, &QAction::triggered, this,
+          [this] { removeTableDialog(document_->currentTable()); });
+  auto cycle = [this](int by) {
+    const int n = document_->tableCount();
+    document_->setCurrentTable((document_->currentTable() + by + n) % n);
+  };
+  connect(a_.nextTable, &QAction::triggered, this, [cycle] { cycle(1); });
+  connect(a_.previousTable, &QAction::triggered, this, [cycle] { cycle(-1); });
 
   a_.growClass = makeAction(tr("&Grow Class"), {},
                             tr("Add the brush's class to every cell next to one of it"));
@@ -222,7 +253,16 @@ void MainWindow::createMenusAndToolbars() {
   table->addAction(a_.clearAll);
   table->addSeparator();
   table->addAction(a_.copyClasses);
-  table->addActions({a_.compare, a_.endCompare});
+  copyFromTableMenu_ = table->addMenu(tr("Copy Classes From Ta&ble"));
+  copyFromTableMenu_->setObjectName("copyFromTableMenu");
+  copyFromTableMenu_->setToolTipsVisible(true);
+  table->addAction(a_.compare);
+  compareWithTableMenu_ = table->addMenu(tr("Compare With Tab&le"));
+  compareWithTableMenu_->setObjectName("compareWithTableMenu");
+  table->addAction(a_.endCompare);
+  table->addSeparator();
+  table->addActions({a_.addTable, a_.duplicateTable, a_.renameTable, a_.removeTable});
+  table->addActions({a_.nextTable, a_.previousTable});
   QMenu* brush = menuBar()->addMenu(tr("&Brush"));
   brush->addActions(a_.modes->actions());
   brush->addSeparator();

@@ -12,7 +12,6 @@
 #include <QSettings>
 #include <QStatusBar>
 
-#include "dialogs/copy_classes_dialog.h"
 #include "dialogs/metadata_dialog.h"
 #include "dialogs/raw_format_dialog.h"
 #include "document/autosave.h"
@@ -92,6 +91,7 @@ bool MainWindow::openTable(const QString& path) {
 void MainWindow::openFrames(const QStringList& paths) {
   const int added = frames_->open(paths);
   if (added > 0) statusBar()->showMessage(tr("Opened %n frame(s)", "", added), 4000);
+  rememberTableFrames();
 }
 
 void MainWindow::newTable() {
@@ -220,7 +220,12 @@ void MainWindow::importTableFile(const QString& path, const std::string& format)
     return;
   }
   if (!confirmConversion(tr("Import"), path, report)) return;
-  document_->importDocument(loaded.value(), QFileInfo(path).fileName());
+  const ctab::Status imported =
+      document_->importDocument(loaded.value(), QFileInfo(path).fileName());
+  if (!imported) {
+    showError(QString::fromStdString(imported.error().message));
+    return;
+  }
   statusBar()->showMessage(tr("Imported %1").arg(path), 4000);
 }
 
@@ -269,21 +274,7 @@ void MainWindow::copyClassesDialog() {
     showError(QString::fromStdString(source.error().message));
     return;
   }
-  const auto shared = ctab::sharedClassNames(document_->classes(), source->classes);
-  const QString name = QFileInfo(path).fileName();
-  if (shared.empty()) {
-    showError(tr("%1 has no class of this table's names").arg(path));
-    return;
-  }
-  CopyClassesDialog dialog(name, shared, this);
-  if (dialog.exec() != QDialog::Accepted || dialog.chosen().empty()) return;
-  auto changed = document_->copyClassesFrom(source.value(), name, dialog.chosen(), dialog.mode());
-  if (!changed) {
-    showError(QString::fromStdString(changed.error().message));
-    return;
-  }
-  statusBar()->showMessage(tr("Copied from %1: %n cell(s) changed", "", changed.value()).arg(name),
-                           6000);
+  copyClassesFrom(source.value(), QFileInfo(path).fileName());
 }
 
 void MainWindow::compareDialog() {
@@ -296,13 +287,7 @@ void MainWindow::compareDialog() {
     return;
   }
   comparison_->compareWith(other.value(), QFileInfo(path).fileName());
-  QMessageBox box(QMessageBox::Information, tr("Compared with %1").arg(QFileInfo(path).fileName()),
-                  comparison_->summary(), QMessageBox::Ok, this);
-  box.setObjectName("comparisonBox");
-  box.setInformativeText(
-      tr("Differing cells are outlined in magenta in the colour space, and the "
-         "frame's pixels whose class would change are magenta."));
-  box.exec();
+  showComparison(QFileInfo(path).fileName());
 }
 
 void MainWindow::addRecentFile(const QString& path) {

@@ -43,6 +43,18 @@ std::optional<QSize> parseSize(const QString& text) {
 }
 
 // Loads, lays out, renders once, writes the PNG: nothing is written on any error.
+// Shows the table `name` of the document just opened from `file` ("" keeps the
+// first); the error names the file and its tables.
+ctab::Status showTable(MainWindow& window, const std::string& file, const std::string& name) {
+  if (name.empty()) return {};
+  const int index = window.document()->tableNames().indexOf(QString::fromStdString(name));
+  if (index < 0)
+    return ctab::Error{file + ": no table '" + name + "' (its tables: " +
+                       window.document()->tableNames().join(", ").toStdString() + ")"};
+  window.document()->setCurrentTable(index);
+  return {};
+}
+
 int screenshot(MainWindow& window, const QString& out, const QSize& size) {
   window.resize(size);
   window.show();
@@ -77,7 +89,9 @@ int runStudio(int argc, char** argv) {
   parser.setApplicationDescription("Colortable Studio: paint colour tables onto camera frames.");
   parser.addHelpOption();
   parser.addVersionOption();
-  const QCommandLineOption table("table", "The colour table to open (else a new one).", "T");
+  const QCommandLineOption table(
+      "table", "The colour table to open (else a new one); FILE:NAME shows a set's table NAME.",
+      "T");
   const QCommandLineOption shotOption("screenshot", "Render the window once to OUT.png and exit.",
                                       "OUT.png");
   const QCommandLineOption view(
@@ -112,7 +126,9 @@ int runStudio(int argc, char** argv) {
   if (shot) {
     // No dialogs in a script: every problem is one line and exit code 2.
     if (parser.isSet(table)) {
-      const ctab::Status opened = mainWindow.document()->open(parser.value(table));
+      const auto [file, name] = ctab::splitTableSpec(parser.value(table).toStdString());
+      ctab::Status opened = mainWindow.document()->open(QString::fromStdString(file));
+      if (opened) opened = showTable(mainWindow, file, name);
       if (!opened) return fail(QString::fromStdString(opened.error().message));
     }
     mainWindow.frames()->setRawFormatProvider(
@@ -130,8 +146,14 @@ int runStudio(int argc, char** argv) {
   mainWindow.show();
   mainWindow.raise();
   mainWindow.activateWindow();
-  if (parser.isSet(table) && !mainWindow.openTable(parser.value(table)))
-    std::fprintf(stderr, "ctab-studio: started with a new table instead\n");
+  if (parser.isSet(table)) {
+    const auto [file, name] = ctab::splitTableSpec(parser.value(table).toStdString());
+    if (!mainWindow.openTable(QString::fromStdString(file))) {
+      std::fprintf(stderr, "ctab-studio: started with a new table instead\n");
+    } else if (const ctab::Status shown = showTable(mainWindow, file, name); !shown) {
+      std::fprintf(stderr, "ctab-studio: %s\n", shown.error().message.c_str());
+    }
+  }
   mainWindow.openFrames(parser.positionalArguments());
   // Last, so that recovered work is what the window shows.
   QTimer::singleShot(0, &mainWindow, &MainWindow::offerRecovery);

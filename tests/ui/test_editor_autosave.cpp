@@ -63,7 +63,7 @@ class TestEditorAutosave : public QObject {
     auto doc = Autosave::load(path, &original);
     QVERIFY(doc.ok());
     QCOMPARE(original, QFileInfo(table_).absoluteFilePath());
-    QVERIFY(doc->table == window_->document()->table());
+    QVERIFY(doc->tables.at(0).table == window_->document()->table());
     QVERIFY(path.startsWith(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)));
     QVERIFY(QFileInfo(path).fileName().startsWith("table-"));
   }
@@ -75,7 +75,7 @@ class TestEditorAutosave : public QObject {
     QCOMPARE(window_->autosave()->saves(), before + 1);
     auto doc = Autosave::load(window_->autosave()->recoveryPath());
     QVERIFY(doc.ok());
-    QVERIFY(doc->table == window_->document()->table());
+    QVERIFY(doc->tables.at(0).table == window_->document()->table());
   }
 
   void savingOrClosingDeletesTheRecoveryFile() {

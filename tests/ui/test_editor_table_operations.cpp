@@ -227,9 +227,12 @@ class TestEditorTableOperations : public QObject {
     QStringList names;
     for (QAction* a : table->actions())
       if (!a->isSeparator()) names << QString(a->text()).remove('&');
-    QCOMPARE(names, QStringList({"Classes...", "CDT Mode", "Grow Class", "Shrink Class",
-                                 "Clear Class", "Clear All", "Copy Classes From...",
-                                 "Compare With...", "End Comparison"}));
+    QCOMPARE(names,
+             QStringList({"Classes...", "CDT Mode", "Grow Class", "Shrink Class", "Clear Class",
+                          "Clear All", "Copy Classes From...", "Copy Classes From Table",
+                          "Compare With...", "Compare With Table", "End Comparison", "Add Table...",
+                          "Duplicate Table...", "Rename Table...", "Remove Table", "Next Table",
+                          "Previous Table"}));
     for (QAction* a : table->actions())
       if (!a->isSeparator()) QVERIFY(!a->toolTip().isEmpty());
   }

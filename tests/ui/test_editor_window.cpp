@@ -374,27 +374,6 @@ class TestEditorWindow : public QObject {
     QVERIFY(window_->document()->classes() == back->classes);
   }
 
-  // Until tables are tabs, a .ctab of several opens its first table as a copy, and
-  // nothing saves one table over the set.
-  void aSetOfTablesIsNeverOverwrittenByOneTable() {
-    ctab::TableSet set;
-    set.tables.push_back({"top", ctab::ColorTable(), {}});
-    set.tables.push_back({"bottom", ctab::ColorTable(), {}});
-    (void)set.tables[0].table.setCell(3, 1);
-    const QString path = dir_.filePath("robot.ctab");
-    QVERIFY(ctab::saveTableSet(path.toStdString(), set).ok());
-    QVERIFY(window_->openTable(path));
-    QVERIFY(window_->document()->table() == set.tables[0].table);
-    QVERIFY(window_->document()->path().isEmpty());
-    const auto saved = window_->document()->saveAs(path);
-    QVERIFY(!saved.ok());
-    QVERIFY2(QString::fromStdString(saved.error().message).contains("holds 2 tables"),
-             saved.error().message.c_str());
-    auto still = ctab::loadTableSet(path.toStdString());
-    QVERIFY(still.ok());
-    QCOMPARE(still->tables.size(), std::size_t(2));
-  }
-
   void metadataEditsAreUndoable() {
     answerNextDialog([](QWidget* dialog) {
       auto* venue = dialog->findChild<QLineEdit*>("metadata_venue");

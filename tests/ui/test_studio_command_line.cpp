@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "ctab/image_io.h"
+#include "ctab/table_io.h"
 
 #include "cli/cli_runner.h"
 
@@ -89,6 +90,46 @@ TEST(StudioCommandLine, OpensTheRealNaoFramesAsMacroPixels) {
             "--size", "320x240", (sharedDir() / "data/bhuman2009-nao/frames").string()});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(out));
+}
+
+TEST(StudioCommandLine, TableFileColonNameShowsThatTableOfASet) {
+  ScratchDir dir;
+  auto doc = loadTable(source("resources/default.ctab"));
+  ASSERT_TRUE(doc.ok());
+  TableSet set;
+  set.classes = doc->classes;
+  set.tables.push_back({"top", ColorTable(), {}});
+  set.tables.push_back({"bottom", doc->table, {}});
+  const std::string robot = dir.file("robot.ctab");
+  ASSERT_TRUE(saveTableSet(robot, set).ok());
+  auto shotOf = [&](const std::string& spec) {
+    const std::string out = dir.file("shot.png");
+    const CliRun r = runStudio(dir, {"--screenshot", out, "--table", spec, "--view", "raw",
+                                     source("sample_images/scene_001.png")});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    auto shot = loadImageFile(out);
+    EXPECT_TRUE(shot.ok());
+    return shot.ok() ? shot->bytes : Bytes{};
+  };
+  // The share of pixels two screenshots differ in (the statistics' timings always do).
+  auto differing = [](const Bytes& a, const Bytes& b) {
+    if (a.size() != b.size() || a.empty()) return 1.0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < a.size(); i += 3)
+      n += a[i] != b[i] || a[i + 1] != b[i + 1] || a[i + 2] != b[i + 2];
+    return double(n) / double(a.size() / 3);
+  };
+  // The empty top table classifies nothing, bottom's default cells most of the frame.
+  const Bytes first = shotOf(robot), top = shotOf(robot + ":top"),
+              bottom = shotOf(robot + ":bottom");
+  EXPECT_LT(differing(first, top), 0.01);
+  EXPECT_GT(differing(top, bottom), 0.10);
+  const CliRun bad =
+      runStudio(dir, {"--screenshot", dir.file("x.png"), "--table", robot + ":side"});
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.err.find(robot + ": no table 'side' (its tables: top, bottom)"), std::string::npos)
+      << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("x.png")));
 }
 
 TEST(StudioCommandLine, BadViewIsAUsageError) {

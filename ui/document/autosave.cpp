@@ -61,9 +61,9 @@ bool Autosave::saveNow() {
     emit failed(tr("%1: cannot create the recovery folder").arg(recoveryDir()));
     return false;
   }
-  ctab::TableDocument copy = document_->content();
+  ctab::TableSet copy = document_->contentSet();
   copy.metadata[kRecoveryOfKey] = document_->path().toStdString();
-  auto result = ctab::saveTable(path.toStdString(), copy);  // the core's atomic save
+  auto result = ctab::saveTableSet(path.toStdString(), copy);  // the core's atomic save
   if (!result) {
     emit failed(QString::fromStdString(result.error().message));
     return false;
@@ -80,14 +80,14 @@ void Autosave::discard() {
   written_.clear();
 }
 
-ctab::Result<ctab::TableDocument> Autosave::load(const QString& file, QString* original) {
-  auto doc = ctab::loadTable(file.toStdString());
-  if (!doc) return doc.error();
-  auto it = doc->metadata.find(kRecoveryOfKey);
+ctab::Result<ctab::TableSet> Autosave::load(const QString& file, QString* original) {
+  auto set = ctab::loadTableSet(file.toStdString());
+  if (!set) return set.error();
+  auto it = set->metadata.find(kRecoveryOfKey);
   if (original)
-    *original = it != doc->metadata.end() ? QString::fromStdString(it->second) : QString();
-  if (it != doc->metadata.end()) doc->metadata.erase(it);
-  return doc;
+    *original = it != set->metadata.end() ? QString::fromStdString(it->second) : QString();
+  if (it != set->metadata.end()) set->metadata.erase(it);
+  return set;
 }
 
 std::vector<RecoveryCandidate> Autosave::pending() {

@@ -1,8 +1,8 @@
-// Autosave and crash recovery. The document is written to a recovery file (a .ctab
-// in the platform's application-data folder, named after the document, with the
-// core's atomic save) 30 s after the first unsaved change and after every edit that
-// changes more than 10,000 cells; a clean save or close deletes it. On the next
-// start, recovery files newer than their documents are offered back.
+// Autosave and crash recovery. The document, every table of it, is written to a recovery file (a
+// .ctab in the platform's application-data folder, named after the document, with the core's atomic
+// save) 30 s after the first unsaved change and after every edit that changes more than 10,000
+// cells; a clean save or close deletes it. On the next start, recovery files newer than their
+// documents are offered back.
 #pragma once
 
 #include <vector>
@@ -49,8 +49,8 @@ class Autosave : public QObject {
 
   /// Recovery files newer than their documents (or of documents never saved).
   static std::vector<RecoveryCandidate> pending();
-  /// A recovery file's document, without the recovery keys; an error names the file.
-  static ctab::Result<ctab::TableDocument> load(const QString& file, QString* original = nullptr);
+  /// A recovery file's tables, without the recovery keys; an error names the file.
+  static ctab::Result<ctab::TableSet> load(const QString& file, QString* original = nullptr);
 
  signals:
   void saved(const QString& path);

@@ -7,9 +7,7 @@
 namespace studio {
 
 EditorDocument::EditorDocument(QObject* parent) : QObject(parent) {
-  undo_.setUndoLimit(0);  // no practical depth limit: commands hold changed cells only
-  connect(&undo_, &QUndoStack::cleanChanged, this,
-          [this](bool clean) { emit modifiedChanged(!clean); });
+  tables_.push_back(makeTable(""));
 }
 
 QString EditorDocument::displayName() const {
@@ -17,18 +15,43 @@ QString EditorDocument::displayName() const {
 }
 
 void EditorDocument::reset(ctab::TableDocument content, const QString& path) {
-  undo_.clear();
-  doc_ = std::move(content);
+  resetSet(ctab::setOf(content), path);
+}
+
+void EditorDocument::resetSet(ctab::TableSet set, const QString& path) {
+  if (set.tables.empty()) set.tables.push_back(ctab::NamedTable{});
+  std::vector<Table> tables;
+  for (std::size_t i = 0; i < set.tables.size(); ++i) {
+    Table t = makeTable(set.tables[i].name);
+    ctab::TableDocument doc = ctab::documentOf(set, i);
+    t.cells = std::move(doc.table);
+    t.metadata = std::move(doc.metadata);
+    tables.push_back(std::move(t));
+  }
+  // The old stacks go, and their commands with them; a stack being destroyed still
+  // signals, when nothing of this document may be asked.
+  for (Table& t : tables_)
+    t.undo->disconnect(this);
+  tables_ = std::move(tables);
+  current_ = 0;
+  doc_.classes = std::move(set.classes);
+  doc_.table = std::move(tables_[0].cells);
+  doc_.metadata = std::move(tables_[0].metadata);
+  setMetadata_ = std::move(set.metadata);
   cdt_.reset();
   path_ = path;
-  undo_.setClean();
+  structureChanged_ = false;
+  modified_ = false;
   emit documentReset();
+  emit tablesChanged();
+  emit currentTableChanged(0);
   emit cdtModeChanged(false);
   emit classesChanged();
   emit tableChanged();
   emit metadataChanged();
   emit pathChanged();
   emit modifiedChanged(false);
+  emit undoStateChanged();
 }
 
 ctab::Status EditorDocument::open(const QString& path, const ctab::LoadOptions& options) {
@@ -45,54 +68,53 @@ ctab::Status EditorDocument::open(const QString& path, const ctab::LoadOptions& 
     emit tableChanged();
     return {};
   }
-  auto loaded = ctab::loadTable(path.toStdString(), options);
+  auto loaded = ctab::loadTableSet(path.toStdString(), options);
   if (!loaded) return loaded.error();
   // Only our own format is the document's file; other formats are imported copies
-  // that Save must not overwrite in a lossy format unasked. So is a .ctab of several
-  // tables (until the editor shows them as tabs): the first is edited, and saving it
-  // over the set would drop the others.
-  const bool ownFile = format == ctab::TableFormat::Ctab && tablesIn(path) <= 1;
-  reset(std::move(loaded.value()), ownFile ? absolute : QString());
+  // that Save must not overwrite in a lossy format unasked.
+  resetSet(std::move(loaded.value()), format == ctab::TableFormat::Ctab ? absolute : QString());
   return {};
-}
-
-std::size_t EditorDocument::tablesIn(const QString& path) {
-  if (ctab::formatFromPath(path.toStdString()) != ctab::TableFormat::Ctab ||
-      !QFileInfo::exists(path))
-    return 0;
-  auto set = ctab::loadTableSet(path.toStdString());
-  return set ? set->tables.size() : 0;
 }
 
 ctab::Result<ctab::SaveWarnings> EditorDocument::saveAs(const QString& path) {
   const bool asCdt = ctab::formatFromPath(path.toStdString()) == ctab::TableFormat::Cdt;
+  const bool isSet = tables_.size() > 1 || !tables_[0].name.empty();
+  if (asCdt && isSet)
+    return ctab::Error{path.toStdString() +
+                       ": a .cdt holds one table: save the set as a .ctab, or export the table"};
   if (asCdt && !cdt_)
     return ctab::Error{path.toStdString() +
                        ": a .cdt document holds rectangles: switch to CDT mode first, or export"};
-  if (const std::size_t tables = tablesIn(path); tables > 1)
-    return ctab::Error{path.toStdString() + ": holds " + std::to_string(tables) +
-                       " tables; the editor saves one table and would drop the others: "
-                       "choose another file"};
-  ctab::Metadata metadata = doc_.metadata;
-  ctab::stampCreatedIfMissing(metadata);
   ctab::Result<ctab::SaveWarnings> saved = ctab::SaveWarnings{};
-  if (asCdt) {
-    const ctab::Status written =
-        ctab::saveCdt(path.toStdString(), ctab::CdtDocument{*cdt_, metadata});
-    if (!written) return written.error();
-  } else {
-    ctab::TableDocument toSave = doc_;
-    toSave.metadata = metadata;
-    saved = ctab::saveTable(path.toStdString(), toSave);
+  if (isSet) {
+    if (tables_.size() > 1) ctab::stampCreatedIfMissing(setMetadata_);
+    ctab::stampCreatedIfMissing(doc_.metadata);
+    saved = ctab::saveTableSet(path.toStdString(), contentSet());
     if (!saved) return saved;
+  } else {
+    ctab::Metadata metadata = doc_.metadata;
+    ctab::stampCreatedIfMissing(metadata);
+    if (asCdt) {
+      const ctab::Status written =
+          ctab::saveCdt(path.toStdString(), ctab::CdtDocument{*cdt_, metadata});
+      if (!written) return written.error();
+    } else {
+      ctab::TableDocument toSave = doc_;
+      toSave.metadata = metadata;
+      saved = ctab::saveTable(path.toStdString(), toSave);
+      if (!saved) return saved;
+    }
+    doc_.metadata = metadata;
   }
-  doc_.metadata = metadata;
   const QString absolute = QFileInfo(path).absoluteFilePath();
   if (absolute != path_) {
     path_ = absolute;
     emit pathChanged();
   }
-  undo_.setClean();
+  structureChanged_ = false;
+  for (Table& t : tables_)
+    t.undo->setClean();
+  updateModified();
   return saved;
 }
 
@@ -108,18 +130,42 @@ ctab::Result<ctab::EncodedTable> EditorDocument::encodeExport(
 ctab::Status EditorDocument::importFrom(const QString& path, const ctab::LoadOptions& options) {
   auto loaded = ctab::loadTable(path.toStdString(), options);
   if (!loaded) return loaded.error();
-  importDocument(loaded.value(), QFileInfo(path).fileName());
-  return {};
+  return importDocument(loaded.value(), QFileInfo(path).fileName());
 }
 
-void EditorDocument::importDocument(const ctab::TableDocument& imported, const QString& fileName) {
-  const ctab::TableDocument* loaded = &imported;
+ctab::Status EditorDocument::importDocument(const ctab::TableDocument& imported,
+                                            const QString& fileName) {
   DocumentStep step;
-  step.changes = ctab::diff(doc_.table, loaded->table);
-  if (loaded->classes != doc_.classes) step.classes = std::make_pair(doc_.classes, loaded->classes);
+  if (tables_.size() > 1 && imported.classes != doc_.classes) {
+    // The tables share their classes: the file's cells come in under the set's
+    // classes of the same names.
+    std::vector<std::string> names, missing;
+    for (int i = 0; i < imported.classes.size(); ++i) {
+      const std::string& name = imported.classes.at(i).name;
+      names.push_back(name);
+      if (!doc_.classes.indexOf(name)) missing.push_back(name);
+    }
+    if (!missing.empty()) {
+      std::string list;
+      for (const std::string& m : missing)
+        list += (list.empty() ? "" : ", ") + m;
+      return ctab::Error{fileName.toStdString() + ": the set's tables have no class " + list +
+                         " (add it in the class editor first)"};
+    }
+    ctab::TableDocument translated{doc_.classes, ctab::ColorTable(), {}};
+    auto copied = ctab::copyClasses(translated, imported, names, ctab::ClassCopyMode::Replace);
+    if (!copied) return copied.error();
+    translated.table.apply(copied.value());
+    step.changes = ctab::diff(doc_.table, translated.table);
+  } else {
+    step.changes = ctab::diff(doc_.table, imported.table);
+    if (imported.classes != doc_.classes)
+      step.classes = std::make_pair(doc_.classes, imported.classes);
+  }
   // Imported cells are free cells: the import leaves CDT mode (undo brings it back).
   if (cdt_) step.setCdtChange(cdt_, DocumentStep::OptionalCdt{});
-  undo_.push(new TableEditCommand(this, std::move(step), tr("Import %1").arg(fileName)));
+  push(new TableEditCommand(this, table_().id, std::move(step), tr("Import %1").arg(fileName)));
+  return {};
 }
 
 namespace {
@@ -261,7 +307,7 @@ void EditorDocument::pushEdit(ctab::ChangeList changes, const QString& text, int
   if (changes.empty()) return;  // nothing changed: no empty step in the history
   DocumentStep step;
   step.changes = std::move(changes);
-  undo_.push(new TableEditCommand(this, std::move(step), text, stroke));
+  push(new TableEditCommand(this, table_().id, std::move(step), text, stroke));
 }
 
 int EditorDocument::pushCdtEdit(ctab::ColorDetectionTable next, const QString& text, int stroke) {
@@ -270,20 +316,34 @@ int EditorDocument::pushCdtEdit(ctab::ColorDetectionTable next, const QString& t
   step.changes = ctab::diff(doc_.table, next.rasterize());
   const int changed = static_cast<int>(step.changes.size());
   step.setCdtChange(cdt_, DocumentStep::OptionalCdt(std::move(next)));
-  undo_.push(new TableEditCommand(this, std::move(step), text, stroke));
+  push(new TableEditCommand(this, table_().id, std::move(step), text, stroke));
   return changed;
 }
 
 void EditorDocument::pushClassEdit(ctab::Result<ctab::ClassMapping> mapping, const QString& text) {
   if (!mapping) return;
   if (mapping->classes == doc_.classes) return;  // e.g. a name set to itself
-  DocumentStep step;
-  step.changes = ctab::remapChanges(doc_.table, mapping.value());
-  step.classes = std::make_pair(doc_.classes, mapping->classes);
-  if (cdt_)
-    step.setCdtChange(cdt_, DocumentStep::OptionalCdt(ctab::remapCdt(*cdt_, mapping.value())));
+  // Every table's step first (each from the classes as they are), then the pushes,
+  // each of which applies its step at once. The current table's goes last, so that
+  // its signals find every table in the new classes.
+  auto stepFor = [&](const ctab::ColorTable& cells,
+                     const std::optional<ctab::ColorDetectionTable>& cdt) {
+    DocumentStep step;
+    step.changes = ctab::remapChanges(cells, mapping.value());
+    step.classes = std::make_pair(doc_.classes, mapping->classes);
+    if (cdt)
+      step.setCdtChange(cdt, DocumentStep::OptionalCdt(ctab::remapCdt(*cdt, mapping.value())));
+    return step;
+  };
+  const int link = tables_.size() > 1 ? nextLink_++ : 0;
+  std::vector<std::pair<Table*, DocumentStep>> others;
+  for (Table& t : tables_)
+    if (&t != &table_()) others.emplace_back(&t, stepFor(t.cells, t.cdt));
+  DocumentStep step = stepFor(doc_.table, cdt_);
   step.mapping = std::move(mapping.value());
-  undo_.push(new TableEditCommand(this, std::move(step), text));
+  for (auto& [t, s] : others)
+    t->undo->push(new TableEditCommand(this, t->id, std::move(s), text, 0, link));
+  push(new TableEditCommand(this, table_().id, std::move(step), text, 0, link));
 }
 
 QString EditorDocument::className(int bit) const {
@@ -353,7 +413,7 @@ int EditorDocument::enterCdtMode() {
   step.changes = ctab::diff(doc_.table, cdt.rasterize());
   const int n = static_cast<int>(step.changes.size());
   step.setCdtChange(DocumentStep::OptionalCdt{}, DocumentStep::OptionalCdt(std::move(cdt)));
-  undo_.push(new TableEditCommand(this, std::move(step), tr("Switch to CDT mode")));
+  push(new TableEditCommand(this, table_().id, std::move(step), tr("Switch to CDT mode")));
   return n;
 }
 
@@ -361,7 +421,7 @@ void EditorDocument::leaveCdtMode() {
   if (!cdt_) return;
   DocumentStep step;  // the cells stay: they are the rasterization already
   step.setCdtChange(cdt_, DocumentStep::OptionalCdt{});
-  undo_.push(new TableEditCommand(this, std::move(step), tr("Switch to free painting")));
+  push(new TableEditCommand(this, table_().id, std::move(step), tr("Switch to free painting")));
 }
 
 void EditorDocument::setCdtRect(int stroke, int classIndex, int level,
@@ -374,14 +434,25 @@ void EditorDocument::setCdtRect(int stroke, int classIndex, int level,
 
 void EditorDocument::setMetadata(const ctab::Metadata& metadata) {
   if (metadata == doc_.metadata) return;
-  undo_.push(new MetadataCommand(this, doc_.metadata, metadata));
+  push(new MetadataCommand(this, table_().id, doc_.metadata, metadata));
 }
 
-void EditorDocument::applyFromCommand(const DocumentStep& step, bool forward) {
+void EditorDocument::applyFromCommand(int tableId, const DocumentStep& step, bool forward) {
+  if (step.classes) doc_.classes = forward ? step.classes->second : step.classes->first;
+  if (tableId != table_().id) {
+    // Another table's part of a linked step: its cells change, no view shows them.
+    Table* t = tableWithId(tableId);
+    if (!t) return;
+    if (step.cdtChanges) t->cdt = forward ? step.cdtAfter : step.cdtBefore;
+    if (forward)
+      t->cells.apply(step.changes);
+    else
+      t->cells.revert(step.changes);
+    return;
+  }
   // The whole state first, the signals after: no view sees cells of one class set
   // with the names of another.
   const bool wasCdt = cdt_.has_value();
-  if (step.classes) doc_.classes = forward ? step.classes->second : step.classes->first;
   if (step.cdtChanges) cdt_ = forward ? step.cdtAfter : step.cdtBefore;
   if (forward)
     doc_.table.apply(step.changes);
@@ -396,14 +467,18 @@ void EditorDocument::applyFromCommand(const DocumentStep& step, bool forward) {
   emit tableChanged();
 }
 
-void EditorDocument::recover(ctab::TableDocument content, const QString& path) {
-  reset(std::move(content), path);
-  // Recovered work is unsaved work: the stack stays dirty until the next save.
-  undo_.resetClean();
-  emit modifiedChanged(true);
+void EditorDocument::recover(ctab::TableSet set, const QString& path) {
+  resetSet(std::move(set), path);
+  // Recovered work is unsaved work: the document stays modified until the next save.
+  structureChanged_ = true;
+  updateModified();
 }
 
-void EditorDocument::setMetadataFromCommand(const ctab::Metadata& metadata) {
+void EditorDocument::setMetadataFromCommand(int tableId, const ctab::Metadata& metadata) {
+  if (tableId != table_().id) {
+    if (Table* t = tableWithId(tableId)) t->metadata = metadata;
+    return;
+  }
   doc_.metadata = metadata;
   emit metadataChanged();
 }

@@ -1,15 +1,21 @@
-// The open table: class set, cells, metadata, file path and undo history, and in
-// CDT mode the Colour Detection Table whose rasterization the cells always are. Every
-// change goes through the undo stack as a TableEditCommand; the stack's clean state
-// is the saved state. Views subscribe to the signals and never edit the table
-// themselves.
+// The open document: one table, or a .ctab's set of named tables (top and bottom
+// camera, per robot) sharing one class set. Each table has its own cells, metadata,
+// undo history and, in CDT mode, the Colour Detection Table whose rasterization its
+// cells always are; one of them is the current table, which every view shows and
+// every edit changes. Every change goes through the current table's undo stack as a
+// TableEditCommand; the stacks' clean states are the saved state. A class edit
+// changes every table (they share the classes): it is one linked step in each
+// table's history, undone and redone in all of them at once. Views subscribe to the
+// signals and never edit the table themselves.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include <QObject>
 #include <QString>
+#include <QStringList>
 #include <QUndoStack>
 
 #include "ctab/class_copy.h"
@@ -27,6 +33,7 @@ class EditorDocument : public QObject {
  public:
   explicit EditorDocument(QObject* parent = nullptr);
 
+  /// The current table as a document (the classes, its cells, its metadata).
   const ctab::TableDocument& content() const { return doc_; }
   const ctab::ColorTable& table() const { return doc_.table; }
   const ctab::ClassSet& classes() const { return doc_.classes; }
@@ -35,31 +42,72 @@ class EditorDocument : public QObject {
   const QString& path() const { return path_; }
   /// "default.ctab", or "Untitled" before the first save.
   QString displayName() const;
-  bool isModified() const { return !undo_.isClean(); }
-  QUndoStack* undoStack() { return &undo_; }
+  /// Unsaved work in any table, or tables added, renamed or removed since the save.
+  bool isModified() const { return modified_; }
+  /// The current table's history (each table has its own).
+  QUndoStack* undoStack() { return table_().undo.get(); }
 
-  /// Starts an empty table with the default classes (no undo history).
+  // Undo and redo of the current table. A linked step (a class edit, which changes
+  // every table) is undone only while it is the last step of every table, and then
+  // in all of them; otherwise the blocker says which table has later edits.
+  bool canUndo() const;
+  bool canRedo() const;
+  QString undoText() const;
+  QString redoText() const;
+  /// Why the next undo (redo) cannot be done now, "" when it can (or there is none).
+  QString undoBlocker() const;
+  QString redoBlocker() const;
+  void undo();
+  void redo();
+
+  /// Starts a document of one table (empty, with the default classes, unless given).
   void reset(ctab::TableDocument content = {}, const QString& path = QString());
-  /// A document recovered after a crash: as reset(), but unsaved until saved.
-  void recover(ctab::TableDocument content, const QString& path);
-  /// Opens a table file; on failure the current document stays as it was. A .ctab or
-  /// a .cdt becomes the document's file (a .cdt opens in CDT mode); other formats are
-  /// imported copies without a file.
+  /// Starts a document of a set's tables, the first current.
+  void resetSet(ctab::TableSet set, const QString& path);
+  /// A document recovered after a crash: as resetSet(), but unsaved until saved.
+  void recover(ctab::TableSet set, const QString& path);
+  /// Opens a table file; on failure the current document stays as it was. A .ctab
+  /// (every table of it) or a .cdt becomes the document's file (a .cdt opens in CDT
+  /// mode); other formats are imported copies without a file.
   ctab::Status open(const QString& path, const ctab::LoadOptions& options = {});
-  /// Saves to path (atomically) and makes it the document's file. A .cdt keeps the
-  /// rectangles and needs CDT mode (a free table would lose cells: export it instead).
+  /// Saves every table to path (atomically) and makes it the document's file. A .cdt
+  /// keeps the rectangles of a single table and needs CDT mode (a free table would
+  /// lose cells: export it instead).
   ctab::Result<ctab::SaveWarnings> saveAs(const QString& path);
-  /// Writes a copy in another format; the document's file and state stay.
+  /// Writes a copy of the current table in another format; the document's file and
+  /// state stay.
   ctab::Result<ctab::SaveWarnings> exportTo(const QString& path) const;
   /// The bytes exportTo() would write and its report, unwritten (to show first).
   ctab::Result<ctab::EncodedTable> encodeExport(const QString& path,
                                                 const ctab::SaveOptions& options) const;
-  /// How many tables the .ctab at path holds (0: none there, or not a .ctab).
-  static std::size_t tablesIn(const QString& path);
-  /// Replaces the cells (and classes) by a file's, as one undoable command.
+  /// Replaces the current table's cells (and, for a single table, the classes) by a
+  /// file's, as one undoable command.
   ctab::Status importFrom(const QString& path, const ctab::LoadOptions& options = {});
-  /// The same with a table already read (after the user saw its report).
-  void importDocument(const ctab::TableDocument& doc, const QString& fileName);
+  /// The same with a table already read (after the user saw its report). In a set the
+  /// classes stay the set's: the file's are matched by name, and one the set lacks is
+  /// refused by name.
+  ctab::Status importDocument(const ctab::TableDocument& doc, const QString& fileName);
+
+  // The tables. A document of one table may leave it unnamed; a set's are named.
+  int tableCount() const { return static_cast<int>(tables_.size()); }
+  int currentTable() const { return current_; }
+  /// "" for a document's one unnamed table.
+  QString tableName(int index) const;
+  QStringList tableNames() const;
+  /// An identity that stays while tables are added, renamed and removed (for what the
+  /// window keeps per table, as its frames).
+  int tableId(int index) const;
+  void setCurrentTable(int index);
+  /// Table `index` as a document: the shared classes, its cells and metadata.
+  ctab::TableDocument tableContent(int index) const;
+  /// Every table as the .ctab set Save writes.
+  ctab::TableSet contentSet() const;
+  /// Adds a table after the others (empty, or a copy of the current one's cells and
+  /// metadata) and makes it current. An unnamed single table is named "table1" first.
+  ctab::Status addTable(const QString& name, bool copyCurrent);
+  ctab::Status renameTable(int index, const QString& name);
+  /// Removes a table and its history (the last one stays).
+  ctab::Status removeTable(int index);
 
   /// A brush dab on colours of the image (stroke: see TableEditCommand).
   void paintColours(int stroke, const std::vector<ctab::Ycbcr>& colours, int radius,
@@ -76,7 +124,8 @@ class EditorDocument : public QObject {
   int shrinkClass(int bit);  ///< the core's erosion by one cell
   int clearClass(int bit);   ///< the class removed from every cell
   int clearAll();            ///< every cell none
-  /// Classes copied by name from another table (the core's copyClasses).
+  /// Classes copied by name from another table (the core's copyClasses): a file's, or
+  /// another table of this document's.
   ctab::Result<int> copyClassesFrom(const ctab::TableDocument& source, const QString& sourceName,
                                     const std::vector<std::string>& names,
                                     ctab::ClassCopyMode mode);
@@ -108,9 +157,10 @@ class EditorDocument : public QObject {
   /// One class's rectangle at a CDT level (a drag of an edge: stroke as for painting).
   void setCdtRect(int stroke, int classIndex, int level, std::optional<ctab::CdtRect> rect);
 
-  // For the commands only: the document's state as redo and undo leave it.
-  void applyFromCommand(const DocumentStep& step, bool forward);
-  void setMetadataFromCommand(const ctab::Metadata& metadata);
+  // For the commands only: a table's state as redo and undo leave it (tableId as
+  // tableId() gives it).
+  void applyFromCommand(int tableId, const DocumentStep& step, bool forward);
+  void setMetadataFromCommand(int tableId, const ctab::Metadata& metadata);
 
  signals:
   void tableChanged();
@@ -123,10 +173,36 @@ class EditorDocument : public QObject {
   void metadataChanged();
   /// A new, opened or saved-as document: path, history and everything else new.
   void documentReset();
+  /// Tables added, renamed or removed.
+  void tablesChanged();
+  /// Another table is current: its cells, metadata, mode and history are shown.
+  void currentTableChanged(int index);
+  /// What undo and redo would do (or why not) may have changed.
+  void undoStateChanged();
   void pathChanged();
   void modifiedChanged(bool modified);
 
  private:
+  struct Table {
+    int id = 0;
+    std::string name;
+    // The current table's cells, metadata and CDT live in doc_ and cdt_; these hold
+    // the others'.
+    ctab::ColorTable cells;
+    ctab::Metadata metadata;
+    std::optional<ctab::ColorDetectionTable> cdt;
+    std::unique_ptr<QUndoStack> undo;
+  };
+  Table& table_() { return tables_[static_cast<std::size_t>(current_)]; }
+  const Table& table_() const { return tables_[static_cast<std::size_t>(current_)]; }
+  Table* tableWithId(int id);
+  Table makeTable(std::string name);
+  void push(QUndoCommand* command) { table_().undo->push(command); }
+  void updateModified();
+  void markStructureChanged();
+  // The tables that a linked step at the current table's undo (redo) end needs at
+  // theirs, and the first that has another step there.
+  QString linkBlocker(bool undoing) const;
   void pushEdit(ctab::ChangeList changes, const QString& text, int stroke);
   void pushClassEdit(ctab::Result<ctab::ClassMapping> mapping, const QString& text);
   /// The step from the current CDT to `next`; returns the cells its rasterization
@@ -136,7 +212,14 @@ class EditorDocument : public QObject {
   ctab::TableDocument doc_;
   std::optional<ctab::ColorDetectionTable> cdt_;
   QString path_;
-  QUndoStack undo_;
+  /// The set's own metadata (what its tables share); each table's overlays it.
+  ctab::Metadata setMetadata_;
+  std::vector<Table> tables_;
+  int current_ = 0;
+  int nextTableId_ = 1;
+  int nextLink_ = 1;
+  bool structureChanged_ = false;
+  bool modified_ = false;
 };
 
 /// Text for a paint operation as the user sees it in the undo history.

@@ -1,8 +1,9 @@
 #include "document/frame_library.h"
 
+#include <algorithm>
+
 #include <QDir>
 #include <QFileInfo>
-#include <algorithm>
 
 namespace studio {
 namespace {
@@ -38,6 +39,7 @@ int FrameLibrary::open(const QStringList& paths) {
   const std::size_t problemsBefore = problems_.size();
   for (const QString& path : paths) {
     const QFileInfo info(path);
+    if (info.exists()) opened_ << info.absoluteFilePath();
     if (info.isDir()) {
       QStringList names = QDir(path).entryList(QDir::Files, QDir::Name);
       for (const QString& name : names)
@@ -93,10 +95,33 @@ void FrameLibrary::clear() {
   frames_.clear();
   problems_.clear();
   folderFormats_.clear();
+  opened_.clear();
   current_ = -1;
   emit framesChanged();
   emit problemsChanged();
   emit currentChanged(-1);
+}
+
+FrameLibrary::Contents FrameLibrary::take() {
+  Contents out{std::move(frames_), std::move(problems_), current_, std::move(opened_)};
+  frames_.clear();
+  problems_.clear();
+  opened_.clear();
+  current_ = -1;
+  emit framesChanged();
+  emit problemsChanged();
+  emit currentChanged(-1);
+  return out;
+}
+
+void FrameLibrary::restore(Contents contents) {
+  frames_ = std::move(contents.frames);
+  problems_ = std::move(contents.problems);
+  current_ = frames_.empty() ? -1 : std::clamp(contents.current, 0, count() - 1);
+  opened_ = std::move(contents.opened);
+  emit framesChanged();
+  emit problemsChanged();
+  emit currentChanged(current_);
 }
 
 void FrameLibrary::setCurrentIndex(int index) {

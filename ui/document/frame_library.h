@@ -4,14 +4,15 @@
 // its RGB conversion.
 #pragma once
 
-#include <QImage>
-#include <QObject>
-#include <QString>
-#include <QStringList>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
+
+#include <QImage>
+#include <QObject>
+#include <QString>
+#include <QStringList>
 
 #include "ctab/image_io.h"
 
@@ -52,6 +53,21 @@ class FrameLibrary : public QObject {
   int open(const QStringList& paths);
   void clear();
 
+  /// What is open: the frames, the problems and the current frame.
+  struct Contents {
+    std::vector<std::unique_ptr<Frame>> frames;
+    std::vector<FrameProblem> problems;
+    int current = -1;
+    QStringList opened;
+  };
+  /// Moves out what is open (the library is left empty) and back, so that each
+  /// table of a document keeps its own frames without reading them again. The raw
+  /// layouts asked per folder stay.
+  Contents take();
+  void restore(Contents contents);
+  /// The files and folders opened since the last clear (to open them again later).
+  const QStringList& opened() const { return opened_; }
+
   int count() const { return static_cast<int>(frames_.size()); }
   const Frame& at(int index) const { return *frames_.at(static_cast<std::size_t>(index)); }
   /// -1 when there are no frames.
@@ -82,6 +98,7 @@ class FrameLibrary : public QObject {
   int current_ = -1;
   RawFormatProvider rawFormat_;
   std::vector<std::pair<QString, std::optional<RawFrameFormat>>> folderFormats_;
+  QStringList opened_;
 };
 
 /// A raw frame layout as the command line and settings spell it: a format name

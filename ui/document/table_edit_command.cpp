@@ -4,18 +4,23 @@
 
 namespace studio {
 
-TableEditCommand::TableEditCommand(EditorDocument* document, DocumentStep step, const QString& text,
-                                   int stroke)
-    : document_(document), step_(std::move(step)), stroke_(stroke) {
+TableEditCommand::TableEditCommand(EditorDocument* document, int tableId, DocumentStep step,
+                                   const QString& text, int stroke, int link)
+    : document_(document), tableId_(tableId), step_(std::move(step)), stroke_(stroke), link_(link) {
   setText(text);
 }
 
 void TableEditCommand::redo() {
-  document_->applyFromCommand(step_, true);
+  document_->applyFromCommand(tableId_, step_, true);
 }
 
 void TableEditCommand::undo() {
-  document_->applyFromCommand(step_, false);
+  document_->applyFromCommand(tableId_, step_, false);
+}
+
+int linkOf(const QUndoCommand* command) {
+  const auto* edit = dynamic_cast<const TableEditCommand*>(command);
+  return edit ? edit->link() : 0;
 }
 
 bool TableEditCommand::mergeWith(const QUndoCommand* other) {
@@ -49,18 +54,18 @@ ctab::ChangeList composeChanges(const ctab::ChangeList& first, const ctab::Chang
   return out;
 }
 
-MetadataCommand::MetadataCommand(EditorDocument* document, ctab::Metadata before,
+MetadataCommand::MetadataCommand(EditorDocument* document, int tableId, ctab::Metadata before,
                                  ctab::Metadata after)
-    : document_(document), before_(std::move(before)), after_(std::move(after)) {
+    : document_(document), tableId_(tableId), before_(std::move(before)), after_(std::move(after)) {
   setText(QObject::tr("Edit metadata"));
 }
 
 void MetadataCommand::redo() {
-  document_->setMetadataFromCommand(after_);
+  document_->setMetadataFromCommand(tableId_, after_);
 }
 
 void MetadataCommand::undo() {
-  document_->setMetadataFromCommand(before_);
+  document_->setMetadataFromCommand(tableId_, before_);
 }
 
 }  // namespace studio

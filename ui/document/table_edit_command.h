@@ -2,7 +2,8 @@
 // core's ChangeList), and where the edit needs them the class set and the Colour
 // Detection Table before and after. The dabs of one brush stroke (or one drag of a
 // rectangle's edge) share a stroke number and merge into one command, so one stroke
-// is one undo.
+// is one undo. A command belongs to one table of the document; a class edit, which
+// changes every table, is one command per table sharing a link number.
 #pragma once
 
 #include <optional>
@@ -41,8 +42,9 @@ struct DocumentStep {
 class TableEditCommand : public QUndoCommand {
  public:
   /// @param stroke 0 for a command of its own; equal non-zero strokes merge.
-  TableEditCommand(EditorDocument* document, DocumentStep step, const QString& text,
-                   int stroke = 0);
+  /// @param link 0, or the number the commands of one edit of every table share.
+  TableEditCommand(EditorDocument* document, int tableId, DocumentStep step, const QString& text,
+                   int stroke = 0, int link = 0);
 
   void redo() override;
   void undo() override;
@@ -50,23 +52,31 @@ class TableEditCommand : public QUndoCommand {
   bool mergeWith(const QUndoCommand* other) override;
 
   const DocumentStep& step() const { return step_; }
+  int link() const { return link_; }
 
  private:
   static constexpr int kStrokeId = 0x57e0;
   EditorDocument* document_;
+  int tableId_;
   DocumentStep step_;
   int stroke_;
+  int link_;
 };
+
+/// The link number of a command of a document's stack (0: none, or not ours).
+int linkOf(const QUndoCommand* command);
 
 /// Metadata edits are undoable too, so that the saved state follows the undo stack.
 class MetadataCommand : public QUndoCommand {
  public:
-  MetadataCommand(EditorDocument* document, ctab::Metadata before, ctab::Metadata after);
+  MetadataCommand(EditorDocument* document, int tableId, ctab::Metadata before,
+                  ctab::Metadata after);
   void redo() override;
   void undo() override;
 
  private:
   EditorDocument* document_;
+  int tableId_;
   ctab::Metadata before_, after_;
 };
 
