@@ -12,6 +12,7 @@
 #include "ctab/class_edit.h"
 #include "ctab/table_io.h"
 
+#include "dialogs/conversion_dialog.h"
 #include "document/frame_library.h"
 #include "views/image_view_area.h"
 
@@ -105,10 +106,11 @@ class MainWindow : public QMainWindow {
   void exportTable();
   // Reads another format into the document, after the user accepted its report.
   void importTableFile(const QString& path, const std::string& format);
-  // Whether the user accepts the cells a lossy conversion's policies decided (true at
-  // once when none did).
-  bool confirmConversion(const QString& title, const QString& path,
-                         const ctab::ConversionReport& report);
+  // The policies the user chooses for a lossy conversion, seeing the cells each
+  // decides (the defaults at once when none did); nullopt when cancelled.
+  std::optional<ConversionPolicies> chooseConversion(const QString& title, const QString& path,
+                                                     const ctab::ConversionReport& report,
+                                                     const ConversionDialog::Rerun& rerun);
   void editMetadata();
   void copyClassesDialog();
   void compareDialog();

@@ -68,6 +68,16 @@ std::string forcedFormat(const QString& selectedFilter, const QString& path) {
     if (shared && MainWindow::tr(f.filter) == selectedFilter) return f.format;
   return "";
 }
+// The conversion dialog's rerun of a conversion that fills a report: the report, or
+// why the conversion fails with those policies.
+template <typename Convert>
+ConversionDialog::Rerun rerunOf(Convert convert) {
+  return [convert](const ConversionPolicies& policies) -> ctab::Result<ctab::ConversionReport> {
+    ctab::ConversionReport report;
+    if (auto converted = convert(policies, &report); !converted) return converted.error();
+    return report;
+  };
+}
 }  // namespace
 
 void MainWindow::showError(const QString& message) {
@@ -175,19 +185,14 @@ void MainWindow::importTable() {
   importTableFile(path, forcedFormat(selected, path));
 }
 
-bool MainWindow::confirmConversion(const QString& title, const QString& path,
-                                   const ctab::ConversionReport& report) {
-  if (report.decided.empty()) return true;
-  QMessageBox box(QMessageBox::Question, title,
-                  tr("%1 cannot be converted exactly: %2.")
-                      .arg(QFileInfo(path).fileName(), QString::fromStdString(report.policyLine())),
-                  QMessageBox::Ok | QMessageBox::Cancel, this);
-  box.setObjectName("conversionReportBox");
-  box.setInformativeText(
-      tr("The defaults decided them (union of 128-level cells, the table's class order for "
-         "ambiguous sets, majority of Y levels); ctab convert offers the other policies."));
-  box.button(QMessageBox::Ok)->setText(title);
-  return box.exec() == QMessageBox::Ok;
+std::optional<ConversionPolicies> MainWindow::chooseConversion(
+    const QString& title, const QString& path, const ctab::ConversionReport& report,
+    const ConversionDialog::Rerun& rerun) {
+  if (report.decided.empty()) return ConversionPolicies{};  // exact: nothing to ask
+  ConversionDialog dialog(title, QFileInfo(path).fileName(), report, document_->classes(), rerun,
+                          this);
+  if (dialog.exec() != QDialog::Accepted) return std::nullopt;
+  return dialog.policies();
 }
 
 void MainWindow::importTableFile(const QString& path, const std::string& format) {
@@ -212,14 +217,26 @@ void MainWindow::importTableFile(const QString& path, const std::string& format)
     }
     options.classes = classes.value();
   }
+  // Read with the default policies; again with the user's while they choose.
+  auto read = [path, options](const ConversionPolicies& policies, ctab::ConversionReport* report) {
+    ctab::LoadOptions withPolicies = options;
+    policies.applyTo(withPolicies.import);
+    withPolicies.report = report;
+    return ctab::loadTable(path.toStdString(), withPolicies);
+  };
   ctab::ConversionReport report;
-  options.report = &report;
-  auto loaded = ctab::loadTable(path.toStdString(), options);
+  auto loaded = read(ConversionPolicies{}, &report);
   if (!loaded) {
     showError(QString::fromStdString(loaded.error().message));
     return;
   }
-  if (!confirmConversion(tr("Import"), path, report)) return;
+  const auto policies = chooseConversion(tr("Import"), path, report, rerunOf(read));
+  if (!policies) return;
+  if (!report.decided.empty()) loaded = read(*policies, nullptr);
+  if (!loaded) {
+    showError(QString::fromStdString(loaded.error().message));
+    return;
+  }
   const ctab::Status imported =
       document_->importDocument(loaded.value(), QFileInfo(path).fileName());
   if (!imported) {
@@ -234,16 +251,28 @@ void MainWindow::exportTable() {
   const QString path = QFileDialog::getSaveFileName(this, tr("Export table"), QString(),
                                                     foreignFilters(), &selected);
   if (path.isEmpty()) return;
+  const std::string format = forcedFormat(selected, path);
+  auto encode = [this, path, format](const ConversionPolicies& policies,
+                                     ctab::ConversionReport* report) {
+    ctab::SaveOptions options;
+    options.format = format;
+    options.report = report;
+    policies.applyTo(options.exportOptions);
+    return document_->encodeExport(path, options);
+  };
   ctab::ConversionReport report;
-  ctab::SaveOptions options;
-  options.format = forcedFormat(selected, path);
-  options.report = &report;
-  const auto encoded = document_->encodeExport(path, options);
+  auto encoded = encode(ConversionPolicies{}, &report);
   if (!encoded) {
     showError(QString::fromStdString(encoded.error().message));
     return;
   }
-  if (!confirmConversion(tr("Export"), path, report)) return;
+  const auto policies = chooseConversion(tr("Export"), path, report, rerunOf(encode));
+  if (!policies) return;
+  if (!report.decided.empty()) encoded = encode(*policies, nullptr);
+  if (!encoded) {
+    showError(QString::fromStdString(encoded.error().message));
+    return;
+  }
   if (ctab::Status written = ctab::writeFileAtomically(path.toStdString(), encoded->bytes);
       !written) {
     showError(QString::fromStdString(written.error().message));

@@ -4,6 +4,7 @@
 // and undoable metadata.
 #include <random>
 
+#include <QComboBox>
 #include <QDialogButtonBox>
 #include <QFile>
 #include <QFileDialog>
@@ -313,8 +314,9 @@ class TestEditorWindow : public QObject {
              std::uint32_t(ctab::kTableCells));
   }
 
-  // Another team's format through the dialogs: the policies' report is shown before
-  // anything is written, Cancel writes nothing, and the file reads back.
+  // Another team's format through the dialogs: the policies and what they decide are
+  // shown before anything is written, Cancel writes nothing, a policy chosen there is
+  // the one the file is written with, and the file reads back.
   void exportToAnotherTeamsFormatShowsTheReportFirst() {
     ctab::TableDocument doc{
         ctab::ClassSet::fromNames({"orange", "red", "yellow"}).value(), ctab::ColorTable(), {}};
@@ -331,9 +333,11 @@ class TestEditorWindow : public QObject {
       QVERIFY(dialog);
       answerNextDialog(
           [&](QWidget* box) {
-            QCOMPARE(box->objectName(), QString("conversionReportBox"));
-            shown = qobject_cast<QMessageBox*>(box)->text();
-            qobject_cast<QMessageBox*>(box)->button(QMessageBox::Cancel)->click();
+            QCOMPARE(box->objectName(), QString("conversionDialog"));
+            shown = box->findChild<QLabel*>("conversionReport")->text();
+            QVERIFY(box->findChild<QListWidget*>("priorityList"));
+            QVERIFY(!box->findChild<QComboBox*>("yMergePolicy"));  // only what NUbots needs
+            box->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Cancel)->click();
           },
           dialog);
       acceptFileDialog(dialog, lut);
@@ -349,9 +353,16 @@ class TestEditorWindow : public QObject {
       QVERIFY(dialog);
       answerNextDialog(
           [](QWidget* box) {
-            auto* question = qobject_cast<QMessageBox*>(box);
-            QVERIFY(question);
-            question->button(QMessageBox::Ok)->click();
+            // Yellow before red: the red|yellow cell goes to yellow.
+            auto* priority = box->findChild<QListWidget*>("priorityList");
+            QVERIFY(priority);
+            QCOMPARE(priority->item(2)->text(), QString("yellow"));
+            priority->model()->moveRow(QModelIndex(), 2, QModelIndex(), 0);
+            QCOMPARE(priority->item(0)->text(), QString("yellow"));
+            auto* report = box->findChild<QLabel*>("conversionReport");
+            report->clear();
+            QTRY_VERIFY(report->text().contains("--priority decided 1 cell"));
+            box->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
           },
           dialog);
       acceptFileDialog(dialog, lut);
@@ -362,7 +373,8 @@ class TestEditorWindow : public QObject {
     QVERIFY2(back.ok(), back.ok() ? "" : back.error().message.c_str());
     QCOMPARE(QString::fromStdString(back->classes.describe(back->table.cell(1))),
              QString("pink|orange"));
-    QCOMPARE(QString::fromStdString(back->classes.describe(back->table.cell(3))), QString("pink"));
+    QCOMPARE(QString::fromStdString(back->classes.describe(back->table.cell(3))),
+             QString("yellow"));
 
     // Imported through the dialog: exact, so no question; one undo step.
     window_->activateWindow();
@@ -372,6 +384,47 @@ class TestEditorWindow : public QObject {
     pressKey(window_.get(), Qt::Key_I, Qt::ControlModifier);
     QVERIFY(window_->document()->table() == back->table);
     QVERIFY(window_->document()->classes() == back->classes);
+  }
+
+  // A 128-level table through Import: the merge policy is chosen in the question,
+  // the count follows the choice, and the import uses it.
+  void importChoosesTheMergePolicy() {
+    // NUbots' 2 MiB .lut: of the 8 sub-cells of our cell (Y 100, Cb 120, Cr 200), five
+    // orange (6) and three yellow (8).
+    QByteArray lut(2097152, 0);
+    const int subs[] = {826980, 826981, 827108, 827109, 843364, 843365, 843492, 843493};
+    for (int i = 0; i < 8; ++i)
+      lut[subs[i]] = char(i < 5 ? 6 : 8);
+    const QString path = dir_.filePath("disagree.lut");
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write(lut);
+    file.close();
+    const std::uint32_t cell = ctab::cellIndex(100, 120, 200);
+    const ctab::ColorTable before = window_->document()->table();
+    answerNextDialog([&](QWidget* modal) {
+      auto* dialog = qobject_cast<QFileDialog*>(modal);
+      QVERIFY(dialog);
+      answerNextDialog(
+          [](QWidget* box) {
+            QCOMPARE(box->objectName(), QString("conversionDialog"));
+            auto* merge = box->findChild<QComboBox*>("mergePolicy");
+            QVERIFY(merge);
+            QVERIFY(!box->findChild<QListWidget*>("priorityList"));
+            auto* report = box->findChild<QLabel*>("conversionReport");
+            QVERIFY(report->text().contains("--merge union decided 1 cell"));
+            merge->setCurrentIndex(1);
+            QTRY_VERIFY(report->text().contains("--merge majority decided 1 cell"));
+            box->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+          },
+          dialog);
+      acceptFileDialog(dialog, path);
+    });
+    pressKey(window_.get(), Qt::Key_I, Qt::ControlModifier);
+    QVERIFY(window_->document()->table() != before);
+    QCOMPARE(QString::fromStdString(
+                 window_->document()->classes().describe(window_->document()->table().cell(cell))),
+             QString("orange"));
   }
 
   void metadataEditsAreUndoable() {

@@ -1,0 +1,131 @@
+#include "dialogs/conversion_dialog.h"
+
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QFormLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QPushButton>
+#include <QTimer>
+#include <QVBoxLayout>
+
+namespace studio {
+
+void ConversionPolicies::applyTo(ctab::ExportOptions& options) const {
+  options.yMerge = yMerge;
+  options.ambiguous = ambiguous;
+  options.priority = priority;
+}
+
+namespace {
+bool decided(const ctab::ConversionReport& report, const std::string& prefix) {
+  for (const auto& d : report.decided)
+    if (d.policy.rfind(prefix, 0) == 0) return true;
+  return false;
+}
+}  // namespace
+
+ConversionDialog::ConversionDialog(const QString& title, const QString& fileName,
+                                   const ctab::ConversionReport& first,
+                                   const ctab::ClassSet& classes, Rerun rerun, QWidget* parent)
+    : QDialog(parent),
+      rerun_(std::move(rerun)),
+      fileName_(fileName),
+      report_(new QLabel(this)),
+      buttons_(new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this)) {
+  setObjectName("conversionDialog");
+  setWindowTitle(title);
+  auto* layout = new QVBoxLayout(this);
+  auto* intro =
+      new QLabel(tr("%1 cannot be converted exactly. Choose how the cells it cannot hold are "
+                    "decided (the same policies as ctab convert's flags):")
+                     .arg(fileName),
+                 this);
+  intro->setWordWrap(true);
+  layout->addWidget(intro);
+  auto* form = new QFormLayout;
+  layout->addLayout(form);
+  auto schedule = [this] { QTimer::singleShot(0, this, &ConversionDialog::rerun); };
+
+  if (decided(first, "--merge")) {
+    merge_ = new QComboBox(this);
+    merge_->setObjectName("mergePolicy");
+    merge_->addItem(tr("union: every class kept, disagreement ambiguous"));
+    merge_->addItem(tr("majority: the most frequent value"));
+    merge_->setToolTip(
+        tr("How the 8 cells of the 128-level grid in one of ours become one "
+           "(--merge union|majority)"));
+    form->addRow(tr("128-level cells"), merge_);
+    connect(merge_, qOverload<int>(&QComboBox::currentIndexChanged), this, schedule);
+  }
+  if (decided(first, "--y-merge")) {
+    yMerge_ = new QComboBox(this);
+    yMerge_->setObjectName("yMergePolicy");
+    yMerge_->addItem(tr("majority: the most frequent value"));
+    yMerge_->addItem(tr("priority: the first class of the priority list present"));
+    yMerge_->addItem(tr("any: a class in any of the levels survives"));
+    yMerge_->setToolTip(
+        tr("How our Y levels become one of the format's (--y-merge majority|priority|any)"));
+    form->addRow(tr("Y levels"), yMerge_);
+    connect(yMerge_, qOverload<int>(&QComboBox::currentIndexChanged), this, schedule);
+  }
+  const bool priority =
+      decided(first, "--priority") || decided(first, "--ambiguous") || yMerge_ != nullptr;
+  if (priority) {
+    if (decided(first, "--priority") || decided(first, "--ambiguous")) {
+      ambiguous_ = new QComboBox(this);
+      ambiguous_->setObjectName("ambiguousPolicy");
+      ambiguous_->addItem(tr("its member first in the priority list"));
+      ambiguous_->addItem(tr("none: the cell is left empty"));
+      ambiguous_->setToolTip(
+          tr("What an ambiguous cell the format cannot store becomes "
+             "(--priority / --ambiguous none)"));
+      form->addRow(tr("Ambiguous cells"), ambiguous_);
+      connect(ambiguous_, qOverload<int>(&QComboBox::currentIndexChanged), this, schedule);
+    }
+    priority_ = new QListWidget(this);
+    priority_->setObjectName("priorityList");
+    priority_->setDragDropMode(QAbstractItemView::InternalMove);
+    priority_->setToolTip(tr("Highest priority first: drag a class to move it (--priority)"));
+    for (int i = 0; i < classes.size(); ++i)
+      priority_->addItem(QString::fromStdString(classes.at(i).name));
+    priority_->setMaximumHeight(priority_->sizeHintForRow(0) * (classes.size() + 1));
+    form->addRow(tr("Priority"), priority_);
+    QAbstractItemModel* model = priority_->model();
+    connect(model, &QAbstractItemModel::rowsMoved, this, schedule);
+    connect(model, &QAbstractItemModel::rowsInserted, this, schedule);
+    connect(model, &QAbstractItemModel::layoutChanged, this, schedule);
+  }
+  report_->setObjectName("conversionReport");
+  report_->setWordWrap(true);
+  report_->setTextFormat(Qt::PlainText);
+  layout->addWidget(report_);
+  buttons_->button(QDialogButtonBox::Ok)->setText(title);
+  connect(buttons_, &QDialogButtonBox::accepted, this, &QDialog::accept);
+  connect(buttons_, &QDialogButtonBox::rejected, this, &QDialog::reject);
+  layout->addWidget(buttons_);
+  report_->setText(QString::fromStdString(first.policyLine()) + '.');
+}
+
+void ConversionDialog::rerun() {
+  // Each combo box lists its policies in the order of the core's enum.
+  if (merge_) policies_.merge = static_cast<ctab::MergePolicy>(merge_->currentIndex());
+  if (yMerge_) policies_.yMerge = static_cast<ctab::YMergePolicy>(yMerge_->currentIndex());
+  if (ambiguous_)
+    policies_.ambiguous = static_cast<ctab::AmbiguousPolicy>(ambiguous_->currentIndex());
+  policies_.priority.clear();
+  if (priority_)
+    for (int i = 0; i < priority_->count(); ++i)
+      policies_.priority.push_back(priority_->item(i)->text().toStdString());
+  const auto report = rerun_(policies_);
+  buttons_->button(QDialogButtonBox::Ok)->setEnabled(report.ok());
+  if (!report) {
+    report_->setText(QString::fromStdString(report.error().message));
+    return;
+  }
+  const std::string line = report->policyLine();
+  report_->setText(line.empty() ? tr("Exact: no cell needs a policy.")
+                                : QString::fromStdString(line) + '.');
+}
+
+}  // namespace studio
