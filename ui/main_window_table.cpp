@@ -68,7 +68,9 @@ void MainWindow::setCdtMode(bool on) {
     statusBar()->showMessage(tr("Free painting: the rectangles' cells stay as they are"), 6000);
     return;
   }
-  const int changes = document_->cdtConversionChanges();
+  // Converted once: the count asked about is the step taken.
+  EditorDocument::CdtConversion conversion = document_->cdtConversion();
+  const int changes = static_cast<int>(conversion.changes.size());
   if (changes > 0) {
     // fromTable covers every class's cells of a level with one rectangle: it can
     // only add cells, and the user should know how many before it happens.
@@ -86,7 +88,7 @@ void MainWindow::setCdtMode(bool on) {
       return;
     }
   }
-  const int n = document_->enterCdtMode();
+  const int n = document_->enterCdtMode(std::move(conversion));
   statusBar()->showMessage(tr("CDT mode: %n cell(s) changed by the conversion", "", n), 6000);
 }
 

@@ -83,8 +83,7 @@ int runConvert(const ConvertOptions& options) {
     if (!saved) return fail(saved.error().message);
     return kExitOk;
   }
-  load->table = options.table;
-  auto doc = loadTable(options.input, load.value());
+  auto doc = tableNamed(set.value(), options.table, options.input);
   if (!doc) return fail(doc.error().message);
   if (options.table.empty() && set->tables.size() > 1)
     warn(options.input + " holds " + std::to_string(set->tables.size()) + " tables (" +

@@ -89,8 +89,7 @@ Command addInfoCommand(CLI::App& app) {
             load->formatRead = &format;
             auto set = loadTableSet(options->file, load.value());
             if (!set) return fail(set.error().message);
-            load->table = options->table;
-            auto doc = loadTable(options->file, load.value());
+            auto doc = tableNamed(set.value(), options->table, options->file);
             if (!doc) return fail(doc.error().message);
             const TableStats stats = computeStats(doc->table);
             if (options->json)

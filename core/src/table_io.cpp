@@ -153,12 +153,7 @@ Result<TableDocument> decodeByFormat(const FileFormat& format, const std::string
     case TableFormat::Ctab: {
       auto set = decodeCtabSet(bytes, path);
       if (!set) return set.error();
-      if (options.table.empty()) return documentOf(set.value(), 0);
-      const auto index = set->indexOf(options.table);
-      if (!index)
-        return fileError(path,
-                         "has no table '" + options.table + "' (its tables: " + set->names() + ")");
-      return documentOf(set.value(), *index);
+      return tableNamed(set.value(), options.table, path);
     }
     case TableFormat::C64:
       return decodeC64(bytes, path, options.classes ? &*options.classes : nullptr, options.import,
@@ -270,18 +265,39 @@ Result<SaveWarnings> saveTable(const std::string& path, const TableDocument& doc
 
 Result<TableSet> loadTableSet(const std::string& path, const LoadOptions& options) {
   const auto format = resolveFormat(path, options.format);
-  if (format && format->kind == TableFormat::Ctab && !options.classes) {
+  if (format && format->kind == TableFormat::Ctab) {
     // Read once, as the set it is (loadTable() would decode it to pick one table).
     auto bytes = readFileBytes(path);
     if (!bytes) return bytes.error();
     if (options.formatRead) *options.formatRead = format.value();
-    return decodeCtabSet(bytes.value(), path);
+    auto set = decodeCtabSet(bytes.value(), path);
+    if (!set || !options.classes) return set;
+    // The given names replace the file's own, as loadTable() does for one table.
+    set->classes = *options.classes;
+    for (std::size_t i = 0; i < set->tables.size(); ++i)
+      if (const ClassBits unknown = unknownBits(documentOf(set.value(), i)))
+        return fileError(path, "cells use class bits " + set->classes.describe(unknown) +
+                                   " but only " + std::to_string(set->classes.size()) +
+                                   " classes are named");
+    return set;
   }
   LoadOptions first = options;
   first.table.clear();
   auto doc = loadTable(path, first);
   if (!doc) return doc.error();
   return setOf(doc.value());
+}
+
+Result<TableDocument> tableNamed(const TableSet& set, const std::string& name,
+                                 const std::string& path) {
+  if (set.tables.empty()) return fileError(path, "holds no table");
+  if (name.empty()) return documentOf(set, 0);
+  if (set.tables.size() == 1 && set.tables[0].name.empty())
+    return fileError(path, "holds one table; a table name (" + name + ") picks one of a .ctab's");
+  const auto index = set.indexOf(name);
+  if (!index)
+    return fileError(path, "has no table '" + name + "' (its tables: " + set.names() + ")");
+  return documentOf(set, *index);
 }
 
 Result<SaveWarnings> saveTableSet(const std::string& path, const TableSet& set,

@@ -3,6 +3,7 @@
 
 #include "ctab/formats/c64_format.h"
 #include "ctab/formats/ctab_format.h"
+#include "ctab/table_io.h"
 
 #include "test_support.h"
 
@@ -246,6 +247,44 @@ TEST(CtabFormat, BadTableSetsAreRefusedWithOneLine) {
   EXPECT_NE(bits.error().message.find("cells of table bottom-night use class bits"),
             std::string::npos)
       << bits.error().message;
+}
+
+// What ctab info, convert and segment pick with --table: one table of a set by name,
+// the first without one, and a one-line error naming the file otherwise.
+TEST(CtabFormat, ATableOfASetIsPickedByName) {
+  test::ScratchDir dir;
+  const TableSet set = topAndBottom();
+  const std::string robot = dir.file("robot.ctab");
+  ASSERT_TRUE(saveTableSet(robot, set).ok());
+  auto read = loadTableSet(robot);
+  ASSERT_TRUE(read.ok()) << read.error().message;
+  EXPECT_EQ(tableNamed(read.value(), "", robot)->table, set.tables[0].table);
+  EXPECT_EQ(tableNamed(read.value(), "bottom", robot)->table, set.tables[1].table);
+  // loadTable() picks the same table.
+  LoadOptions bottom;
+  bottom.table = "bottom";
+  EXPECT_EQ(loadTable(robot, bottom)->table, set.tables[1].table);
+  const auto missing = tableNamed(read.value(), "side", robot);
+  ASSERT_FALSE(missing.ok());
+  EXPECT_EQ(missing.error().message,
+            robot + ": has no table 'side' (its tables: top, bottom, bottom-night)");
+  const auto single = tableNamed(setOf(documentOf(set, 0)), "top", "one.c64");
+  ASSERT_FALSE(single.ok());
+  EXPECT_EQ(single.error().message,
+            "one.c64: holds one table; a table name (top) picks one of a .ctab's");
+  // Class names given for a set name every table's bits, or the set is refused.
+  LoadOptions renamed;
+  renamed.classes = ClassSet::fromList("a,b,c,d,e,f,g").value();
+  auto relabelled = loadTableSet(robot, renamed);
+  ASSERT_TRUE(relabelled.ok()) << relabelled.error().message;
+  EXPECT_EQ(relabelled->classes.at(0).name, "a");
+  EXPECT_EQ(relabelled->tables.size(), 3u);
+  LoadOptions tooFew;
+  tooFew.classes = ClassSet::fromList("a").value();
+  const auto refused = loadTableSet(robot, tooFew);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find(robot + ": cells use class bits"), std::string::npos)
+      << refused.error().message;
 }
 
 }  // namespace

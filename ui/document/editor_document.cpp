@@ -400,19 +400,19 @@ int EditorDocument::cellsWithClass(int bit) const {
   return static_cast<int>(stats.exact[b] + stats.inAmbiguous[b]);
 }
 
-int EditorDocument::cdtConversionChanges() const {
-  if (cdt_) return 0;
-  const auto cdt = ctab::ColorDetectionTable::fromTable(doc_.table, doc_.classes);
-  return static_cast<int>(ctab::diff(doc_.table, cdt.rasterize()).size());
+EditorDocument::CdtConversion EditorDocument::cdtConversion() const {
+  auto cdt = ctab::ColorDetectionTable::fromTable(doc_.table, doc_.classes);
+  ctab::ChangeList changes = ctab::diff(doc_.table, cdt.rasterize());
+  return CdtConversion{std::move(cdt), std::move(changes)};
 }
 
-int EditorDocument::enterCdtMode() {
+int EditorDocument::enterCdtMode(CdtConversion conversion) {
   if (cdt_) return 0;
-  auto cdt = ctab::ColorDetectionTable::fromTable(doc_.table, doc_.classes);
   DocumentStep step;
-  step.changes = ctab::diff(doc_.table, cdt.rasterize());
+  step.changes = std::move(conversion.changes);
   const int n = static_cast<int>(step.changes.size());
-  step.setCdtChange(DocumentStep::OptionalCdt{}, DocumentStep::OptionalCdt(std::move(cdt)));
+  step.setCdtChange(DocumentStep::OptionalCdt{},
+                    DocumentStep::OptionalCdt(std::move(conversion.cdt)));
   push(new TableEditCommand(this, table_().id, std::move(step), tr("Switch to CDT mode")));
   return n;
 }

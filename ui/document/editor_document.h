@@ -148,10 +148,16 @@ class EditorDocument : public QObject {
   bool isCdtMode() const { return cdt_.has_value(); }
   /// Null outside CDT mode.
   const ctab::ColorDetectionTable* cdt() const { return cdt_ ? &*cdt_ : nullptr; }
-  /// The cells that entering CDT mode would change (fromTable only ever covers more).
-  int cdtConversionChanges() const;
+  /// What entering CDT mode makes of the free cells: the step, with the cells it
+  /// changes (fromTable only ever covers more), to show before it is taken.
+  struct CdtConversion {
+    ctab::ColorDetectionTable cdt;
+    ctab::ChangeList changes;
+  };
+  CdtConversion cdtConversion() const;
   /// Switches to CDT mode (one undoable command); returns the cells it changed.
-  int enterCdtMode();
+  int enterCdtMode(CdtConversion conversion);
+  int enterCdtMode() { return enterCdtMode(cdtConversion()); }
   /// Back to free painting; the rasterized cells stay as they are.
   void leaveCdtMode();
   /// One class's rectangle at a CDT level (a drag of an edge: stroke as for painting).

@@ -85,6 +85,11 @@ Result<SaveWarnings> saveTable(const std::string& path, const TableDocument& doc
 /// (named after nothing: a set of one).
 Result<TableSet> loadTableSet(const std::string& path, const LoadOptions& options = {});
 
+/// @brief Table `name` of a set read from `path`, as a document ("": the first). The
+/// error names the file and its tables, or says that the file holds just one table.
+Result<TableDocument> tableNamed(const TableSet& set, const std::string& name,
+                                 const std::string& path);
+
 /// @brief Saves a set of tables as a .ctab, atomically. Fails for other formats when
 /// the set holds more than one table (export one with saveTable()).
 Result<SaveWarnings> saveTableSet(const std::string& path, const TableSet& set,
