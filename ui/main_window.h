@@ -108,9 +108,11 @@ class MainWindow : public QMainWindow {
   void importTableFile(const QString& path, const std::string& format);
   // The policies the user chooses for a lossy conversion, seeing the cells each
   // decides (the defaults at once when none did); nullopt when cancelled.
-  std::optional<ConversionPolicies> chooseConversion(const QString& title, const QString& path,
-                                                     const ctab::ConversionReport& report,
-                                                     const ConversionDialog::Rerun& rerun);
+  // A failed first try is asked about only for an export with classes to map
+  // (exportSpec); otherwise its error is shown.
+  std::optional<ConversionPolicies> chooseConversion(
+      const QString& title, const QString& path, const ctab::Result<ctab::ConversionReport>& first,
+      const ctab::ForeignSpec* exportSpec, const ConversionDialog::Rerun& rerun);
   void editMetadata();
   void copyClassesDialog();
   void compareDialog();

@@ -186,11 +186,15 @@ void MainWindow::importTable() {
 }
 
 std::optional<ConversionPolicies> MainWindow::chooseConversion(
-    const QString& title, const QString& path, const ctab::ConversionReport& report,
-    const ConversionDialog::Rerun& rerun) {
-  if (report.decided.empty()) return ConversionPolicies{};  // exact: nothing to ask
-  ConversionDialog dialog(title, QFileInfo(path).fileName(), report, document_->classes(), rerun,
-                          this);
+    const QString& title, const QString& path, const ctab::Result<ctab::ConversionReport>& first,
+    const ctab::ForeignSpec* exportSpec, const ConversionDialog::Rerun& rerun) {
+  if (first && first.value().decided.empty()) return ConversionPolicies{};  // exact: nothing to ask
+  if (!first && !exportSpec) {  // nothing to choose could mend it
+    showError(QString::fromStdString(first.error().message));
+    return std::nullopt;
+  }
+  ConversionDialog dialog(title, QFileInfo(path).fileName(), first, document_->classes(),
+                          exportSpec, rerun, this);
   if (dialog.exec() != QDialog::Accepted) return std::nullopt;
   return dialog.policies();
 }
@@ -230,7 +234,7 @@ void MainWindow::importTableFile(const QString& path, const std::string& format)
     showError(QString::fromStdString(loaded.error().message));
     return;
   }
-  const auto policies = chooseConversion(tr("Import"), path, report, rerunOf(read));
+  const auto policies = chooseConversion(tr("Import"), path, report, nullptr, rerunOf(read));
   if (!policies) return;
   if (!report.decided.empty()) loaded = read(*policies, nullptr);
   if (!loaded) {
@@ -260,15 +264,18 @@ void MainWindow::exportTable() {
     policies.applyTo(options.exportOptions);
     return document_->encodeExport(path, options);
   };
+  // A format with classes of its own: a class of ours it lacks is mapped in the
+  // question instead of ending the export.
+  const auto target = ctab::resolveFormat(path.toStdString(), format);
+  const ctab::ForeignSpec* spec = target ? ctab::foreignSpecOf(target.value()) : nullptr;
   ctab::ConversionReport report;
   auto encoded = encode(ConversionPolicies{}, &report);
-  if (!encoded) {
-    showError(QString::fromStdString(encoded.error().message));
-    return;
-  }
-  const auto policies = chooseConversion(tr("Export"), path, report, rerunOf(encode));
+  const ctab::Result<ctab::ConversionReport> first =
+      encoded ? ctab::Result<ctab::ConversionReport>(report)
+              : ctab::Result<ctab::ConversionReport>(encoded.error());
+  const auto policies = chooseConversion(tr("Export"), path, first, spec, rerunOf(encode));
   if (!policies) return;
-  if (!report.decided.empty()) encoded = encode(*policies, nullptr);
+  if (!encoded || !report.decided.empty()) encoded = encode(*policies, nullptr);
   if (!encoded) {
     showError(QString::fromStdString(encoded.error().message));
     return;

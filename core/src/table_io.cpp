@@ -288,6 +288,12 @@ Result<TableSet> loadTableSet(const std::string& path, const LoadOptions& option
   return setOf(doc.value());
 }
 
+const ForeignSpec* foreignSpecOf(const FileFormat& format) {
+  if (format.kind == TableFormat::Foreign) return &format.foreign->spec;
+  if (format.kind == TableFormat::C64) return &bhumanSpec();
+  return nullptr;
+}
+
 Result<TableDocument> tableNamed(const TableSet& set, const std::string& name,
                                  const std::string& path) {
   if (set.tables.empty()) return fileError(path, "holds no table");

@@ -45,6 +45,16 @@ void writeBytes(const QString& path, const QByteArray& bytes) {
 
 // Answers a file dialog with a path, as a user typing it and pressing Enter; then
 // the message box that may follow (an export's report of what it could not keep).
+// Chooses `path` in the next file dialog, then answers the dialog that follows it.
+void answerFileDialogThen(const QString& path, std::function<void(QWidget*)> next) {
+  answerNextDialog([path, next](QWidget* modal) {
+    auto* dialog = qobject_cast<QFileDialog*>(modal);
+    QVERIFY(dialog);
+    answerNextDialog(next, dialog);
+    acceptFileDialog(dialog, path);
+  });
+}
+
 void answerFileDialog(const QString& path, QString* report = nullptr) {
   answerNextDialog([path, report](QWidget* modal) {
     auto* dialog = qobject_cast<QFileDialog*>(modal);
@@ -328,19 +338,12 @@ class TestEditorWindow : public QObject {
     QVERIFY(window_->openTable(source));
     const QString lut = dir_.filePath("nubots.lut");
     QString shown;
-    answerNextDialog([&](QWidget* modal) {
-      auto* dialog = qobject_cast<QFileDialog*>(modal);
-      QVERIFY(dialog);
-      answerNextDialog(
-          [&](QWidget* box) {
-            QCOMPARE(box->objectName(), QString("conversionDialog"));
-            shown = box->findChild<QLabel*>("conversionReport")->text();
-            QVERIFY(box->findChild<QListWidget*>("priorityList"));
-            QVERIFY(!box->findChild<QComboBox*>("yMergePolicy"));  // only what NUbots needs
-            box->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Cancel)->click();
-          },
-          dialog);
-      acceptFileDialog(dialog, lut);
+    answerFileDialogThen(lut, [&](QWidget* box) {
+      QCOMPARE(box->objectName(), QString("conversionDialog"));
+      shown = box->findChild<QLabel*>("conversionReport")->text();
+      QVERIFY(box->findChild<QListWidget*>("priorityList"));
+      QVERIFY(!box->findChild<QComboBox*>("yMergePolicy"));  // only what NUbots needs
+      box->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Cancel)->click();
     });
     pressKey(window_.get(), Qt::Key_E, Qt::ControlModifier);
     QVERIFY2(shown.contains("--priority decided 1 cell"), qPrintable(shown));
@@ -348,24 +351,17 @@ class TestEditorWindow : public QObject {
 
     window_->activateWindow();
     QVERIFY(QTest::qWaitForWindowActive(window_.get()));
-    answerNextDialog([&](QWidget* modal) {
-      auto* dialog = qobject_cast<QFileDialog*>(modal);
-      QVERIFY(dialog);
-      answerNextDialog(
-          [](QWidget* box) {
-            // Yellow before red: the red|yellow cell goes to yellow.
-            auto* priority = box->findChild<QListWidget*>("priorityList");
-            QVERIFY(priority);
-            QCOMPARE(priority->item(2)->text(), QString("yellow"));
-            priority->model()->moveRow(QModelIndex(), 2, QModelIndex(), 0);
-            QCOMPARE(priority->item(0)->text(), QString("yellow"));
-            auto* report = box->findChild<QLabel*>("conversionReport");
-            report->clear();
-            QTRY_VERIFY(report->text().contains("--priority decided 1 cell"));
-            box->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
-          },
-          dialog);
-      acceptFileDialog(dialog, lut);
+    answerFileDialogThen(lut, [](QWidget* box) {
+      // Yellow before red: the red|yellow cell goes to yellow.
+      auto* priority = box->findChild<QListWidget*>("priorityList");
+      QVERIFY(priority);
+      QCOMPARE(priority->item(2)->text(), QString("yellow"));
+      priority->model()->moveRow(QModelIndex(), 2, QModelIndex(), 0);
+      QCOMPARE(priority->item(0)->text(), QString("yellow"));
+      auto* report = box->findChild<QLabel*>("conversionReport");
+      report->clear();
+      QTRY_VERIFY(report->text().contains("--priority decided 1 cell"));
+      box->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
     });
     pressKey(window_.get(), Qt::Key_E, Qt::ControlModifier);
     QVERIFY(QFileInfo::exists(lut));
@@ -402,29 +398,54 @@ class TestEditorWindow : public QObject {
     file.close();
     const std::uint32_t cell = ctab::cellIndex(100, 120, 200);
     const ctab::ColorTable before = window_->document()->table();
-    answerNextDialog([&](QWidget* modal) {
-      auto* dialog = qobject_cast<QFileDialog*>(modal);
-      QVERIFY(dialog);
-      answerNextDialog(
-          [](QWidget* box) {
-            QCOMPARE(box->objectName(), QString("conversionDialog"));
-            auto* merge = box->findChild<QComboBox*>("mergePolicy");
-            QVERIFY(merge);
-            QVERIFY(!box->findChild<QListWidget*>("priorityList"));
-            auto* report = box->findChild<QLabel*>("conversionReport");
-            QVERIFY(report->text().contains("--merge union decided 1 cell"));
-            merge->setCurrentIndex(1);
-            QTRY_VERIFY(report->text().contains("--merge majority decided 1 cell"));
-            box->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
-          },
-          dialog);
-      acceptFileDialog(dialog, path);
+    answerFileDialogThen(path, [](QWidget* box) {
+      QCOMPARE(box->objectName(), QString("conversionDialog"));
+      auto* merge = box->findChild<QComboBox*>("mergePolicy");
+      QVERIFY(merge);
+      QVERIFY(!box->findChild<QListWidget*>("priorityList"));
+      auto* report = box->findChild<QLabel*>("conversionReport");
+      QVERIFY(report->text().contains("--merge union decided 1 cell"));
+      merge->setCurrentIndex(1);
+      QTRY_VERIFY(report->text().contains("--merge majority decided 1 cell"));
+      box->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
     });
     pressKey(window_.get(), Qt::Key_I, Qt::ControlModifier);
     QVERIFY(window_->document()->table() != before);
     QCOMPARE(QString::fromStdString(
                  window_->document()->classes().describe(window_->document()->table().cell(cell))),
              QString("orange"));
+  }
+
+  // A class of ours that another team's format lacks is mapped in the question, not
+  // a dead end: left out by default, written as the class chosen.
+  void exportMapsAClassTheFormatLacks() {
+    ctab::TableDocument doc{
+        ctab::ClassSet::fromNames({"orange", "goal"}).value(), ctab::ColorTable(), {}};
+    (void)doc.table.setCell(7, 0b01);
+    (void)doc.table.setCell(9, 0b10);  // goal: NUbots has no such class
+    const QString source = dir_.filePath("goal.ctab");
+    QVERIFY(ctab::saveTable(source.toStdString(), doc).ok());
+    QVERIFY(window_->openTable(source));
+    const QString lut = dir_.filePath("goal.lut");
+    answerFileDialogThen(lut, [](QWidget* box) {
+      QCOMPARE(box->objectName(), QString("conversionDialog"));
+      auto* goal = box->findChild<QComboBox*>("mapping_goal");
+      auto* orange = box->findChild<QComboBox*>("mapping_orange");
+      QVERIFY(goal && orange);
+      QCOMPARE(orange->currentText(), QString("orange"));
+      QCOMPARE(goal->currentText(), QString("(left out)"));
+      goal->setCurrentIndex(goal->findText("yellow"));
+      auto* ok = box->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok);
+      QTRY_VERIFY(ok->isEnabled());
+      ok->click();
+    });
+    pressKey(window_.get(), Qt::Key_E, Qt::ControlModifier);
+    auto back = ctab::loadTable(lut.toStdString());
+    QVERIFY2(back.ok(), back.ok() ? "" : back.error().message.c_str());
+    QCOMPARE(QString::fromStdString(back->classes.describe(back->table.cell(7))),
+             QString("orange"));
+    QCOMPARE(QString::fromStdString(back->classes.describe(back->table.cell(9))),
+             QString("yellow"));
   }
 
   void metadataEditsAreUndoable() {

@@ -12,6 +12,7 @@
 namespace studio {
 
 void ConversionPolicies::applyTo(ctab::ExportOptions& options) const {
+  options.mapping = mapping;
   options.yMerge = yMerge;
   options.ambiguous = ambiguous;
   options.priority = priority;
@@ -23,22 +24,45 @@ bool decided(const ctab::ConversionReport& report, const std::string& prefix) {
     if (d.policy.rfind(prefix, 0) == 0) return true;
   return false;
 }
+
+// The policies to offer: those that decided cells, or when the conversion could not
+// run at all, those the format can need.
+struct Needed {
+  bool merge = false, yMerge = false, ambiguous = false;
+};
+Needed neededPolicies(const ctab::Result<ctab::ConversionReport>& first,
+                      const ctab::ForeignSpec* exportSpec) {
+  if (first) {
+    const ctab::ConversionReport& r = first.value();
+    return Needed{decided(r, "--merge"), decided(r, "--y-merge"),
+                  decided(r, "--priority") || decided(r, "--ambiguous")};
+  }
+  if (!exportSpec) return {};
+  return Needed{false, exportSpec->bitsY < 6, !exportSpec->bitmask};
+}
 }  // namespace
 
 ConversionDialog::ConversionDialog(const QString& title, const QString& fileName,
-                                   const ctab::ConversionReport& first,
-                                   const ctab::ClassSet& classes, Rerun rerun, QWidget* parent)
+                                   const ctab::Result<ctab::ConversionReport>& first,
+                                   const ctab::ClassSet& classes,
+                                   const ctab::ForeignSpec* exportSpec, Rerun rerun,
+                                   QWidget* parent)
     : QDialog(parent),
       rerun_(std::move(rerun)),
       fileName_(fileName),
+      exportSpec_(exportSpec),
       report_(new QLabel(this)),
       buttons_(new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this)) {
   setObjectName("conversionDialog");
   setWindowTitle(title);
   auto* layout = new QVBoxLayout(this);
   auto* intro =
-      new QLabel(tr("%1 cannot be converted exactly. Choose how the cells it cannot hold are "
-                    "decided (the same policies as ctab convert's flags):")
+      new QLabel((exportSpec ? tr("%1 cannot be converted exactly. Choose which of its classes "
+                                  "each of ours becomes, and how the cells it cannot hold are "
+                                  "decided (the same policies as ctab convert's flags):")
+                             : tr("%1 cannot be converted exactly. Choose how the cells it "
+                                  "cannot hold are decided (the same policies as ctab "
+                                  "convert's flags):"))
                      .arg(fileName),
                  this);
   intro->setWordWrap(true);
@@ -47,7 +71,31 @@ ConversionDialog::ConversionDialog(const QString& title, const QString& fileName
   layout->addLayout(form);
   auto schedule = [this] { QTimer::singleShot(0, this, &ConversionDialog::rerun); };
 
-  if (decided(first, "--merge")) {
+  const Needed needed = neededPolicies(first, exportSpec);
+  if (exportSpec) {
+    // Each of our classes as one of the format's (--class-map), or left out (--drop).
+    for (int i = 0; i < classes.size(); ++i) {
+      const std::string& ours = classes.at(i).name;
+      auto* box = new QComboBox(this);
+      box->setObjectName(QString::fromStdString("mapping_" + ours));
+      for (const ctab::ForeignClass& c : exportSpec->classes)
+        box->addItem(QString::fromStdString(c.name));
+      box->addItem(tr("(left out)"));
+      const int theirs = ctab::foreignClassFor(*exportSpec, {}, ours);
+      box->setCurrentIndex(theirs >= 0 ? theirs : box->count() - 1);
+      box->setToolTip(
+          theirs >= 0
+              ? tr("%1 is written as %2's class of this name")
+                    .arg(QString::fromStdString(ours), QString::fromStdString(exportSpec->title))
+              : tr("%2 has no class of this name: choose one, or leave "
+                   "%1's cells out")
+                    .arg(QString::fromStdString(ours), QString::fromStdString(exportSpec->title)));
+      form->addRow(tr("%1 as").arg(QString::fromStdString(ours)), box);
+      mapping_.emplace_back(ours, box);
+      connect(box, qOverload<int>(&QComboBox::currentIndexChanged), this, schedule);
+    }
+  }
+  if (needed.merge) {
     merge_ = new QComboBox(this);
     merge_->setObjectName("mergePolicy");
     merge_->addItem(tr("union: every class kept, disagreement ambiguous"));
@@ -58,7 +106,7 @@ ConversionDialog::ConversionDialog(const QString& title, const QString& fileName
     form->addRow(tr("128-level cells"), merge_);
     connect(merge_, qOverload<int>(&QComboBox::currentIndexChanged), this, schedule);
   }
-  if (decided(first, "--y-merge")) {
+  if (needed.yMerge) {
     yMerge_ = new QComboBox(this);
     yMerge_->setObjectName("yMergePolicy");
     yMerge_->addItem(tr("majority: the most frequent value"));
@@ -69,10 +117,8 @@ ConversionDialog::ConversionDialog(const QString& title, const QString& fileName
     form->addRow(tr("Y levels"), yMerge_);
     connect(yMerge_, qOverload<int>(&QComboBox::currentIndexChanged), this, schedule);
   }
-  const bool priority =
-      decided(first, "--priority") || decided(first, "--ambiguous") || yMerge_ != nullptr;
-  if (priority) {
-    if (decided(first, "--priority") || decided(first, "--ambiguous")) {
+  if (needed.ambiguous || needed.yMerge) {
+    if (needed.ambiguous) {
       ambiguous_ = new QComboBox(this);
       ambiguous_->setObjectName("ambiguousPolicy");
       ambiguous_->addItem(tr("its member first in the priority list"));
@@ -104,19 +150,24 @@ ConversionDialog::ConversionDialog(const QString& title, const QString& fileName
   connect(buttons_, &QDialogButtonBox::accepted, this, &QDialog::accept);
   connect(buttons_, &QDialogButtonBox::rejected, this, &QDialog::reject);
   layout->addWidget(buttons_);
-  report_->setText(QString::fromStdString(first.policyLine()) + '.');
+  if (first) {
+    report_->setText(QString::fromStdString(first->policyLine()) + '.');
+  } else {
+    report_->setText(QString::fromStdString(first.error().message));
+    buttons_->button(QDialogButtonBox::Ok)->setEnabled(false);
+  }
+  // The controls' first state may differ from the defaults (a class without a
+  // counterpart starts left out): convert once with it.
+  if (!mapping_.empty()) schedule();
+}
+
+void ConversionDialog::accept() {
+  collectPolicies();  // a choice made just now, before its rerun ran
+  QDialog::accept();
 }
 
 void ConversionDialog::rerun() {
-  // Each combo box lists its policies in the order of the core's enum.
-  if (merge_) policies_.merge = static_cast<ctab::MergePolicy>(merge_->currentIndex());
-  if (yMerge_) policies_.yMerge = static_cast<ctab::YMergePolicy>(yMerge_->currentIndex());
-  if (ambiguous_)
-    policies_.ambiguous = static_cast<ctab::AmbiguousPolicy>(ambiguous_->currentIndex());
-  policies_.priority.clear();
-  if (priority_)
-    for (int i = 0; i < priority_->count(); ++i)
-      policies_.priority.push_back(priority_->item(i)->text().toStdString());
+  collectPolicies();
   const auto report = rerun_(policies_);
   buttons_->button(QDialogButtonBox::Ok)->setEnabled(report.ok());
   if (!report) {
@@ -126,6 +177,26 @@ void ConversionDialog::rerun() {
   const std::string line = report->policyLine();
   report_->setText(line.empty() ? tr("Exact: no cell needs a policy.")
                                 : QString::fromStdString(line) + '.');
+}
+
+void ConversionDialog::collectPolicies() {
+  // Each combo box lists its policies in the order of the core's enum.
+  if (merge_) policies_.merge = static_cast<ctab::MergePolicy>(merge_->currentIndex());
+  if (yMerge_) policies_.yMerge = static_cast<ctab::YMergePolicy>(yMerge_->currentIndex());
+  if (ambiguous_)
+    policies_.ambiguous = static_cast<ctab::AmbiguousPolicy>(ambiguous_->currentIndex());
+  policies_.mapping = {};
+  for (const auto& [ours, box] : mapping_) {
+    if (box->currentIndex() == box->count() - 1)
+      policies_.mapping.drop.push_back(ours);
+    else
+      policies_.mapping.pairs.emplace_back(
+          exportSpec_->classes[static_cast<std::size_t>(box->currentIndex())].name, ours);
+  }
+  policies_.priority.clear();
+  if (priority_)
+    for (int i = 0; i < priority_->count(); ++i)
+      policies_.priority.push_back(priority_->item(i)->text().toStdString());
 }
 
 }  // namespace studio

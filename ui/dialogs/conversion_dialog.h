@@ -1,7 +1,9 @@
 // Asks before a lossy conversion (an import or export in another team's format)
 // what its policies should be: the same choices as ctab convert's --merge,
 // --y-merge, --priority and --ambiguous, only those the conversion needs, with the
-// count of cells they decide following each choice.
+// count of cells they decide following each choice. For an export it also maps our
+// classes onto the format's (--class-map and --drop): a class of ours without a
+// counterpart there is a choice here, not a dead end.
 #pragma once
 
 #include <functional>
@@ -20,13 +22,15 @@ class QListWidget;
 
 namespace studio {
 
-/// The policies a conversion can be given (the core's options, without the mapping).
+/// The policies a conversion can be given (the core's options).
 struct ConversionPolicies {
   ctab::MergePolicy merge = ctab::MergePolicy::Union;
   ctab::YMergePolicy yMerge = ctab::YMergePolicy::Majority;
   ctab::AmbiguousPolicy ambiguous = ctab::AmbiguousPolicy::Priority;
   /// Our class names, highest priority first (empty: the table's order).
   std::vector<std::string> priority;
+  /// Export: each of our classes as one of the format's, or dropped.
+  ctab::ForeignClassMap mapping;
 
   void applyTo(ctab::ImportOptions& options) const { options.merge = merge; }
   void applyTo(ctab::ExportOptions& options) const;
@@ -38,17 +42,22 @@ class ConversionDialog : public QDialog {
   /// The conversion run again with other policies: its report, or why it fails.
   using Rerun = std::function<ctab::Result<ctab::ConversionReport>(const ConversionPolicies&)>;
 
-  /// @param first the report of the conversion with the default policies; the
-  /// controls shown are those of the policies that decided cells in it.
-  /// @param classes our classes, for the priority list
+  /// @param first the conversion with the default policies: the controls shown are
+  /// those of the policies that decided cells in it (when it failed, those the
+  /// format can need)
+  /// @param classes our classes, for the priority list and the class mapping
+  /// @param exportSpec for an export in a format with classes of its own: its classes
   ConversionDialog(const QString& title, const QString& fileName,
-                   const ctab::ConversionReport& first, const ctab::ClassSet& classes, Rerun rerun,
-                   QWidget* parent = nullptr);
+                   const ctab::Result<ctab::ConversionReport>& first, const ctab::ClassSet& classes,
+                   const ctab::ForeignSpec* exportSpec, Rerun rerun, QWidget* parent = nullptr);
 
+  /// What the controls say (once accepted: what the user chose).
   const ConversionPolicies& policies() const { return policies_; }
+  void accept() override;
 
  private:
   void rerun();
+  void collectPolicies();
 
   Rerun rerun_;
   ConversionPolicies policies_;
@@ -57,6 +66,9 @@ class ConversionDialog : public QDialog {
   QComboBox* yMerge_ = nullptr;
   QComboBox* ambiguous_ = nullptr;
   QListWidget* priority_ = nullptr;
+  /// Per class of ours (by name): the format's class it is written as.
+  std::vector<std::pair<std::string, QComboBox*>> mapping_;
+  const ctab::ForeignSpec* exportSpec_;
   QLabel* report_;
   QDialogButtonBox* buttons_;
 };

@@ -28,6 +28,11 @@ struct FileFormat {
   std::string title() const;
 };
 
+/// @brief The classes a format's files name, with the values that stand for them
+/// (other teams' formats and B-Human's .c64, whose classes are a fixed enum), or
+/// null for formats that store our own class set or none (.ctab, .cdt, .raw).
+const ForeignSpec* foreignSpecOf(const FileFormat& format);
+
 /// @brief Every --format name, for help texts.
 std::vector<std::string> formatNames();
 
