@@ -8,6 +8,7 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QMimeData>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSlider>
 #include <QSpinBox>
@@ -131,6 +132,10 @@ MainWindow::MainWindow(QWidget* parent)
                                                                 : nullptr);
     a_.endCompare->setEnabled(comparison_->active());
   });
+  connect(statistics_, &StatisticsPanel::stagesShown, this, [this] {
+    // The dock follows its content: taller with the stage times, back without.
+    resizeDocks({statisticsDock_}, {statistics_->sizeHint().height()}, Qt::Vertical);
+  });
   connect(motion_, &MotionPreview::changed, imageArea_, &ImageViewArea::refresh);
   connect(motion_, &MotionPreview::changed, this, [this] {
     // The corrected frame is shown beside the recorded one.
@@ -162,7 +167,13 @@ void MainWindow::createDocks() {
   setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
   sliceDock_ = dock(slicePanel_, tr("Colour space"), "sliceDock", Qt::RightDockWidgetArea);
   statisticsDock_ = dock(statistics_, tr("Statistics"), "statisticsDock", Qt::RightDockWidgetArea);
-  motionDock_ = dock(motionPanel_, tr("Motion"), "motionDock", Qt::RightDockWidgetArea);
+  // The motion form is tall and seldom used; scrolled, it does not take the height
+  // the colour space needs (the two dock groups share the right column).
+  auto* motionScroll = new QScrollArea(this);
+  motionScroll->setWidget(motionPanel_);
+  motionScroll->setWidgetResizable(true);
+  motionScroll->setFrameShape(QFrame::NoFrame);
+  motionDock_ = dock(motionScroll, tr("Motion"), "motionDock", Qt::RightDockWidgetArea);
   overviewDock_ = dock(overview_, tr("All levels"), "overviewDock", Qt::RightDockWidgetArea);
   tabifyDockWidget(sliceDock_, overviewDock_);
   sliceDock_->raise();

@@ -4,6 +4,7 @@
 // and undoable metadata.
 #include <random>
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QFile>
@@ -25,6 +26,8 @@
 #include "studio_test_support.h"
 #include "tools/brush_state.h"
 #include "views/image_view_area.h"
+#include "views/slice_canvas.h"
+#include "views/slice_panel.h"
 
 using namespace studio;
 using namespace studio::test;
@@ -245,6 +248,31 @@ class TestEditorWindow : public QObject {
     // Choosing it opens the table.
     recent->actions().first()->trigger();
     QCOMPARE(window_->document()->path(), QFileInfo(table).absoluteFilePath());
+  }
+
+  // At 1280x800 the colour space has room to paint single cells in (at least 4 px a
+  // cell); the stage times are one click away, remembered, and make room again when
+  // hidden.
+  void theColourSpaceHasRoomToPaintCells() {
+    QTest::qWait(50);  // the first layout's dock sizes are set after the first show
+    QApplication::processEvents();
+    auto* canvas = window_->slicePanel()->canvas();
+    QVERIFY2(std::min(canvas->width(), canvas->height()) >= 64 * 4,
+             qPrintable(QString("%1x%2").arg(canvas->width()).arg(canvas->height())));
+    auto* toggle = window_->findChild<QCheckBox*>("stageTimesToggle");
+    auto* stages = window_->findChild<QWidget*>("stageTable");
+    QVERIFY(toggle && stages);
+    QVERIFY(!stages->isVisible());
+    QTest::mouseClick(toggle, Qt::LeftButton, {}, QPoint(6, toggle->height() / 2));
+    QVERIFY(toggle->isChecked());
+    QTRY_VERIFY(stages->isVisible() && stages->height() > 0);
+    QApplication::processEvents();
+    // Every row of the times shows: the dock grew to hold them.
+    QVERIFY(stages->visibleRegion().boundingRect().height() == stages->height());
+    closeWindow();
+    openWindow();
+    stages = window_->findChild<QWidget*>("stageTable");
+    QVERIFY(stages->isVisible());
   }
 
   void theStatusBarExplainsThePixelUnderTheCursor() {

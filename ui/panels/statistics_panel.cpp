@@ -1,7 +1,9 @@
 #include "panels/statistics_panel.h"
 
+#include <QCheckBox>
 #include <QHeaderView>
 #include <QLabel>
+#include <QSettings>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -12,6 +14,7 @@ namespace studio {
 StatisticsPanel::StatisticsPanel(SegmentationPreview* preview, QWidget* parent)
     : QWidget(parent),
       preview_(preview),
+      showStages_(new QCheckBox(tr("Stage times (ms)"), this)),
       stages_(new QTableWidget(StageStatistics::kRows, 4, this)),
       shares_(new QLabel(this)) {
   stages_->setObjectName("stageTable");
@@ -48,8 +51,19 @@ StatisticsPanel::StatisticsPanel(SegmentationPreview* preview, QWidget* parent)
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addWidget(shares_);
+  layout->addWidget(showStages_);
   layout->addWidget(stages_);
   layout->addStretch(1);
+  showStages_->setObjectName("stageTimesToggle");
+  showStages_->setToolTip(tr("Show the milliseconds each stage of the live segmentation takes"));
+  const bool shown = QSettings().value("statistics/stageTimes", false).toBool();
+  showStages_->setChecked(shown);
+  stages_->setVisible(shown);
+  connect(showStages_, &QCheckBox::toggled, this, [this](bool on) {
+    stages_->setVisible(on);
+    QSettings().setValue("statistics/stageTimes", on);
+    emit stagesShown(on);
+  });
   connect(preview_, &SegmentationPreview::updated, this, &StatisticsPanel::refresh);
   refresh();
 }
