@@ -32,6 +32,7 @@ class EditorDocument : public QObject {
   Q_OBJECT
  public:
   explicit EditorDocument(QObject* parent = nullptr);
+  ~EditorDocument() override;
 
   /// The current table as a document (the classes, its cells, its metadata).
   const ctab::TableDocument& content() const { return doc_; }

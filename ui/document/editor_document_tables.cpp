@@ -5,6 +5,13 @@
 
 namespace studio {
 
+EditorDocument::~EditorDocument() {
+  // A stack being destroyed still signals its index; by then the window that listens
+  // is half destroyed too (the document is its child).
+  for (Table& t : tables_)
+    t.undo->disconnect(this);
+}
+
 EditorDocument::Table EditorDocument::makeTable(std::string name) {
   Table t;
   t.id = nextTableId_++;
