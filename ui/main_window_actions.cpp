@@ -36,8 +36,9 @@ QAction* MainWindow::makeAction(const QString& text, const QList<QKeySequence>& 
 
 void MainWindow::createActions() {
   using K = QKeySequence;
-  a_.newTable =
-      makeAction(tr("&New Table"), {K::New}, tr("An empty table with the default classes"));
+  a_.newTable = makeAction(tr("&New"), {K::New},
+                           tr("A new document: one empty table with the default classes (Add Table "
+                              "adds one to this document)"));
   a_.open = makeAction(tr("&Open Table..."), {K::Open}, tr("Open a .ctab table"));
   a_.save = makeAction(tr("&Save"), {K::Save}, tr("Save the table (.ctab)"));
   a_.saveAs =
