@@ -119,6 +119,7 @@ class MainWindow : public QMainWindow {
   // main_window_tables.cpp
   void createTableTabs();
   void rebuildTableTabs();
+  void refreshTableTabTexts();
   /// Shows the current table: its frames come back, the other's are kept aside.
   void showCurrentTable();
   /// Where the settings keep the frames last opened for the current table of the

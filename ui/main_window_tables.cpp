@@ -61,7 +61,11 @@ void MainWindow::createTableTabs() {
     parkedFrames_.clear();
     shownTableId_ = document_->tableId(document_->currentTable());
   });
-  connect(document_, &EditorDocument::undoStateChanged, this, &MainWindow::updateUndoActions);
+  connect(document_, &EditorDocument::undoStateChanged, this, [this] {
+    updateUndoActions();
+    refreshTableTabTexts();
+  });
+  connect(document_, &EditorDocument::modifiedChanged, this, &MainWindow::refreshTableTabTexts);
   shownTableId_ = document_->tableId(0);
   rebuildTableTabs();
 }
@@ -73,6 +77,7 @@ void MainWindow::rebuildTableTabs() {
   const QStringList names = document_->tableNames();
   for (const QString& name : names)
     tableTabs_->addTab(name.isEmpty() ? tr("Table") : name);
+  refreshTableTabTexts();
   tableTabs_->setCurrentIndex(document_->currentTable());
   tableTabs_->setVisible(names.size() > 1 || !names.first().isEmpty());
   // The frames of a removed table go with it.
@@ -87,6 +92,15 @@ void MainWindow::rebuildTableTabs() {
   a_.previousTable->setEnabled(document_->tableCount() > 1);
   rebuildTableMenus();
   updateTitle();
+}
+
+void MainWindow::refreshTableTabTexts() {
+  // A table with unsaved edits says so on its tab, as the title does for the file.
+  for (int i = 0; i < tableTabs_->count() && i < document_->tableCount(); ++i) {
+    const QString name = document_->tableName(i);
+    tableTabs_->setTabText(
+        i, (name.isEmpty() ? tr("Table") : name) + (document_->isTableModified(i) ? "*" : ""));
+  }
 }
 
 void MainWindow::showCurrentTable() {

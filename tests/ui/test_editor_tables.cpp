@@ -127,6 +127,9 @@ class TestEditorTables : public QObject {
     const ctab::ColorTable topPainted = doc()->table();
     QVERIFY(topPainted != set_.tables[0].table);
     QCOMPARE(doc()->undoStack()->count(), 1);
+    // The tab of the edited table says so; the other's does not.
+    QCOMPARE(tabs()->tabText(0), QString("top*"));
+    QCOMPARE(tabs()->tabText(1), QString("bottom"));
 
     key(Qt::Key_Tab);  // Ctrl+Tab: the next table
     QCOMPARE(doc()->currentTable(), 1);
@@ -144,6 +147,7 @@ class TestEditorTables : public QObject {
     QVERIFY(doc()->table() == topPainted);
     key(Qt::Key_Z);
     QVERIFY(doc()->table() == set_.tables[0].table);
+    QCOMPARE(tabs()->tabText(0), QString("top"));  // back at the saved state
     key(Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
     QVERIFY(doc()->table() == topPainted);
 

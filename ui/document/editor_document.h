@@ -95,6 +95,8 @@ class EditorDocument : public QObject {
   /// "" for a document's one unnamed table.
   QString tableName(int index) const;
   QStringList tableNames() const;
+  /// Whether table `index` has edits since the last save (its own history's state).
+  bool isTableModified(int index) const;
   /// An identity that stays while tables are added, renamed and removed (for what the
   /// window keeps per table, as its frames).
   int tableId(int index) const;

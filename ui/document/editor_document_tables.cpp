@@ -56,6 +56,10 @@ QStringList EditorDocument::tableNames() const {
   return names;
 }
 
+bool EditorDocument::isTableModified(int index) const {
+  return !tables_.at(static_cast<std::size_t>(index)).undo->isClean();
+}
+
 int EditorDocument::tableId(int index) const {
   return tables_.at(static_cast<std::size_t>(index)).id;
 }
