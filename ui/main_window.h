@@ -120,6 +120,7 @@ class MainWindow : public QMainWindow {
   void createTableTabs();
   void rebuildTableTabs();
   void refreshTableTabTexts();
+  void updateEmptyFrameText();
   /// Shows the current table: its frames come back, the other's are kept aside.
   void showCurrentTable();
   /// Where the settings keep the frames last opened for the current table of the

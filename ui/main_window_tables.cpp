@@ -16,6 +16,7 @@
 #include "document/editor_document.h"
 #include "main_window.h"
 #include "preview/comparison_preview.h"
+#include "views/image_canvas.h"
 
 namespace studio {
 
@@ -87,6 +88,7 @@ void MainWindow::rebuildTableTabs() {
       exists = exists || document_->tableId(i) == it->first;
     it = exists ? std::next(it) : parkedFrames_.erase(it);
   }
+  updateEmptyFrameText();
   a_.removeTable->setEnabled(document_->tableCount() > 1);
   a_.nextTable->setEnabled(document_->tableCount() > 1);
   a_.previousTable->setEnabled(document_->tableCount() > 1);
@@ -101,6 +103,15 @@ void MainWindow::refreshTableTabTexts() {
     tableTabs_->setTabText(
         i, (name.isEmpty() ? tr("Table") : name) + (document_->isTableModified(i) ? "*" : ""));
   }
+}
+
+void MainWindow::updateEmptyFrameText() {
+  // In a set, the frames asked for are the current table's (its camera's).
+  const QString table = document_->tableName(document_->currentTable());
+  imageArea_->primary()->setEmptyText(
+      table.isEmpty() || document_->tableCount() < 2
+          ? QString()
+          : tr("Open table %1's camera frames (Ctrl+Shift+O) or drop them here").arg(table));
 }
 
 void MainWindow::showCurrentTable() {
@@ -124,6 +135,7 @@ void MainWindow::showCurrentTable() {
     }
   }
   comparison_->clear();  // it compared the table that was shown
+  updateEmptyFrameText();
   rebuildTableMenus();
   updateTitle();
 }

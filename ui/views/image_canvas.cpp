@@ -63,13 +63,20 @@ std::optional<QPoint> ImageCanvas::pixelAt(QPointF viewPos) const {
   return QPoint(x, y);
 }
 
+void ImageCanvas::setEmptyText(const QString& text) {
+  emptyText_ = text;
+  update();
+}
+
 void ImageCanvas::paintEvent(QPaintEvent*) {
   QPainter painter(this);
   painter.fillRect(rect(), QColor(48, 48, 48));
   if (image_.isNull()) {
     painter.setPen(QColor(200, 200, 200));
     painter.drawText(rect(), Qt::AlignCenter,
-                     tr("Open camera frames (Ctrl+Shift+O) or drop them here"));
+                     emptyText_.isEmpty()
+                         ? tr("Open camera frames (Ctrl+Shift+O) or drop them here")
+                         : emptyText_);
     return;
   }
   // No smoothing: zoomed-in pixels stay sharp squares, as the segmenter sees them.

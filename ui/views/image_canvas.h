@@ -26,6 +26,9 @@ class ImageCanvas : public QWidget {
   ImageCanvas(ViewTransform* transform, QWidget* parent = nullptr);
 
   void setImage(const QImage& image);
+  /// What the empty canvas asks for (e.g. naming the table the frames are for); ""
+  /// for the usual request.
+  void setEmptyText(const QString& text);
   void setOverlay(const QImage& overlay);  ///< a null image shows none
   void setOverlayOpacity(double opacity);
   /// A layer over the overlay, always opaque where set (a comparison's changed pixels).
@@ -76,6 +79,7 @@ class ImageCanvas : public QWidget {
   std::optional<QPointF> mouse_;
   bool spaceHeld_ = false, panning_ = false, toolActive_ = false;
   QPointF panFrom_;
+  QString emptyText_;
 };
 
 }  // namespace studio
