@@ -127,6 +127,8 @@ class MainWindow : public QMainWindow {
   /// current file ("" for a table without a file or a name).
   QString tableFramesKey() const;
   void rememberTableFrames();
+  /// Opens the frames the current table had last session, when none are open.
+  void openRememberedFrames();
   void addTableDialog(bool copyCurrent);
   void renameTableDialog(int index);
   void removeTableDialog(int index);

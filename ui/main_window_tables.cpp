@@ -58,9 +58,11 @@ void MainWindow::createTableTabs() {
   connect(document_, &EditorDocument::tablesChanged, this, &MainWindow::rebuildTableTabs);
   connect(document_, &EditorDocument::currentTableChanged, this, &MainWindow::showCurrentTable);
   connect(document_, &EditorDocument::documentReset, this, [this] {
-    // A new document: the frames on screen stay with its first table.
+    // A new document: the frames on screen stay with its first table (or, when there
+    // are none, it gets the frames it had the last time).
     parkedFrames_.clear();
     shownTableId_ = document_->tableId(document_->currentTable());
+    openRememberedFrames();
   });
   connect(document_, &EditorDocument::undoStateChanged, this, [this] {
     updateUndoActions();
@@ -128,11 +130,7 @@ void MainWindow::showCurrentTable() {
       parkedFrames_.erase(parked);
     }
     shownTableId_ = id;
-    // A table not shown yet this session opens the frames it had the last time.
-    if (frames_->count() == 0 && frames_->problems().empty()) {
-      const QStringList remembered = QSettings().value(tableFramesKey()).toStringList();
-      if (!remembered.isEmpty()) frames_->open(remembered);
-    }
+    openRememberedFrames();
   }
   comparison_->clear();  // it compared the table that was shown
   updateEmptyFrameText();
@@ -147,6 +145,15 @@ QString MainWindow::tableFramesKey() const {
   const QByteArray hash = QCryptographicHash::hash((document_->path() + '\n' + table).toUtf8(),
                                                    QCryptographicHash::Sha1);
   return "tableFrames/" + QString::fromLatin1(hash.toHex().left(16));
+}
+
+void MainWindow::openRememberedFrames() {
+  // Only into an empty library: frames the user has open are never replaced.
+  if (frames_->count() > 0 || !frames_->problems().empty()) return;
+  const QString key = tableFramesKey();
+  if (key.isEmpty()) return;
+  const QStringList remembered = QSettings().value(key).toStringList();
+  if (!remembered.isEmpty()) frames_->open(remembered);
 }
 
 void MainWindow::rememberTableFrames() {

@@ -133,6 +133,8 @@ int runStudio(int argc, char** argv) {
     }
     mainWindow.frames()->setRawFormatProvider(
         [rawFormat](const QString&, const QString&) { return rawFormat; });
+    // Exactly the frames given: a table's frames of the last session are not mixed in.
+    if (!parser.positionalArguments().isEmpty()) mainWindow.frames()->clear();
     mainWindow.openFrames(parser.positionalArguments());
     if (!mainWindow.frames()->problems().empty()) {
       const FrameProblem& p = mainWindow.frames()->problems().front();
@@ -154,7 +156,10 @@ int runStudio(int argc, char** argv) {
       std::fprintf(stderr, "ctab-studio: %s\n", shown.error().message.c_str());
     }
   }
-  mainWindow.openFrames(parser.positionalArguments());
+  if (!parser.positionalArguments().isEmpty()) {
+    mainWindow.frames()->clear();  // the frames given, not the table's of last time
+    mainWindow.openFrames(parser.positionalArguments());
+  }
   // Last, so that recovered work is what the window shows.
   QTimer::singleShot(0, &mainWindow, &MainWindow::offerRecovery);
   return app.exec();

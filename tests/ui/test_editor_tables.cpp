@@ -163,7 +163,9 @@ class TestEditorTables : public QObject {
     window_ = showMainWindow();
     QVERIFY(QTest::qWaitForWindowActive(window_.get()));
     QVERIFY(window_->openTable(setPath_));
-    QCOMPARE(window_->frames()->count(), 0);
+    // Top had scene_001 (opened in init), bottom scene_002.
+    QCOMPARE(window_->frames()->count(), 1);
+    QVERIFY(window_->frames()->current()->path.endsWith("scene_001.png"));
     clickTab(1);
     QCOMPARE(window_->frames()->count(), 1);
     QVERIFY(window_->frames()->current()->path.endsWith("scene_002.png"));
