@@ -55,9 +55,7 @@ int runConvert(const ConvertOptions& options) {
   if (auto out = resolveFormat(options.output, outFormat); !out) return fail(out.error().message);
   ForeignClassMap mapping;
   if (!options.classMap.empty()) {
-    auto text = readFileBytes(options.classMap);
-    if (!text) return fail(text.error().message);
-    auto parsed = parseClassMap(std::string(text->begin(), text->end()), options.classMap);
+    auto parsed = loadClassMap(options.classMap);
     if (!parsed) return fail(parsed.error().message);
     mapping = std::move(parsed.value());
   }

@@ -476,6 +476,42 @@ class TestEditorWindow : public QObject {
              QString("yellow"));
   }
 
+  // The same through a class-map file, as ctab convert --class-map reads it.
+  void exportTakesAClassMapFile() {
+    ctab::TableDocument doc{
+        ctab::ClassSet::fromNames({"orange", "goal"}).value(), ctab::ColorTable(), {}};
+    (void)doc.table.setCell(7, 0b01);
+    (void)doc.table.setCell(9, 0b10);
+    const QString source = dir_.filePath("goal.ctab");
+    QVERIFY(ctab::saveTable(source.toStdString(), doc).ok());
+    QVERIFY(window_->openTable(source));
+    const QString map = dir_.filePath("nubots.map");
+    QFile file(map);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write("# our goal is their blue\nblue = goal\n");
+    file.close();
+    const QString lut = dir_.filePath("mapped.lut");
+    answerFileDialogThen(lut, [map](QWidget* box) {
+      auto* goal = box->findChild<QComboBox*>("mapping_goal");
+      auto* load = box->findChild<QPushButton*>("loadClassMap");
+      QVERIFY(goal && load);
+      answerNextDialog(
+          [map](QWidget* modal) {
+            auto* dialog = qobject_cast<QFileDialog*>(modal);
+            QVERIFY(dialog);
+            acceptFileDialog(dialog, map);
+          },
+          box);
+      load->click();
+      QCOMPARE(goal->currentText(), QString("blue"));
+      box->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+    });
+    pressKey(window_.get(), Qt::Key_E, Qt::ControlModifier);
+    auto back = ctab::loadTable(lut.toStdString());
+    QVERIFY2(back.ok(), back.ok() ? "" : back.error().message.c_str());
+    QCOMPARE(QString::fromStdString(back->classes.describe(back->table.cell(9))), QString("blue"));
+  }
+
   void metadataEditsAreUndoable() {
     answerNextDialog([](QWidget* dialog) {
       auto* venue = dialog->findChild<QLineEdit*>("metadata_venue");

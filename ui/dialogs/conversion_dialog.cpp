@@ -2,6 +2,7 @@
 
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QFileDialog>
 #include <QFormLayout>
 #include <QLabel>
 #include <QListWidget>
@@ -94,6 +95,13 @@ ConversionDialog::ConversionDialog(const QString& title, const QString& fileName
       mapping_.emplace_back(ours, box);
       connect(box, qOverload<int>(&QComboBox::currentIndexChanged), this, schedule);
     }
+    auto* load = new QPushButton(tr("Class Map File..."), this);
+    load->setObjectName("loadClassMap");
+    load->setToolTip(
+        tr("Set the classes from a file of lines 'theirs = ours', as ctab "
+           "convert --class-map reads"));
+    form->addRow(QString(), load);
+    connect(load, &QPushButton::clicked, this, &ConversionDialog::loadClassMap);
   }
   if (needed.merge) {
     merge_ = new QComboBox(this);
@@ -159,6 +167,25 @@ ConversionDialog::ConversionDialog(const QString& title, const QString& fileName
   // The controls' first state may differ from the defaults (a class without a
   // counterpart starts left out): convert once with it.
   if (!mapping_.empty()) schedule();
+}
+
+void ConversionDialog::loadClassMap() {
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Class map"), QString(), tr("Class maps (*.map *.txt *.cfg);;All files (*)"));
+  if (path.isEmpty()) return;
+  const auto map = ctab::loadClassMap(path.toStdString());
+  if (!map) {
+    report_->setText(QString::fromStdString(map.error().message));
+    return;
+  }
+  // As ctab convert applies a map: its pairs and drops, the other classes by name; a
+  // class neither maps keeps the choice made here.
+  for (const auto& [ours, box] : mapping_) {
+    const int theirs = ctab::foreignClassFor(*exportSpec_, map.value(), ours);
+    if (theirs >= 0) box->setCurrentIndex(theirs);
+    if (theirs == -2) box->setCurrentIndex(box->count() - 1);
+  }
+  QTimer::singleShot(0, this, &ConversionDialog::rerun);
 }
 
 void ConversionDialog::accept() {

@@ -58,6 +58,7 @@ class ConversionDialog : public QDialog {
  private:
   void rerun();
   void collectPolicies();
+  void loadClassMap();
 
   Rerun rerun_;
   ConversionPolicies policies_;

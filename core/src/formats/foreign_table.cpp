@@ -108,6 +108,12 @@ std::uint32_t ForeignSpec::index(int y, int cb, int cr) const {
   return static_cast<std::uint32_t>((cr << (bitsCb + bitsY)) | (cb << bitsY) | y);
 }
 
+Result<ForeignClassMap> loadClassMap(const std::string& path) {
+  auto text = readFileBytes(path);
+  if (!text) return text.error();
+  return parseClassMap(std::string(text->begin(), text->end()), path);
+}
+
 Result<ForeignClassMap> parseClassMap(const std::string& text, const std::string& path) {
   ForeignClassMap mapping;
   std::istringstream in(text);

@@ -74,6 +74,10 @@ struct ForeignClassMap {
 /// @brief Reads a class-map file's text: `theirs = ours` per line, # comments.
 Result<ForeignClassMap> parseClassMap(const std::string& text, const std::string& path);
 
+/// @brief Reads and parses a class-map file (ctab convert --class-map, the editor's
+/// conversion dialog).
+Result<ForeignClassMap> loadClassMap(const std::string& path);
+
 /// @brief How 8 cells of a 128^3 grid (or any finer grid) become one of ours.
 enum class MergePolicy {
   Union,     ///< every class kept; disagreement becomes an ambiguous set
