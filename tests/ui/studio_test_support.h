@@ -7,9 +7,11 @@
 
 #include <QApplication>
 #include <QDir>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QMimeData>
 #include <QPointer>
 #include <QSettings>
@@ -129,6 +131,47 @@ inline void acceptFileDialog(QFileDialog* dialog, const QString& path) {
     dialog->selectFile(path);
   static_cast<QDialog*>(dialog)->accept();
   if (dialog->isVisible()) static_cast<QDialog*>(dialog)->done(QDialog::Accepted);
+}
+
+/// Where the platform delivers a key press: the focus widget, else the window.
+inline void pressKey(QWidget* window, Qt::Key key,
+                     Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
+  QWidget* target = QApplication::focusWidget() ? QApplication::focusWidget() : window;
+  QTest::keyClick(target, key, modifiers);
+}
+
+inline void writeBytes(const QString& path, const QByteArray& bytes) {
+  QFile f(path);
+  QVERIFY(f.open(QIODevice::WriteOnly));
+  QCOMPARE(f.write(bytes), qint64(bytes.size()));
+}
+
+/// Chooses `path` in the next file dialog, then answers the dialog that follows it.
+inline void answerFileDialogThen(const QString& path, std::function<void(QWidget*)> next) {
+  answerNextDialog([path, next](QWidget* modal) {
+    auto* dialog = qobject_cast<QFileDialog*>(modal);
+    QVERIFY(dialog);
+    answerNextDialog(next, dialog);
+    acceptFileDialog(dialog, path);
+  });
+}
+
+/// Answers a file dialog with a path, as a user typing it and pressing Enter; then
+/// the message box that may follow (an export's report of what it could not keep).
+inline void answerFileDialog(const QString& path, QString* report = nullptr) {
+  answerNextDialog([path, report](QWidget* modal) {
+    auto* dialog = qobject_cast<QFileDialog*>(modal);
+    QVERIFY(dialog);
+    if (report)
+      answerNextDialog(
+          [report](QWidget* box) {
+            *report =
+                qobject_cast<QMessageBox*>(box) ? qobject_cast<QMessageBox*>(box)->text() : "?";
+            box->close();
+          },
+          dialog);
+    acceptFileDialog(dialog, path);  // QFileDialog::accept, as Enter does
+  });
 }
 
 /// Lets the preview catch up with every edit.
