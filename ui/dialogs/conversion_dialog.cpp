@@ -50,7 +50,6 @@ ConversionDialog::ConversionDialog(const QString& title, const QString& fileName
                                    QWidget* parent)
     : QDialog(parent),
       rerun_(std::move(rerun)),
-      fileName_(fileName),
       exportSpec_(exportSpec),
       report_(new QLabel(this)),
       buttons_(new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this)) {
@@ -103,40 +102,27 @@ ConversionDialog::ConversionDialog(const QString& title, const QString& fileName
     form->addRow(QString(), load);
     connect(load, &QPushButton::clicked, this, &ConversionDialog::loadClassMap);
   }
-  if (needed.merge) {
-    merge_ = new QComboBox(this);
-    merge_->setObjectName("mergePolicy");
-    merge_->addItem(tr("union: every class kept, disagreement ambiguous"));
-    merge_->addItem(tr("majority: the most frequent value"));
-    merge_->setToolTip(
-        tr("How the 8 cells of the 128-level grid in one of ours become one "
-           "(--merge union|majority)"));
-    form->addRow(tr("128-level cells"), merge_);
-    connect(merge_, qOverload<int>(&QComboBox::currentIndexChanged), this, schedule);
-  }
-  if (needed.yMerge) {
-    yMerge_ = new QComboBox(this);
-    yMerge_->setObjectName("yMergePolicy");
-    yMerge_->addItem(tr("majority: the most frequent value"));
-    yMerge_->addItem(tr("priority: the first class of the priority list present"));
-    yMerge_->addItem(tr("any: a class in any of the levels survives"));
-    yMerge_->setToolTip(
-        tr("How our Y levels become one of the format's (--y-merge majority|priority|any)"));
-    form->addRow(tr("Y levels"), yMerge_);
-    connect(yMerge_, qOverload<int>(&QComboBox::currentIndexChanged), this, schedule);
-  }
+  // Each combo box lists its policies in the order of the core's enum.
+  if (needed.merge)
+    merge_ = addPolicyBox(form, "mergePolicy", tr("128-level cells"),
+                          {tr("union: every class kept, disagreement ambiguous"),
+                           tr("majority: the most frequent value")},
+                          tr("How the 8 cells of the 128-level grid in one of ours become one "
+                             "(--merge union|majority)"));
+  if (needed.yMerge)
+    yMerge_ = addPolicyBox(form, "yMergePolicy", tr("Y levels"),
+                           {tr("majority: the most frequent value"),
+                            tr("priority: the first class of the priority list present"),
+                            tr("any: a class in any of the levels survives")},
+                           tr("How our Y levels become one of the format's (--y-merge "
+                              "majority|priority|any)"));
   if (needed.ambiguous || needed.yMerge) {
-    if (needed.ambiguous) {
-      ambiguous_ = new QComboBox(this);
-      ambiguous_->setObjectName("ambiguousPolicy");
-      ambiguous_->addItem(tr("its member first in the priority list"));
-      ambiguous_->addItem(tr("none: the cell is left empty"));
-      ambiguous_->setToolTip(
+    if (needed.ambiguous)
+      ambiguous_ = addPolicyBox(
+          form, "ambiguousPolicy", tr("Ambiguous cells"),
+          {tr("its member first in the priority list"), tr("none: the cell is left empty")},
           tr("What an ambiguous cell the format cannot store becomes "
              "(--priority / --ambiguous none)"));
-      form->addRow(tr("Ambiguous cells"), ambiguous_);
-      connect(ambiguous_, qOverload<int>(&QComboBox::currentIndexChanged), this, schedule);
-    }
     priority_ = new QListWidget(this);
     priority_->setObjectName("priorityList");
     priority_->setDragDropMode(QAbstractItemView::InternalMove);
@@ -158,12 +144,7 @@ ConversionDialog::ConversionDialog(const QString& title, const QString& fileName
   connect(buttons_, &QDialogButtonBox::accepted, this, &QDialog::accept);
   connect(buttons_, &QDialogButtonBox::rejected, this, &QDialog::reject);
   layout->addWidget(buttons_);
-  if (first) {
-    report_->setText(QString::fromStdString(first->policyLine()) + '.');
-  } else {
-    report_->setText(QString::fromStdString(first.error().message));
-    buttons_->button(QDialogButtonBox::Ok)->setEnabled(false);
-  }
+  showReport(first);
   // The controls' first state may differ from the defaults (a class without a
   // counterpart starts left out): convert once with it.
   if (!mapping_.empty()) schedule();
@@ -195,19 +176,33 @@ void ConversionDialog::accept() {
 
 void ConversionDialog::rerun() {
   collectPolicies();
-  const auto report = rerun_(policies_);
+  showReport(rerun_(policies_));
+}
+
+void ConversionDialog::showReport(const ctab::Result<ctab::ConversionReport>& report) {
   buttons_->button(QDialogButtonBox::Ok)->setEnabled(report.ok());
   if (!report) {
     report_->setText(QString::fromStdString(report.error().message));
     return;
   }
-  const std::string line = report->policyLine();
+  const std::string line = report.value().policyLine();
   report_->setText(line.empty() ? tr("Exact: no cell needs a policy.")
                                 : QString::fromStdString(line) + '.');
 }
 
+QComboBox* ConversionDialog::addPolicyBox(QFormLayout* form, const char* name, const QString& label,
+                                          const QStringList& policies, const QString& tip) {
+  auto* box = new QComboBox(this);
+  box->setObjectName(name);
+  box->addItems(policies);
+  box->setToolTip(tip);
+  form->addRow(label, box);
+  connect(box, qOverload<int>(&QComboBox::currentIndexChanged), this,
+          [this] { QTimer::singleShot(0, this, &ConversionDialog::rerun); });
+  return box;
+}
+
 void ConversionDialog::collectPolicies() {
-  // Each combo box lists its policies in the order of the core's enum.
   if (merge_) policies_.merge = static_cast<ctab::MergePolicy>(merge_->currentIndex());
   if (yMerge_) policies_.yMerge = static_cast<ctab::YMergePolicy>(yMerge_->currentIndex());
   if (ambiguous_)

@@ -17,6 +17,7 @@
 
 class QComboBox;
 class QDialogButtonBox;
+class QFormLayout;
 class QLabel;
 class QListWidget;
 
@@ -59,10 +60,14 @@ class ConversionDialog : public QDialog {
   void rerun();
   void collectPolicies();
   void loadClassMap();
+  /// The conversion's line of what its policies decided, or why it fails (and then
+  /// no accepting).
+  void showReport(const ctab::Result<ctab::ConversionReport>& report);
+  QComboBox* addPolicyBox(QFormLayout* form, const char* name, const QString& label,
+                          const QStringList& policies, const QString& tip);
 
   Rerun rerun_;
   ConversionPolicies policies_;
-  QString fileName_;
   QComboBox* merge_ = nullptr;
   QComboBox* yMerge_ = nullptr;
   QComboBox* ambiguous_ = nullptr;
