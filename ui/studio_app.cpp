@@ -42,7 +42,6 @@ std::optional<QSize> parseSize(const QString& text) {
   return QSize(w, h);
 }
 
-// Loads, lays out, renders once, writes the PNG: nothing is written on any error.
 // Shows the table `name` of the document just opened from `file` ("" keeps the
 // first); the error names the file and its tables.
 ctab::Status showTable(MainWindow& window, const std::string& file, const std::string& name) {
@@ -55,6 +54,7 @@ ctab::Status showTable(MainWindow& window, const std::string& file, const std::s
   return {};
 }
 
+// Loads, lays out, renders once, writes the PNG: nothing is written on any error.
 int screenshot(MainWindow& window, const QString& out, const QSize& size) {
   window.resize(size);
   window.show();

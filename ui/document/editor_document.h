@@ -209,6 +209,8 @@ class EditorDocument : public QObject {
   void push(QUndoCommand* command) { table_().undo->push(command); }
   void updateModified();
   void markStructureChanged();
+  /// Whether `name` can name a table beside all but table `except` (-1: all).
+  ctab::Status checkTableName(const QString& name, int except) const;
   // The tables that a linked step at the current table's undo (redo) end needs at
   // theirs, and the first that has another step there.
   QString linkBlocker(bool undoing) const;

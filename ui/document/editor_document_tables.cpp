@@ -111,22 +111,22 @@ ctab::TableSet EditorDocument::contentSet() const {
   return set;
 }
 
-namespace {
-// The names taken by the other tables, as the core checks a new table's name.
-ctab::TableSet namesOnly(const std::vector<std::string>& names) {
-  ctab::TableSet set;
-  for (const std::string& n : names)
-    set.tables.push_back(ctab::NamedTable{n, {}, {}});
-  return set;
+ctab::Status EditorDocument::checkTableName(const QString& name, int except) const {
+  // The other tables' names as the core checks a set's: an unnamed table counts as
+  // the "table1" it becomes once there are two.
+  ctab::TableSet others;
+  for (int i = 0; i < tableCount(); ++i)
+    if (i != except) {
+      const std::string& taken = tables_[static_cast<std::size_t>(i)].name;
+      others.tables.push_back(ctab::NamedTable{taken.empty() ? "table1" : taken, {}, {}});
+    }
+  if (auto why = ctab::invalidTableName(others, name.toStdString()))
+    return ctab::Error{"table name '" + name.toStdString() + "': " + *why};
+  return {};
 }
-}  // namespace
 
 ctab::Status EditorDocument::addTable(const QString& name, bool copyCurrent) {
-  std::vector<std::string> names;
-  for (const Table& t : tables_)
-    names.push_back(t.name.empty() ? "table1" : t.name);
-  if (auto why = ctab::invalidTableName(namesOnly(names), name.toStdString()))
-    return ctab::Error{"table name '" + name.toStdString() + "': " + *why};
+  if (const ctab::Status ok = checkTableName(name, -1); !ok) return ok;
   if (tables_.size() == 1 && tables_[0].name.empty()) tables_[0].name = "table1";
   Table t = makeTable(name.toStdString());
   if (copyCurrent) {
@@ -142,12 +142,8 @@ ctab::Status EditorDocument::addTable(const QString& name, bool copyCurrent) {
 
 ctab::Status EditorDocument::renameTable(int index, const QString& name) {
   if (index < 0 || index >= tableCount()) return ctab::Error{"no table " + std::to_string(index)};
-  std::vector<std::string> others;
-  for (int i = 0; i < tableCount(); ++i)
-    if (i != index) others.push_back(tables_[static_cast<std::size_t>(i)].name);
   if (name.toStdString() == tables_[static_cast<std::size_t>(index)].name) return {};
-  if (auto why = ctab::invalidTableName(namesOnly(others), name.toStdString()))
-    return ctab::Error{"table name '" + name.toStdString() + "': " + *why};
+  if (const ctab::Status ok = checkTableName(name, index); !ok) return ok;
   tables_[static_cast<std::size_t>(index)].name = name.toStdString();
   markStructureChanged();
   return {};
