@@ -146,6 +146,14 @@ FileFormat settleC64(const FileFormat& format, const Bytes& bytes, const std::st
 
 namespace {
 
+// Class names given for a file (--classes) must name every bit its cells use.
+Status classesNameEveryBit(const TableDocument& doc, const std::string& path) {
+  if (const ClassBits unknown = unknownBits(doc))
+    return fileError(path, "cells use class bits " + doc.classes.describe(unknown) + " but only " +
+                               std::to_string(doc.classes.size()) + " classes are named");
+  return {};
+}
+
 Result<TableDocument> decodeByFormat(const FileFormat& format, const std::string& path,
                                      const Bytes& bytes, const LoadOptions& options,
                                      ConversionReport& report) {
@@ -195,9 +203,7 @@ Result<TableDocument> loadTable(const std::string& path, const LoadOptions& opti
   if (!doc || !options.classes) return doc;
   // The given names replace the file's own; they must name every bit in use.
   doc->classes = *options.classes;
-  if (const ClassBits unknown = unknownBits(doc.value()))
-    return fileError(path, "cells use class bits " + doc->classes.describe(unknown) + " but only " +
-                               std::to_string(doc->classes.size()) + " classes are named");
+  if (const Status named = classesNameEveryBit(doc.value(), path); !named) return named.error();
   return doc;
 }
 
@@ -275,10 +281,8 @@ Result<TableSet> loadTableSet(const std::string& path, const LoadOptions& option
     // The given names replace the file's own, as loadTable() does for one table.
     set->classes = *options.classes;
     for (std::size_t i = 0; i < set->tables.size(); ++i)
-      if (const ClassBits unknown = unknownBits(documentOf(set.value(), i)))
-        return fileError(path, "cells use class bits " + set->classes.describe(unknown) +
-                                   " but only " + std::to_string(set->classes.size()) +
-                                   " classes are named");
+      if (const Status named = classesNameEveryBit(documentOf(set.value(), i), path); !named)
+        return named.error();
     return set;
   }
   LoadOptions first = options;
