@@ -285,8 +285,9 @@ TEST(SegmentationProperty, EqualsThePixelReferenceOnThousandsOfRandomScenes) {
 // take a neighbouring colour whose cell is ambiguous (the class with another),
 // single pixels and short runs of it, so that ambiguous runs touch unambiguous ones
 // on every side and regions of one or two pixels abound.
-RandomScene speckleScene(std::mt19937& rng) {
-  std::uniform_int_distribution<int> sizeW(1, 64), sizeH(1, 48), small(0, 99);
+RandomScene speckleScene(std::mt19937& rng, int maxWidth = 64, int maxHeight = 48,
+                         bool solidBlocks = false) {
+  std::uniform_int_distribution<int> sizeW(1, maxWidth), sizeH(1, maxHeight), small(0, 99);
   RandomScene s;
   const int w = sizeW(rng), h = sizeH(rng);
   const ClassBits singles[] = {O, Y, S, R, 0x10, 0x20};
@@ -305,15 +306,23 @@ RandomScene speckleScene(std::mt19937& rng) {
   }
   const int none = 2 * classes;              // the last colour: none
   const int speckle = 20 + small(rng) % 60;  // percent of class pixels made ambiguous
-  const int blockW = 1 + small(rng) % 12, blockH = 1 + small(rng) % 8;
+  int blockW = 1 + small(rng) % 12;
+  const int blockH = 1 + small(rng) % 8;
+  if (solidBlocks) blockW += small(rng) * 2;  // up to ~200 pixels: runs longer than a window
   s.bytes.resize(static_cast<std::size_t>(w) * h * 3);
   std::vector<int> blockClass(static_cast<std::size_t>((w / blockW + 1) * (h / blockH + 1)));
   for (int& c : blockClass)
     c = small(rng) < 15 ? none : small(rng) % classes;
+  // With solid blocks, some blocks keep their class unspeckled (long runs in dense rows).
+  std::vector<bool> speckled(blockClass.size(), true);
+  if (solidBlocks)
+    for (std::size_t b = 0; b < speckled.size(); ++b)
+      speckled[b] = small(rng) < 60;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      int k = blockClass[static_cast<std::size_t>((y / blockH) * (w / blockW + 1) + x / blockW)];
-      if (k != none && small(rng) < speckle) k += classes;
+      const auto block = static_cast<std::size_t>((y / blockH) * (w / blockW + 1) + x / blockW);
+      int k = blockClass[block];
+      if (k != none && speckled[block] && small(rng) < speckle) k += classes;
       const auto& c = palette[static_cast<std::size_t>(k)];
       std::copy(c.begin(), c.end(), &s.bytes[(static_cast<std::size_t>(y) * w + x) * 3]);
     }
@@ -346,6 +355,37 @@ TEST(SegmentationProperty, EqualsThePixelReferenceOnSpeckle) {
       ambiguousRuns += isAmbiguous(r.cls);
   }
   EXPECT_GT(ambiguousRuns, 100000);  // the scenes are speckled indeed
+}
+
+// Wide speckle with solid stretches: rows that the x86 sweep takes pixel-wise span
+// several 64-pixel words and hold runs longer than its 56-pixel window, beside rows it
+// walks, in every combination.
+TEST(SegmentationProperty, EqualsThePixelReferenceOnWideSpeckle) {
+  std::mt19937 rng(2016);
+  const SegmentationMode modes[] = {SegmentationMode::Ambiguous, SegmentationMode::Plain,
+                                    SegmentationMode::ModeFilter};
+  Segmentation seg;
+  int longRuns = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const RandomScene scene = speckleScene(rng, 400, 40, true);
+    SegmenterOptions options;
+    options.mode = modes[trial % 3];
+    options.threshold = static_cast<int>(rng() % 4);
+    options.connectivity = trial % 4 == 3 ? 8 : 4;
+    const auto expected = test::referenceSegment(scene.view, scene.table, options);
+    for (KernelChoice kernels : {KernelChoice::Portable, KernelChoice::Best}) {
+      options.kernels = kernels;
+      Segmenter segmenter(options);
+      ASSERT_TRUE(segmenter.segment(scene.view, scene.table, seg).ok());
+      const std::string context = "wide speckle trial " + std::to_string(trial) + " " +
+                                  modeName(options.mode) + " " + kernelName(kernels);
+      ASSERT_EQ(resolvedImage(seg), expected.resolved) << context;
+      expectBlobsEqual(seg.blobs, expected.blobs, context);
+    }
+    for (const ctab::Run& r : seg.runs.runs)
+      longRuns += r.length() > 56;
+  }
+  EXPECT_GT(longRuns, 1000);  // runs longer than one window are common
 }
 
 TEST(SegmentationProperty, SuccessiveEqualRunsAreAlwaysJoined) {

@@ -160,6 +160,16 @@ struct LabelledRun {
   std::uint32_t label;
   ClassBits cls;
 };
+
+/// A provisional label's share of a final region, laid out so that a run's share is
+/// added by two vector operations (label_sweep_x86.cpp).
+struct LabelStats {
+  std::uint32_t area, runs;  // one 64-bit add counts both (area < 2^32)
+  std::int32_t negX0, x1;    // -x0, so that one max widens both ends
+  std::int64_t twiceSumX, sumY;
+  std::int32_t y0, y1;
+  ClassBits cls;
+};
 }  // namespace detail
 
 class Segmenter {
@@ -209,20 +219,17 @@ class Segmenter {
   Scratch<ClassBits> resolved_;            // per label: resolved class or none
   std::uint32_t regionCount_ = 0;          // labels + 1 (label 0 unused); 0: no region
   bool regionsUnited_ = false;
-  struct LabelStats {  // a provisional label's share of a final region
-    std::uint32_t area, runs;
-    int x0, x1, y0, y1;
-    std::int64_t twiceSumX, sumY;
-    ClassBits cls;
-  };
   std::vector<detail::LabelledRun> labelRows_;  // two rows for the labelling sweep
   // Sized to the runs and written in place: built on the stack and copied, a
   // LabelStats cost a store-forwarding stall per new label.
   std::vector<std::uint32_t, UninitializedAllocator<std::uint32_t>> labelParent_;
-  std::vector<LabelStats, UninitializedAllocator<LabelStats>> labelStats_;
+  std::vector<detail::LabelStats, UninitializedAllocator<detail::LabelStats>> labelStats_;
   std::uint32_t labelCount_ = 0;
   bool unitedLabels_ = false;
-  Scratch<ClassBits> filterRow_;  // the mode filter's row being filtered
+  std::vector<std::uint64_t> sweepBits_;  // a pixel row's mask, zeroed once: windows read past it
+  Scratch<std::uint32_t> sweepLabels_;    // two rows of labels per pixel (the same)
+  Scratch<ClassBits> sweepClasses_;       // two rows of final classes, drawn (the same)
+  Scratch<ClassBits> filterRow_;          // the mode filter's row being filtered
 };
 
 }  // namespace ctab

@@ -2,97 +2,42 @@
 // the resolved runs, and their statistics summed into blobs.
 #include <algorithm>
 
+#include "label_sweep.h"
 #include "segmenter_internal.h"
 
 namespace ctab {
-namespace {
 
 using detail::growTo;
-
-struct LabelTally {
-  std::uint32_t labels = 0;
-  bool united = false;  // whether any two labels met
-};
-
-// The labelling sweep, with the connectivity's reach (0 or 1) known at compile time
-// and all state in locals: in the member version the compiler spilled half of it.
 using detail::LabelledRun;
+using detail::LabelTally;
+using detail::SweepRows;
 
-template <int Reach, typename Stats>
-LabelTally labelRuns(const RunList& fr, int height, LabelledRun* rows, std::size_t rowCapacity,
-                     std::uint32_t* parent, Stats* stats) {
-  constexpr std::uint32_t kNoLabel = ~0u;
-  constexpr std::int32_t kBeyond = 1 << 20;
+namespace detail {
+
+template <int Reach, bool StopAtDense>
+int walkRows(const RunList& fr, int from, int height, SweepRows& rows, std::uint32_t* parent,
+             LabelStats* stats, LabelTally& tally) {
   const Run* runs = fr.runs.data();
   const std::uint32_t* rowStart = fr.rowStart.data();
-  LabelledRun* above = rows;  // the previous row's runs, then a sentinel
-  LabelledRun* current = rows + rowCapacity;
-  above[0] = {kBeyond, kBeyond, 0, 0};
-  std::uint32_t labels = 0;
-  bool united = false;
-  for (int y = 0; y < height; ++y) {
-    const LabelledRun* a = above;
-    LabelledRun* out = current;
-    const std::size_t end = rowStart[y + 1];
-    for (std::size_t j = rowStart[y]; j < end; ++j) {
-      const Run r = runs[j];
-      std::uint32_t label = kNoLabel;
-      while (a->x1 + Reach <= r.x0)
-        ++a;
-      const LabelledRun* k = a;
-      for (; k->x0 < r.x1 + Reach; ++k) {
-        if (k->cls != r.cls) continue;
-        if (label == kNoLabel) {
-          label = k->label;
-        } else if (k->label != label) {
-          detail::unite(parent, label, k->label);
-          united = true;
-        }
-      }
-      // The next run starts at r.x1 or later: with 4-connectivity, of the runs above
-      // just seen only the last can touch it, and only if it ends past r. Stepping
-      // there now (a select) leaves the skip loop above with nothing to do unless the
-      // row has gaps, instead of a data-dependent count of steps per run. (With
-      // 8-connectivity the one before can touch it diagonally too.)
-      if constexpr (Reach == 0) {
-        if (k != a) a = k - 1 + ((k - 1)->x1 <= r.x1);
-      }
-      const std::int64_t length = r.x1 - r.x0;
-      const std::int64_t twiceSumX = (static_cast<std::int64_t>(r.x0) + r.x1 - 1) * length;
-      if (label == kNoLabel) {
-        label = labels++;
-        parent[label] = label;
-        Stats& s = stats[label];
-        s.area = static_cast<std::uint32_t>(length);
-        s.runs = 1;
-        s.x0 = r.x0;
-        s.x1 = r.x1 - 1;
-        s.y0 = s.y1 = r.y;
-        s.twiceSumX = twiceSumX;
-        s.sumY = r.y * length;
-        s.cls = r.cls;
-      } else {
-        Stats& s = stats[label];
-        s.area += static_cast<std::uint32_t>(length);
-        s.runs += 1;
-        s.x0 = std::min<int>(s.x0, r.x0);
-        s.x1 = std::max<int>(s.x1, r.x1 - 1);
-        s.y1 = r.y;  // rows come in order; y0 is the label's first row
-        s.twiceSumX += twiceSumX;
-        s.sumY += r.y * length;
-      }
-      *out++ = {r.x0, r.x1, label, r.cls};
-    }
-    *out = {kBeyond, kBeyond, 0, 0};
-    std::swap(above, current);
+  std::uint32_t labels = tally.labels;
+  bool united = tally.united;
+  int y = from;
+  for (; y < height; ++y) {
+    const Run* begin = runs + rowStart[y];
+    const Run* end = runs + rowStart[y + 1];
+    if constexpr (StopAtDense)
+      if (y > 0 && denseRow(begin, end)) break;
+    rows.endRow(
+        walkRow<Reach>(begin, end, rows.above, rows.current, parent, stats, labels, united));
   }
-  LabelTally tally;
   tally.labels = labels;
   tally.united = united;
-  return tally;
+  return y;
 }
+template int walkRows<0, true>(const RunList&, int, int, SweepRows&, std::uint32_t*, LabelStats*,
+                               LabelTally&);
 
-}  // namespace
+}  // namespace detail
 
 // Pass 5b: final regions in one sweep over the runs. Each run takes the label of the
 // first equal run above that it touches (or a new one), labels that meet are united,
@@ -100,17 +45,38 @@ LabelTally labelRuns(const RunList& fr, int height, LabelledRun* rows, std::size
 // region's root label is that of its first run.
 void Segmenter::labelFinalRegions(const Segmentation& seg) {
   const std::size_t n = seg.runs.runs.size();
-  // Two rows of labelled runs (a row has at most width runs) and their sentinels.
-  const std::size_t rowCapacity = static_cast<std::size_t>(seg.width) + 1;
-  growTo(labelRows_, 2 * rowCapacity);
-  growTo(labelParent_, n);
-  growTo(labelStats_, n);
+  growTo(labelRows_, 2 * SweepRows::capacity(seg.width));
+  // One label per run at most, and the slot a pixel row sets up for the run after
+  // its last.
+  growTo(labelParent_, n + 1);
+  growTo(labelStats_, n + 1);
   LabelledRun* rows = labelRows_.data();
-  const LabelTally tally = options_.connectivity == 8
-                               ? labelRuns<1>(seg.runs, seg.height, rows, rowCapacity,
-                                              labelParent_.data(), labelStats_.data())
-                               : labelRuns<0>(seg.runs, seg.height, rows, rowCapacity,
-                                              labelParent_.data(), labelStats_.data());
+  LabelTally tally;
+#if defined(__x86_64__)
+  static const bool hybrid = detail::hybridSweepSupported();
+  if (hybrid && options_.connectivity == 4 && options_.kernels == KernelChoice::Best) {
+    // Plain mode's final runs are the raw runs, so the raw classes are their image;
+    // the other modes' rows are drawn from the runs where needed.
+    const ClassBits* classes =
+        options_.mode == SegmentationMode::Plain ? seg.rawClasses.pixels.data() : nullptr;
+    growTo(sweepBits_, detail::hybridSweepBitWords(seg.width));
+    growTo(sweepLabels_, detail::hybridSweepLabelWords(seg.width));
+    growTo(sweepClasses_, detail::hybridSweepClassBytes(seg.width));
+    tally = detail::labelRunsHybrid(seg.runs, classes, seg.width, seg.height, rows,
+                                    sweepBits_.data(), sweepLabels_.data(), sweepClasses_.data(),
+                                    labelParent_.data(), labelStats_.data());
+    labelCount_ = tally.labels;
+    unitedLabels_ = tally.united;
+    return;
+  }
+#endif
+  SweepRows sweepRows(rows, seg.width);
+  if (options_.connectivity == 8)
+    detail::walkRows<1, false>(seg.runs, 0, seg.height, sweepRows, labelParent_.data(),
+                               labelStats_.data(), tally);
+  else
+    detail::walkRows<0, false>(seg.runs, 0, seg.height, sweepRows, labelParent_.data(),
+                               labelStats_.data(), tally);
   labelCount_ = tally.labels;
   unitedLabels_ = tally.united;
 }
@@ -123,11 +89,11 @@ void Segmenter::collectBlobs(Segmentation& seg) {
   for (std::uint32_t l = 0; unitedLabels_ && l < labels; ++l) {
     if (parent[l] == l) continue;  // a root already: most labels
     const std::uint32_t root = detail::findRoot(parent, l);
-    LabelStats& r = labelStats_[root];
-    const LabelStats& s = labelStats_[l];
+    detail::LabelStats& r = labelStats_[root];
+    const detail::LabelStats& s = labelStats_[l];
     r.area += s.area;
     r.runs += s.runs;
-    r.x0 = std::min(r.x0, s.x0);
+    r.negX0 = std::max(r.negX0, s.negX0);
     r.x1 = std::max(r.x1, s.x1);
     r.y0 = std::min(r.y0, s.y0);
     r.y1 = std::max(r.y1, s.y1);
@@ -140,12 +106,12 @@ void Segmenter::collectBlobs(Segmentation& seg) {
   if (blobs.size() < labels) blobs.resize(labels);
   std::size_t kept = 0;
   for (std::uint32_t l = 0; l < labels; ++l) {
-    const LabelStats& s = labelStats_[l];
+    const detail::LabelStats& s = labelStats_[l];
     if (parent[l] != l || s.area < static_cast<std::uint32_t>(options_.minArea)) continue;
     Blob& b = blobs[kept++];
     b.cls = s.cls;
     b.area = s.area;
-    b.x0 = s.x0;
+    b.x0 = -s.negX0;
     b.y0 = s.y0;
     b.x1 = s.x1;
     b.y1 = s.y1;
