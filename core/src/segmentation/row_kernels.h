@@ -19,11 +19,12 @@ using ClassifyRowFn = void (*)(const std::uint8_t* src, const ClassBits* table, 
 
 /// Run-length encodes one row of classes; writes the runs of classes other than none
 /// to out (room for `width` runs) and returns how many. scratch has room for
-/// encodeScratchSize(width) entries, for kernels that collect run starts first.
+/// encodeScratchSize(width) entries, for kernels that collect run starts (and their
+/// classes) first.
 using EncodeRunsFn = std::uint32_t (*)(const ClassBits* classes, int width, std::uint16_t y,
                                        Run* out, std::uint16_t* scratch);
 constexpr std::size_t encodeScratchSize(int width) {
-  return static_cast<std::size_t>(width) + 64;
+  return 2 * (static_cast<std::size_t>(width) + 64);
 }
 
 struct RowKernels {
