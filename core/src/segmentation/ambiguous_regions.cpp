@@ -117,11 +117,15 @@ void Segmenter::groupAndVote(const Segmentation& seg) {
         const ClassBits right = r.x1 < w ? here[r.x1] : ClassBits{0};
         // The first equal pixel above names the region the run joins (a select), or
         // it starts one; a second region above is a union, rare in speckle.
+        // With masks: GCC made branches of both selects, coin flips in speckle. With
+        // no equal pixel, `first` is the window's last (a label read and masked off).
         const std::uint64_t equalAbove = equalBytes(aboveBytes, cls);
-        const std::uint32_t first = equalAbove ? __builtin_ctzll(equalAbove) / 8 : 0;
-        const std::uint32_t joined = equalAbove ? labelsAbove[r.x0 + first] : 0u;
-        own = joined ? joined : next;
-        next += joined == 0;
+        const auto first = static_cast<std::uint32_t>(__builtin_ctzll(equalAbove | 1ull << 31) / 8);
+        const std::uint32_t joined =
+            labelsAbove[r.x0 + first] & (0u - static_cast<std::uint32_t>(equalAbove != 0));
+        const std::uint32_t startsOwn = joined == 0;
+        own = joined | (next & (0u - startsOwn));
+        next += startsOwn;
         bool other = false;
         for (int i = 1; i < 4; ++i)
           other |= ((equalAbove >> (8 * i + 7)) & 1) & (labelsAbove[r.x0 + i] != own);
@@ -262,7 +266,12 @@ void Segmenter::mergeResolvedRuns(Segmentation& seg) {
                         (((open >> 16) & 0xffff) == (bits & 0xffff));
       std::memcpy(dst + n, &open, sizeof open);
       n += haveOpen & keep & !join;
-      open = join ? (open & ~kX1) | (bits & kX1) : (keep ? bits : open);
+      // With masks: GCC made a branch of the join select, mispredicted in speckle.
+      const std::uint64_t joinMask = 0 - static_cast<std::uint64_t>(join);
+      const std::uint64_t keepMask = 0 - static_cast<std::uint64_t>(keep);
+      const std::uint64_t extended = (open & ~kX1) | (bits & kX1);
+      const std::uint64_t replaced = (bits & keepMask) | (open & ~keepMask);
+      open = (extended & joinMask) | (replaced & ~joinMask);
       haveOpen |= keep;
     }
     if (haveOpen) std::memcpy(dst + n++, &open, sizeof open);
