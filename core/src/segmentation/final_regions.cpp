@@ -55,10 +55,12 @@ void Segmenter::labelFinalRegions(const Segmentation& seg) {
 #if defined(__x86_64__)
   static const bool hybrid = detail::hybridSweepSupported();
   if (hybrid && options_.connectivity == 4 && options_.kernels == KernelChoice::Best) {
-    // Plain mode's final runs are the raw runs, so the raw classes are their image;
-    // the other modes' rows are drawn from the runs where needed.
-    const ClassBits* classes =
-        options_.mode == SegmentationMode::Plain ? seg.rawClasses.pixels.data() : nullptr;
+    // The final runs are the raw runs in plain mode, and in the others when no run is
+    // ambiguous: then the raw classes are their image. Otherwise the sweep draws the
+    // rows it needs from the final runs.
+    const bool finalIsRaw = options_.mode == SegmentationMode::Plain ||
+                            ambiguousRowStart_[static_cast<std::size_t>(seg.height)] == 0;
+    const ClassBits* classes = finalIsRaw ? seg.rawClasses.pixels.data() : nullptr;
     growTo(sweepBits_, detail::hybridSweepBitWords(seg.width));
     growTo(sweepLabels_, detail::hybridSweepLabelWords(seg.width));
     growTo(sweepClasses_, detail::hybridSweepClassBytes(seg.width));
