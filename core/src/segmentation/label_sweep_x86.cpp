@@ -137,6 +137,7 @@ CTAB_SWEEP_TARGET __attribute__((noinline)) LabelledRun* pixelRow(
                 offsetof(LabelStats, sumY) == 24);
   const __m256i neutral = _mm256_setr_epi32(0, 0, INT_MIN, INT_MIN, 0, 0, 0, 0);
   const __m128i noEnds = _mm_set1_epi32(INT_MIN);
+  const __m256i noEnds256 = _mm256_set1_epi32(INT_MIN);
   std::uint32_t next = labels;
   bool anyUnited = false;
   for (; r != end; ++r) {
@@ -164,8 +165,9 @@ CTAB_SWEEP_TARGET __attribute__((noinline)) LabelledRun* pixelRow(
     const std::uint32_t isNew = joined == ~0u;
     const std::uint32_t label = joined ^ ((joined ^ next) & (0u - isNew));
     next += isNew;
-    // area and runs in one add, -x0 and x1 in one max, both sums in one add.
-    auto* s = reinterpret_cast<__m128i*>(stats + label);
+    // One add counts area and runs and sums both sums, one max widens -x0 and x1 (the
+    // other lanes' maximum is with INT_MIN, which leaves them as they are).
+    auto* s = reinterpret_cast<__m256i*>(stats + label);
     const __m128i counts = _mm_cvtsi64_si128(static_cast<long long>(length | 1ull << 32));
     const __m128i ends = _mm_insert_epi64(
         noEnds,
@@ -175,8 +177,9 @@ CTAB_SWEEP_TARGET __attribute__((noinline)) LabelledRun* pixelRow(
     const __m128i sums =
         _mm_insert_epi64(_mm_cvtsi64_si128(static_cast<long long>(x0 + x1 - 1) * length),
                          static_cast<long long>(y) * length, 1);
-    _mm_storeu_si128(s, _mm_max_epi32(_mm_add_epi64(_mm_loadu_si128(s), counts), ends));
-    _mm_storeu_si128(s + 1, _mm_add_epi64(_mm_loadu_si128(s + 1), sums));
+    const __m256i add = _mm256_inserti128_si256(_mm256_castsi128_si256(counts), sums, 1);
+    const __m256i widen = _mm256_inserti128_si256(noEnds256, ends, 0);
+    _mm256_storeu_si256(s, _mm256_max_epi32(_mm256_add_epi64(_mm256_loadu_si256(s), add), widen));
     stats[label].y1 = static_cast<std::int32_t>(y);
     if constexpr (ForWalk)
       *out++ = {run.x0, run.x1, label, run.cls};
