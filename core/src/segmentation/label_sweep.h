@@ -18,18 +18,15 @@ struct LabelTally {
   bool united = false;  // whether any two labels met
 };
 
-/// The sweep's two rows of labelled runs. Each row is preceded by one readable slot
-/// (the pixel rows index it when no run above starts before a pixel) and ends in a
-/// sentinel whose x0 and x1 exceed every run's, so the walk needs no bounds checks
-/// (removing them made the sweep a fifth faster).
+/// The sweep's two rows of labelled runs (a row has at most width runs). Each row ends
+/// in a sentinel whose x0 and x1 exceed every run's, so the walk needs no bounds
+/// checks (removing them made the sweep a fifth faster).
 struct SweepRows {
   static constexpr std::int32_t kBeyond = 1 << 20;
-  static std::size_t capacity(int width) { return static_cast<std::size_t>(width) + 2; }
+  static std::size_t capacity(int width) { return static_cast<std::size_t>(width) + 1; }
   LabelledRun* above;
   LabelledRun* current;
-  SweepRows(LabelledRun* buffer, int width)
-      : above(buffer + 1), current(buffer + capacity(width) + 1) {
-    above[-1] = current[-1] = {0, 0, 0, 0};
+  SweepRows(LabelledRun* buffer, int width) : above(buffer), current(buffer + capacity(width)) {
     above[0] = {kBeyond, kBeyond, 0, 0};
   }
   void endRow(LabelledRun* end) {
@@ -133,7 +130,7 @@ extern template int walkRows<0, true>(const RunList&, int, int, SweepRows&, std:
                                       LabelStats*, LabelTally&);
 
 #if defined(__x86_64__)
-/// The 4-connected sweep with dense rows taken pixel-wise (AVX2, BMI2 and POPCNT):
+/// The 4-connected sweep with dense rows taken pixel-wise (AVX2, BMI1 and BMI2):
 /// `classes` is the image the runs were encoded from, or null: then the rows it needs
 /// are drawn into `classRows`. Same labels as the walk.
 LabelTally labelRunsHybrid(const RunList& runs, const ClassBits* classes, int width, int height,

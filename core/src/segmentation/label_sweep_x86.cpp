@@ -1,4 +1,4 @@
-// The 4-connected labelling sweep for x86 CPUs with AVX2, BMI2 and POPCNT: dense rows
+// The 4-connected labelling sweep for x86 CPUs with AVX2, BMI1 and BMI2: dense rows
 // pixel-wise with bit masks, the others by the portable walk.
 //
 // Why: in speckle (runs of one or two pixels of classes that alternate at random) the
@@ -19,7 +19,7 @@
 #include <cstring>
 #include <immintrin.h>
 
-#define CTAB_SWEEP_TARGET __attribute__((target("avx2,bmi,bmi2,popcnt")))
+#define CTAB_SWEEP_TARGET __attribute__((target("avx2,bmi,bmi2")))
 
 namespace ctab::detail {
 namespace {
@@ -211,7 +211,7 @@ CTAB_SWEEP_TARGET void drawClasses(const Run* r, const Run* end, int width, Clas
 bool hybridSweepSupported() {
   __builtin_cpu_init();
   return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi") &&
-         __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("popcnt");
+         __builtin_cpu_supports("bmi2");
 }
 
 CTAB_SWEEP_TARGET LabelTally labelRunsHybrid(const RunList& fr, const ClassBits* classes, int width,
