@@ -161,8 +161,8 @@ struct LabelledRun {
   ClassBits cls;
 };
 
-/// A provisional label's share of a final region, laid out so that a run's share is
-/// added by two vector operations (label_sweep_x86.cpp).
+/// A provisional label's share of a final region, laid out so that the x86 sweep adds
+/// a run's share with one 256-bit add and max (label_sweep_x86.cpp).
 struct LabelStats {
   std::uint32_t area, runs;  // one 64-bit add counts both (area < 2^32)
   std::int32_t negX0, x1;    // -x0, so that one max widens both ends

@@ -1,15 +1,14 @@
-// The final labelling sweep (pass 5b), shared by its two builds: the portable one in
-// final_regions.cpp, which walks the runs of the row above for every run, and the x86
-// one in label_sweep_x86.cpp, which takes dense rows pixel-wise with bit masks and
-// walks the others with the same code as the portable one.
+// The final labelling sweep (pass 5b) as its two builds share it: the walk over the
+// runs above (final_regions.cpp, built for the baseline target) and, on x86 CPUs with
+// AVX2, BMI1 and BMI2, label_sweep_x86.cpp, which takes dense rows pixel-wise with bit
+// masks and hands stretches of sparse rows to the walk.
 #pragma once
 
-#include <algorithm>
+#include <cstddef>
 #include <cstdint>
+#include <utility>
 
 #include "ctab/segmentation.h"
-
-#include "segmenter_internal.h"
 
 namespace ctab::detail {
 
@@ -34,80 +33,6 @@ struct SweepRows {
     std::swap(above, current);
   }
 };
-
-inline void startLabel(LabelStats& s, const Run& r) {
-  const std::int64_t length = r.x1 - r.x0;
-  s.area = static_cast<std::uint32_t>(length);
-  s.runs = 1;
-  s.negX0 = -r.x0;
-  s.x1 = r.x1 - 1;
-  s.y0 = s.y1 = r.y;
-  s.twiceSumX = (static_cast<std::int64_t>(r.x0) + r.x1 - 1) * length;
-  s.sumY = r.y * length;
-  s.cls = r.cls;
-}
-
-inline void addRun(LabelStats& s, const Run& r) {
-  const std::int64_t length = r.x1 - r.x0;
-  s.area += static_cast<std::uint32_t>(length);
-  s.runs += 1;
-  s.negX0 = std::max<std::int32_t>(s.negX0, -r.x0);
-  s.x1 = std::max<std::int32_t>(s.x1, r.x1 - 1);
-  s.y1 = r.y;  // rows come in order; y0 is the label's first row
-  s.twiceSumX += (static_cast<std::int64_t>(r.x0) + r.x1 - 1) * length;
-  s.sumY += r.y * length;
-}
-
-/// One row of the walk: each run takes the label of the first equal run above that it
-/// touches (or a new one), labels that meet are united, and each label sums its runs'
-/// statistics. The connectivity's reach (0 or 1) is known at compile time and all
-/// state lives in locals: as a member function the compiler spilled half of it.
-/// Returns the end of the row's labelled runs in `out`.
-template <int Reach>
-inline LabelledRun* walkRow(const Run* r, const Run* end, const LabelledRun* a, LabelledRun* out,
-                            std::uint32_t* parent, LabelStats* stats, std::uint32_t& labels,
-                            bool& united) {
-  constexpr std::uint32_t kNoLabel = ~0u;
-  // Locals, stored back once: through the references every store to the statistics
-  // might change them, which made the walk 5% slower.
-  std::uint32_t next = labels;
-  bool anyUnited = false;
-  for (; r != end; ++r) {
-    const Run run = *r;
-    std::uint32_t label = kNoLabel;
-    while (a->x1 + Reach <= run.x0)
-      ++a;
-    const LabelledRun* k = a;
-    for (; k->x0 < run.x1 + Reach; ++k) {
-      if (k->cls != run.cls) continue;
-      if (label == kNoLabel) {
-        label = k->label;
-      } else if (k->label != label) {
-        unite(parent, label, k->label);
-        anyUnited = true;
-      }
-    }
-    // The next run starts at run.x1 or later: with 4-connectivity, of the runs above
-    // just seen only the last can touch it, and only if it ends past this one.
-    // Stepping there now (a select) leaves the skip loop above with nothing to do
-    // unless the row has gaps, instead of a data-dependent count of steps per run.
-    // (With 8-connectivity the one before can touch it diagonally too.)
-    if constexpr (Reach == 0) {
-      if (k != a) a = k - 1 + ((k - 1)->x1 <= run.x1);
-    }
-    if (label == kNoLabel) {
-      label = next++;
-      parent[label] = label;
-      startLabel(stats[label], run);
-    } else {
-      addRun(stats[label], run);
-    }
-    *out++ = {run.x0, run.x1, label, run.cls};
-  }
-  labels = next;
-  united |= anyUnited;
-  return out;
-}
 
 /// Whether a row is dense enough for the x86 sweep's pixel way: at least one run per
 /// 20 pixels of the span its runs cover (speckle, where the walk mispredicts), and

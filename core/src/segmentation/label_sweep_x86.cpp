@@ -12,6 +12,7 @@
 // long runs) the walk predicts well and takes for less, so each row goes the way that
 // suits it (denseRow() in label_sweep.h).
 #include "label_sweep.h"
+#include "segmenter_internal.h"
 
 #if defined(__x86_64__)
 #include <climits>
