@@ -111,15 +111,11 @@ CTAB_SWEEP_TARGET __attribute__((noinline)) Joined joinLongRun(std::uint32_t* pa
     const std::uint64_t m = _bzhi_u64(load64(equalAbove + (s >> 3)) >> (s & 7), n);
     std::uint64_t groups = m & ~((m << 1) | carry);
     carry = (m >> (n - 1)) & 1;
-    for (; groups; groups &= groups - 1) {
-      const std::uint32_t other = labelsAbove[s + static_cast<unsigned>(_tzcnt_u64(groups))];
-      if (j.label == ~0u) {
-        j.label = other;
-      } else if (other != j.label) {
-        unite(parent, j.label, other);
-        j.united = true;
-      }
+    if (groups && j.label == ~0u) {
+      j.label = labelsAbove[s + static_cast<unsigned>(_tzcnt_u64(groups))];
+      groups &= groups - 1;
     }
+    if (groups) j.united |= uniteGroups(parent, labelsAbove, s, groups, j.label);
   }
   return j;
 }
