@@ -246,19 +246,21 @@ void expectBlobsEqual(const std::vector<Blob>& got, const std::vector<Blob>& wan
   }
 }
 
+// The property tests take the modes in turn.
+constexpr SegmentationMode kAllModes[] = {SegmentationMode::Ambiguous, SegmentationMode::Plain,
+                                          SegmentationMode::ModeFilter};
+
 TEST(SegmentationProperty, EqualsThePixelReferenceOnThousandsOfRandomScenes) {
   std::mt19937 rng(2007);
   const PixelFormat formats[] = {PixelFormat::Ycbcr444, PixelFormat::Yuyv422,
                                  PixelFormat::YuyvMacroPixel};
-  const SegmentationMode modes[] = {SegmentationMode::Ambiguous, SegmentationMode::Plain,
-                                    SegmentationMode::ModeFilter};
   Segmentation seg;  // reused, as a camera loop would
   int checked = 0;
   for (int trial = 0; trial < 3000; ++trial) {
     const PixelFormat format = formats[trial % 3];
     const RandomScene scene = randomScene(rng, format);
     SegmenterOptions options;
-    options.mode = modes[(trial / 3) % 3];
+    options.mode = kAllModes[(trial / 3) % 3];
     options.threshold = static_cast<int>(rng() % 4);
     options.connectivity = rng() % 2 ? 4 : 8;
     options.minArea = 1 + static_cast<int>(rng() % 3);
@@ -332,14 +334,12 @@ RandomScene speckleScene(std::mt19937& rng, int maxWidth = 64, int maxHeight = 4
 
 TEST(SegmentationProperty, EqualsThePixelReferenceOnSpeckle) {
   std::mt19937 rng(2010);
-  const SegmentationMode modes[] = {SegmentationMode::Ambiguous, SegmentationMode::Plain,
-                                    SegmentationMode::ModeFilter};
   Segmentation seg;
   int ambiguousRuns = 0;
   for (int trial = 0; trial < 1500; ++trial) {
     const RandomScene scene = speckleScene(rng);
     SegmenterOptions options;
-    options.mode = modes[trial % 3];
+    options.mode = kAllModes[trial % 3];
     options.threshold = static_cast<int>(rng() % 4);
     options.connectivity = rng() % 2 ? 4 : 8;
     options.minArea = 1 + static_cast<int>(rng() % 2);
@@ -362,14 +362,12 @@ TEST(SegmentationProperty, EqualsThePixelReferenceOnSpeckle) {
 // walks, in every combination.
 TEST(SegmentationProperty, EqualsThePixelReferenceOnWideSpeckle) {
   std::mt19937 rng(2016);
-  const SegmentationMode modes[] = {SegmentationMode::Ambiguous, SegmentationMode::Plain,
-                                    SegmentationMode::ModeFilter};
   Segmentation seg;
   int longRuns = 0;
   for (int trial = 0; trial < 300; ++trial) {
     const RandomScene scene = speckleScene(rng, 400, 40, true);
     SegmenterOptions options;
-    options.mode = modes[trial % 3];
+    options.mode = kAllModes[trial % 3];
     options.threshold = static_cast<int>(rng() % 4);
     options.connectivity = trial % 4 == 3 ? 8 : 4;
     const auto expected = test::referenceSegment(scene.view, scene.table, options);
