@@ -36,6 +36,8 @@ add_library(ctab_core STATIC
   src/segmentation/mode_filter.cpp
   src/segmentation/final_regions.cpp
   src/segmentation/label_sweep_x86.cpp
+  src/segmentation/blob_records.cpp
+  src/segmentation/blob_records_x86.cpp
   src/segmentation/explain.cpp
   src/segmentation/segmentation_summary.cpp
   src/brush_sampling.cpp

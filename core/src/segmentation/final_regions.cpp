@@ -2,6 +2,7 @@
 // the resolved runs, and their statistics summed into blobs.
 #include <algorithm>
 
+#include "blob_records.h"
 #include "label_sweep.h"
 #include "segmenter_internal.h"
 
@@ -183,21 +184,15 @@ void Segmenter::collectBlobs(Segmentation& seg) {
   // a cleared record) per blob.
   std::vector<Blob>& blobs = seg.blobs;
   if (blobs.size() < labels) blobs.resize(labels);
-  std::size_t kept = 0;
-  for (std::uint32_t l = 0; l < labels; ++l) {
-    const detail::LabelStats& s = labelStats_[l];
-    if (parent[l] != l || s.area < static_cast<std::uint32_t>(options_.minArea)) continue;
-    Blob& b = blobs[kept++];
-    b.cls = s.cls;
-    b.area = s.area;
-    b.x0 = -s.negX0;
-    b.y0 = s.y0;
-    b.x1 = s.x1;
-    b.y1 = s.y1;
-    b.cx = static_cast<double>(s.twiceSumX) / (2.0 * s.area);
-    b.cy = static_cast<double>(s.sumY) / s.area;
-    b.runs = s.runs;
-  }
+  const auto minArea = static_cast<std::uint32_t>(options_.minArea);
+  std::size_t kept;
+#if defined(__x86_64__)
+  static const bool avx2 = detail::blobRecordsAvx2Supported();
+  if (avx2 && options_.kernels == KernelChoice::Best)
+    kept = detail::writeBlobsAvx2(labelStats_.data(), parent, labels, minArea, blobs.data());
+  else
+#endif
+    kept = detail::writeBlobs(labelStats_.data(), parent, labels, minArea, blobs.data());
   blobs.resize(kept);
 }
 
