@@ -2,6 +2,11 @@
 
 namespace ctab::detail {
 
+void mergeIntoRoots(LabelStats* stats, std::uint32_t* parent, std::uint32_t labels) {
+  for (std::uint32_t l = 0; l < labels; ++l)
+    if (parent[l] != l) addToRoot(stats, parent, l);
+}
+
 std::size_t writeBlobs(const LabelStats* stats, const std::uint32_t* parent, std::uint32_t labels,
                        std::uint32_t minArea, Blob* out) {
   std::size_t kept = 0;

@@ -28,6 +28,25 @@ bool blobRecordsAvx2Supported() {
   return __builtin_cpu_supports("avx2");
 }
 
+CTAB_BLOB_TARGET void mergeIntoRootsAvx2(LabelStats* stats, std::uint32_t* parent,
+                                         std::uint32_t labels) {
+  // Eight parents compared with their own labels at once; the rare non-roots (a few
+  // in a hundred even in speckle) one by one.
+  const __m256i step = _mm256_set1_epi32(8);
+  __m256i own = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  std::uint32_t l = 0;
+  for (; l + 8 <= labels; l += 8, own = _mm256_add_epi32(own, step)) {
+    const __m256i p = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(parent + l));
+    auto moved = ~static_cast<std::uint32_t>(
+                     _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(p, own)))) &
+                 0xFFu;
+    for (; moved; moved &= moved - 1)
+      addToRoot(stats, parent, l + static_cast<std::uint32_t>(__builtin_ctz(moved)));
+  }
+  for (; l < labels; ++l)
+    if (parent[l] != l) addToRoot(stats, parent, l);
+}
+
 CTAB_BLOB_TARGET std::size_t writeBlobsAvx2(const LabelStats* stats, const std::uint32_t* parent,
                                             std::uint32_t labels, std::uint32_t minArea,
                                             Blob* out) {

@@ -164,36 +164,24 @@ void Segmenter::labelFinalRegions(const Segmentation& seg) {
 // Pass 6: each label's statistics go to its root; each root is one blob.
 void Segmenter::collectBlobs(Segmentation& seg) {
   std::uint32_t* parent = labelParent_.data();
+  detail::LabelStats* stats = labelStats_.data();
   const std::uint32_t labels = labelCount_;
-  // Most frames' labels never meet (U-shapes are rare): then every label is a root.
-  for (std::uint32_t l = 0; unitedLabels_ && l < labels; ++l) {
-    if (parent[l] == l) continue;  // a root already: most labels
-    const std::uint32_t root = detail::findRoot(parent, l);
-    detail::LabelStats& r = labelStats_[root];
-    const detail::LabelStats& s = labelStats_[l];
-    r.area += s.area;
-    r.runs += s.runs;
-    r.negX0 = std::max(r.negX0, s.negX0);
-    r.x1 = std::max(r.x1, s.x1);
-    r.y0 = std::min(r.y0, s.y0);
-    r.y1 = std::max(r.y1, s.y1);
-    r.twiceSumX += s.twiceSumX;
-    r.sumY += s.sumY;
-  }
+  const auto minArea = static_cast<std::uint32_t>(options_.minArea);
   // Sized once and then overwritten, instead of an emplace_back (a capacity check and
   // a cleared record) per blob.
   std::vector<Blob>& blobs = seg.blobs;
   if (blobs.size() < labels) blobs.resize(labels);
-  const auto minArea = static_cast<std::uint32_t>(options_.minArea);
-  std::size_t kept;
+    // Most frames' labels never meet (U-shapes are rare): then every label is a root.
 #if defined(__x86_64__)
   static const bool avx2 = detail::blobRecordsAvx2Supported();
-  if (avx2 && options_.kernels == KernelChoice::Best)
-    kept = detail::writeBlobsAvx2(labelStats_.data(), parent, labels, minArea, blobs.data());
-  else
+  if (avx2 && options_.kernels == KernelChoice::Best) {
+    if (unitedLabels_) detail::mergeIntoRootsAvx2(stats, parent, labels);
+    blobs.resize(detail::writeBlobsAvx2(stats, parent, labels, minArea, blobs.data()));
+    return;
+  }
 #endif
-    kept = detail::writeBlobs(labelStats_.data(), parent, labels, minArea, blobs.data());
-  blobs.resize(kept);
+  if (unitedLabels_) detail::mergeIntoRoots(stats, parent, labels);
+  blobs.resize(detail::writeBlobs(stats, parent, labels, minArea, blobs.data()));
 }
 
 }  // namespace ctab
