@@ -93,6 +93,22 @@ CTAB_SWEEP_TARGET __attribute__((noinline)) bool uniteGroups(std::uint32_t* pare
   return united;
 }
 
+// The run's label: `joined`, or the fresh slot `next` (and the count advanced) when
+// joined is ~0u (no equal pixel above). Conditional moves: GCC compiles the select
+// to a branch whatever it is written as, and in speckle the branch is a coin flip.
+inline std::uint32_t takeLabel(std::uint32_t joined, std::uint32_t& next) {
+  std::uint32_t label = joined;
+  const std::uint32_t advanced = next + 1;
+  __asm__(
+      "cmpl $-1, %[joined]\n\t"
+      "cmove %[next], %[label]\n\t"
+      "cmove %[advanced], %[next]"
+      : [label] "+r"(label), [next] "+r"(next)
+      : [joined] "r"(joined), [advanced] "r"(advanced)
+      : "cc");
+  return label;
+}
+
 struct Joined {
   std::uint32_t label;  // ~0u: no equal run above
   bool united;
@@ -159,9 +175,7 @@ CTAB_SWEEP_TARGET __attribute__((noinline)) LabelledRun* pixelRow(
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(fresh), neutral);
     fresh->y0 = fresh->y1 = static_cast<std::int32_t>(y);
     fresh->cls = run.cls;
-    const std::uint32_t isNew = joined == ~0u;
-    const std::uint32_t label = joined ^ ((joined ^ next) & (0u - isNew));
-    next += isNew;
+    const std::uint32_t label = takeLabel(joined, next);
     // One add counts area and runs and sums both sums, one max widens -x0 and x1 (the
     // other lanes' maximum is with INT_MIN, which leaves them as they are).
     auto* s = reinterpret_cast<__m256i*>(stats + label);
