@@ -10,11 +10,13 @@
 #include <cstring>
 
 #include "segmenter_internal.h"
+#include "unaligned_loads.h"
 
 namespace ctab {
 
 using detail::growTo;
 using detail::kClassBytes;
+using detail::load32;
 
 namespace {
 
@@ -28,12 +30,6 @@ inline void countVote(std::uint32_t* count, ClassBits q, ClassBits cls, std::uin
 
 // Bytes 0..length-1 of a four-byte window.
 constexpr std::uint64_t kWindowMask[5] = {0, 0xff, 0xffff, 0xffffff, 0xffffffff};
-
-inline std::uint32_t load32(const ClassBits* p) {
-  std::uint32_t v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
 
 // Bit 7 of each byte of `word` that equals `value` (exact: no carry crosses bytes).
 inline std::uint64_t equalBytes(std::uint64_t word, ClassBits value) {

@@ -13,23 +13,17 @@
 // suits it (denseRow() in label_sweep.h).
 #include "label_sweep.h"
 #include "segmenter_internal.h"
+#include "unaligned_loads.h"
 
 #if defined(__x86_64__)
 #include <climits>
 #include <cstddef>
-#include <cstring>
 #include <immintrin.h>
 
 #define CTAB_SWEEP_TARGET __attribute__((target("avx2,bmi,bmi2")))
 
 namespace ctab::detail {
 namespace {
-
-inline std::uint64_t load64(const void* p) {
-  std::uint64_t v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
 
 // Pixels per window: a 64-bit load at byte x / 8 shifted by x % 8 holds 57 valid bits.
 constexpr unsigned kWindow = 56;

@@ -2,27 +2,13 @@
 // builds without -m flags and the dispatcher calls a kernel only on a CPU that has
 // its instructions.
 #include "row_kernels.h"
+#include "unaligned_loads.h"
 
 #if defined(CTAB_HAS_X86_KERNELS)
 #include <cstring>
 #include <immintrin.h>
 
 namespace ctab::detail {
-namespace {
-
-inline std::uint32_t load32(const std::uint8_t* p) {
-  std::uint32_t v;
-  std::memcpy(&v, p, 4);
-  return v;
-}
-
-inline std::uint64_t load64(const std::uint8_t* p) {
-  std::uint64_t v;
-  std::memcpy(&v, p, 8);
-  return v;
-}
-
-}  // namespace
 
 // The table is reordered to [Cr][Cb][Y] (reorderForPext), so that one PEXT of the
 // little-endian word `Y Cb Cr x` keeps the six high bits of each channel and packs
