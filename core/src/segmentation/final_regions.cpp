@@ -145,18 +145,17 @@ void Segmenter::labelFinalRegions(const Segmentation& seg) {
     tally = detail::labelRunsHybrid(seg.runs, classes, seg.width, seg.height, rows,
                                     sweepBits_.data(), sweepLabels_.data(), sweepClasses_.data(),
                                     labelParent_.data(), labelStats_.data());
-    labelCount_ = tally.labels;
-    unitedLabels_ = tally.united;
-    return;
-  }
+  } else
 #endif
-  SweepRows sweepRows(rows, seg.width);
-  if (options_.connectivity == 8)
-    detail::walkRows<1, false>(seg.runs, 0, seg.height, sweepRows, labelParent_.data(),
-                               labelStats_.data(), tally);
-  else
-    detail::walkRows<0, false>(seg.runs, 0, seg.height, sweepRows, labelParent_.data(),
-                               labelStats_.data(), tally);
+  {
+    SweepRows sweepRows(rows, seg.width);
+    if (options_.connectivity == 8)
+      detail::walkRows<1, false>(seg.runs, 0, seg.height, sweepRows, labelParent_.data(),
+                                 labelStats_.data(), tally);
+    else
+      detail::walkRows<0, false>(seg.runs, 0, seg.height, sweepRows, labelParent_.data(),
+                                 labelStats_.data(), tally);
+  }
   labelCount_ = tally.labels;
   unitedLabels_ = tally.united;
 }
@@ -171,17 +170,18 @@ void Segmenter::collectBlobs(Segmentation& seg) {
   // a cleared record) per blob.
   std::vector<Blob>& blobs = seg.blobs;
   if (blobs.size() < labels) blobs.resize(labels);
-    // Most frames' labels never meet (U-shapes are rare): then every label is a root.
+  auto mergeIntoRoots = detail::mergeIntoRoots;
+  auto writeBlobs = detail::writeBlobs;
 #if defined(__x86_64__)
   static const bool avx2 = detail::blobRecordsAvx2Supported();
   if (avx2 && options_.kernels == KernelChoice::Best) {
-    if (unitedLabels_) detail::mergeIntoRootsAvx2(stats, parent, labels);
-    blobs.resize(detail::writeBlobsAvx2(stats, parent, labels, minArea, blobs.data()));
-    return;
+    mergeIntoRoots = detail::mergeIntoRootsAvx2;
+    writeBlobs = detail::writeBlobsAvx2;
   }
 #endif
-  if (unitedLabels_) detail::mergeIntoRoots(stats, parent, labels);
-  blobs.resize(detail::writeBlobs(stats, parent, labels, minArea, blobs.data()));
+  // Most frames' labels never meet (U-shapes are rare): then every label is a root.
+  if (unitedLabels_) mergeIntoRoots(stats, parent, labels);
+  blobs.resize(writeBlobs(stats, parent, labels, minArea, blobs.data()));
 }
 
 }  // namespace ctab
