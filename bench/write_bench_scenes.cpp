@@ -1,10 +1,12 @@
 // Writes the benchmark's synthetic scenes as raw YCbCr 4:4:4 frames with their tables,
 // so that `ctab bench` and `ctab segment` can be run on exactly what the benchmarks
 // measure (PNG would move colours across cell borders through RGB rounding):
-//   ctab_write_bench_scenes DIR
+//   ctab_write_bench_scenes DIR          (DIR is created if missing)
 //   ctab bench --table DIR/speckle.ctab --raw yuv444 --size 640x480 DIR/speckle*.yuv
 #include <cstdio>
+#include <filesystem>
 #include <string>
+#include <system_error>
 
 #include "ctab/file_io.h"
 #include "ctab/table_io.h"
@@ -44,6 +46,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string dir = argv[1];
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) {
+    std::fprintf(stderr, "%s: cannot create the directory: %s\n", dir.c_str(),
+                 error.message().c_str());
+    return 1;
+  }
   if (write(dir, "field", ctab::bench::makeFieldScene(1, false)) ||
       write(dir, "field_half_ambiguous", ctab::bench::makeFieldScene(1, true)) ||
       write(dir, "speckle", ctab::bench::makeSpeckleScene()))
