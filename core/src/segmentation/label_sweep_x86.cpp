@@ -28,6 +28,13 @@ namespace {
 // Pixels per window: a 64-bit load at byte x / 8 shifted by x % 8 holds 57 valid bits.
 constexpr unsigned kWindow = 56;
 
+// Bit i: whether pixel x + i equals the pixel above, for i < n <= kWindow, read off
+// equalBits' mask.
+CTAB_SWEEP_TARGET inline std::uint64_t equalWindow(const std::uint8_t* equalAbove, unsigned x,
+                                                   unsigned n) {
+  return _bzhi_u64(load64(equalAbove + (x >> 3)) >> (x & 7), n);
+}
+
 // Bit x of out: a[x] == b[x], for the 64-pixel words that hold pixels from..to-1
 // (to > from). Windows read a word past the last; its bits lie past every run and
 // are masked off.
@@ -118,7 +125,7 @@ CTAB_SWEEP_TARGET __attribute__((noinline)) Joined joinLongRun(std::uint32_t* pa
   std::uint64_t carry = 0;  // whether the window before ended on an equal pixel
   for (unsigned s = x0; s < x1; s += kWindow) {
     const unsigned n = std::min(kWindow, x1 - s);
-    const std::uint64_t m = _bzhi_u64(load64(equalAbove + (s >> 3)) >> (s & 7), n);
+    const std::uint64_t m = equalWindow(equalAbove, s, n);
     std::uint64_t groups = m & ~((m << 1) | carry);
     carry = (m >> (n - 1)) & 1;
     if (groups && j.label == ~0u) {
@@ -152,7 +159,7 @@ CTAB_SWEEP_TARGET __attribute__((noinline)) LabelledRun* pixelRow(
     const unsigned x0 = run.x0, x1 = run.x1, length = x1 - x0, y = run.y;
     std::uint32_t joined;
     if (length <= kWindow) {
-      const std::uint64_t equal = _bzhi_u64(load64(equalAbove + (x0 >> 3)) >> (x0 & 7), length);
+      const std::uint64_t equal = equalWindow(equalAbove, x0, length);
       const auto first = static_cast<unsigned>(_tzcnt_u64(equal | (1ull << length)));
       joined = labelsAbove[x0 + first] | (0u - (equal == 0));
       std::uint64_t more = equal & ~(equal << 1);  // the first pixel of each equal run
