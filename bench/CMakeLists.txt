@@ -24,3 +24,7 @@ target_link_libraries(ctab_bench_compensation PRIVATE ctab_bench_scenes benchmar
 # The synthetic scenes as raw frames and tables, for `ctab bench` on the same input.
 add_executable(ctab_write_bench_scenes write_bench_scenes.cpp)
 target_link_libraries(ctab_write_bench_scenes PRIVATE ctab_bench_scenes)
+
+# The brush's dab: the pixels it takes and their colours (issue 19).
+add_executable(ctab_bench_brush bench_brush.cpp)
+target_link_libraries(ctab_bench_brush PRIVATE ctab_bench_scenes benchmark::benchmark)

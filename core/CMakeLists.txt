@@ -41,6 +41,7 @@ add_library(ctab_core STATIC
   src/segmentation/explain.cpp
   src/segmentation/segmentation_summary.cpp
   src/brush_sampling.cpp
+  src/pixel_mask.cpp
   src/cell_histogram.cpp
   src/compensation/rotation.cpp
   src/compensation/rolling_shutter_motion.cpp

@@ -32,6 +32,7 @@ add_executable(ctab_core_tests
   core/test_default_table.cpp
   core/test_decoder_robustness.cpp
   core/test_editor_queries.cpp
+  core/test_dab_selection.cpp
 )
 # The row kernels are internal to the core; their tests reach into core/src.
 target_include_directories(ctab_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
