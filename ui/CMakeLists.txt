@@ -14,6 +14,7 @@ add_library(ctab_ui STATIC
   preview/comparison_preview.cpp
   panels/motion_panel.cpp
   render/class_overlay.cpp
+  render/mask_outline.cpp
   tools/brush_state.cpp
   tools/image_brush_tool.cpp
   tools/slice_brush_tool.cpp
@@ -25,7 +26,10 @@ add_library(ctab_ui STATIC
   views/slice_panel.cpp
   views/slice_overview.cpp
   panels/class_palette.cpp
+  panels/class_button.cpp
+  panels/brush_controls.cpp
   panels/statistics_panel.cpp
+  panels/stage_times_panel.cpp
   panels/frame_strip.cpp
   panels/help_overlay.cpp
   dialogs/metadata_dialog.cpp
@@ -58,7 +62,10 @@ add_library(ctab_ui STATIC
   views/slice_panel.h
   views/slice_overview.h
   panels/class_palette.h
+  panels/class_button.h
+  panels/brush_controls.h
   panels/statistics_panel.h
+  panels/stage_times_panel.h
   panels/frame_strip.h
   panels/help_overlay.h
   dialogs/metadata_dialog.h

@@ -8,6 +8,8 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QMimeData>
+#include <QGuiApplication>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
 #include <QSlider>
@@ -21,6 +23,7 @@
 #include "panels/frame_strip.h"
 #include "panels/help_overlay.h"
 #include "panels/motion_panel.h"
+#include "panels/stage_times_panel.h"
 #include "panels/statistics_panel.h"
 #include "preview/comparison_preview.h"
 #include "preview/motion_preview.h"
@@ -47,6 +50,7 @@ MainWindow::MainWindow(QWidget* parent)
       slicePanel_(new SlicePanel(document_, brush_, this)),
       overview_(new SliceOverview(document_, this)),
       statistics_(new StatisticsPanel(preview_, this)),
+      stageTimes_(new StageTimesPanel(preview_, this)),
       motion_(new MotionPreview(preview_, this)),
       comparison_(new ComparisonPreview(document_, preview_, this)),
       motionPanel_(new MotionPanel(motion_, this)),
@@ -55,8 +59,6 @@ MainWindow::MainWindow(QWidget* parent)
       palette_(new ClassPalette(brush_, this)),
       help_(new HelpOverlay(this)),
       hoverLabel_(new QLabel(this)),
-      imageRadius_(new QSpinBox(this)),
-      colourRadius_(new QSpinBox(this)),
       opacity_(new QSlider(Qt::Horizontal, this)),
       minBlobArea_(new QSpinBox(this)) {
   setObjectName("mainWindow");
@@ -72,20 +74,15 @@ MainWindow::MainWindow(QWidget* parent)
   modeLabel_->setStyleSheet("QLabel { background: #2c3e50; color: white; border-radius: 3px; }");
   statusBar()->addPermanentWidget(modeLabel_);
 
-  imageRadius_->setRange(0, BrushState::kMaxImageRadius);
-  imageRadius_->setSuffix(tr(" px"));
-  imageRadius_->setToolTip(tr("Brush radius in image pixels  ([ and ])"));
-  colourRadius_->setRange(0, BrushState::kMaxColourRadius);
-  colourRadius_->setSuffix(tr(" cells"));
-  colourRadius_->setToolTip(
-      tr("Brush radius in table cells around each colour  (Shift+[ and Shift+])"));
   opacity_->setRange(0, 100);
   opacity_->setValue(85);
+  opacity_->setMinimumWidth(80);  // narrower, it is a dot: the toolbar overflows instead
   opacity_->setMaximumWidth(120);
   opacity_->setToolTip(tr("Opacity of the class overlay over the frame"));
   minBlobArea_->setRange(1, 100000);
   minBlobArea_->setValue(20);
   minBlobArea_->setSuffix(tr(" px"));
+  minBlobArea_->setMaximumWidth(minBlobArea_->fontMetrics().horizontalAdvance("00000 px") + 40);
   minBlobArea_->setToolTip(tr("Blobs smaller than this are not drawn"));
 
   createDocks();
@@ -93,10 +90,6 @@ MainWindow::MainWindow(QWidget* parent)
   createMenusAndToolbars();
   createTableTabs();
 
-  connect(imageRadius_, qOverload<int>(&QSpinBox::valueChanged), brush_,
-          &BrushState::setImageRadius);
-  connect(colourRadius_, qOverload<int>(&QSpinBox::valueChanged), brush_,
-          &BrushState::setColourRadius);
   connect(opacity_, &QSlider::valueChanged, this,
           [this](int v) { imageArea_->setOverlayOpacity(v / 100.0); });
   connect(minBlobArea_, qOverload<int>(&QSpinBox::valueChanged), imageArea_,
@@ -114,6 +107,8 @@ MainWindow::MainWindow(QWidget* parent)
   connect(imageTool_, &ImageBrushTool::picked, this, &MainWindow::pickColour);
   connect(imageTool_, &ImageBrushTool::feedbackChanged, imageArea_->primary(),
           qOverload<>(&QWidget::update));
+  connect(imageTool_, &ImageBrushTool::reachChanged, this,
+          [this] { slicePanel_->canvas()->setReach(imageTool_->reach()); });
   connect(slicePanel_->tool(), &SliceBrushTool::picked, this,
           [this](ctab::ClassBits classes) { brush_->setClasses(classes); });
   frames_->setRawFormatProvider([this](const QString& folder, const QString& sample) {
@@ -127,14 +122,20 @@ MainWindow::MainWindow(QWidget* parent)
   });
   connect(slicePanel_, &SlicePanel::levelChanged, overview_, &SliceOverview::setCurrentLevel);
   connect(comparison_, &ComparisonPreview::changed, this, [this] {
-    imageArea_->primary()->setMarks(comparison_->pixelOverlay());
+    imageArea_->primary()->setMarks(comparison_->pixelOverlay(), comparison_->pixelMask());
     slicePanel_->canvas()->setHighlighted(comparison_->active() ? &comparison_->differingCells()
                                                                 : nullptr);
     a_.endCompare->setEnabled(comparison_->active());
   });
-  connect(statistics_, &StatisticsPanel::stagesShown, this, [this] {
-    // The dock follows its content: taller with the stage times, back without.
-    resizeDocks({statisticsDock_}, {statistics_->sizeHint().height()}, Qt::Vertical);
+  connect(stageTimesDock_, &QDockWidget::visibilityChanged, this, [this](bool shown) {
+    // The tab group follows what it shows: every stage's row when the times are in
+    // front (as far as the colour space's minimum leaves room), the short statistics
+    // otherwise. After the tab switch, and never while the window closes.
+    QTimer::singleShot(0, this, [this, shown] {
+      if (!isVisible()) return;
+      QWidget* content = shown ? static_cast<QWidget*>(stageTimes_) : statistics_;
+      resizeDocks({statisticsDock_}, {content->sizeHint().height() + 30}, Qt::Vertical);
+    });
   });
   connect(motion_, &MotionPreview::changed, imageArea_, &ImageViewArea::refresh);
   connect(motion_, &MotionPreview::changed, this, [this] {
@@ -177,6 +178,8 @@ void MainWindow::createDocks() {
   overviewDock_ = dock(overview_, tr("All levels"), "overviewDock", Qt::RightDockWidgetArea);
   tabifyDockWidget(sliceDock_, overviewDock_);
   sliceDock_->raise();
+  stageTimesDock_ = dock(stageTimes_, tr("Stage times"), "stageTimesDock", Qt::RightDockWidgetArea);
+  tabifyDockWidget(statisticsDock_, stageTimesDock_);
   tabifyDockWidget(statisticsDock_, motionDock_);
   statisticsDock_->raise();
   framesDock_ = dock(strip_, tr("Frames"), "framesDock", Qt::BottomDockWidgetArea);
@@ -190,7 +193,7 @@ void MainWindow::applyDefaultDockSizes() {
   // Room for the frame first: the statistics at their natural height, a low strip.
   // Only meaningful once the window has its size, hence on the first show.
   resizeDocks({sliceDock_}, {360}, Qt::Horizontal);
-  resizeDocks({statisticsDock_}, {statistics_->sizeHint().height()}, Qt::Vertical);
+  resizeDocks({statisticsDock_}, {statistics_->sizeHint().height() + 30}, Qt::Vertical);
   resizeDocks({framesDock_}, {150}, Qt::Vertical);
 }
 
@@ -288,10 +291,8 @@ void MainWindow::pickColour(ctab::Ycbcr colour, ctab::ClassBits classes) {
 }
 
 void MainWindow::syncBrushControls() {
-  const QSignalBlocker b1(imageRadius_), b2(colourRadius_);
-  imageRadius_->setValue(brush_->imageRadius());
-  colourRadius_->setValue(brush_->colourRadius());
   imageArea_->setCursorRadius(brush_->imageRadius());
+  a_.connectedDab->setChecked(brush_->connectedOnly());
   for (QAction* act : a_.modes->actions())
     if (act->data().toInt() == static_cast<int>(brush_->mode())) act->setChecked(true);
 }
@@ -300,10 +301,15 @@ void MainWindow::refreshProblems() {
   problems_->clear();
   for (const FrameProblem& p : frames_->problems())
     problems_->addItem(p.reason);
-  problemsDock_->setWindowTitle(frames_->problems().empty()
-                                    ? tr("Problems")
-                                    : tr("Problems (%1)").arg(frames_->problems().size()));
-  if (!frames_->problems().empty()) problemsDock_->raise();
+  const bool any = !frames_->problems().empty();
+  problemsDock_->setWindowTitle(any ? tr("Problems (%1)").arg(frames_->problems().size())
+                                    : tr("Problems"));
+  // Shown only with something to say: an empty tab in front hid the frame strip.
+  problemsDock_->setVisible(any);
+  if (any)
+    problemsDock_->raise();
+  else
+    framesDock_->raise();
 }
 
 bool MainWindow::setViewByName(const QString& name) {
@@ -322,10 +328,20 @@ bool MainWindow::setViewByName(const QString& name) {
 
 void MainWindow::restoreSettings() {
   QSettings s;
-  restoreGeometry(s.value("window/geometry").toByteArray());
+  if (!restoreGeometry(s.value("window/geometry").toByteArray())) {
+    // The first start: most of the screen, centred (Qt's default, the layout's hint of
+    // about 1000x670, left the colour space a third of its room).
+    if (const QScreen* screen = QGuiApplication::primaryScreen()) {
+      const QRect room = screen->availableGeometry();
+      resize((room.size() * 0.9).expandedTo(minimumSizeHint()).boundedTo(room.size()));
+      move(room.topLeft() + QPoint((room.width() - width()) / 2, (room.height() - height()) / 2));
+    }
+  }
   layoutRestored_ = restoreState(s.value("window/state").toByteArray());
   brush_->setImageRadius(s.value("brush/imageRadius", brush_->imageRadius()).toInt());
   brush_->setColourRadius(s.value("brush/colourRadius", brush_->colourRadius()).toInt());
+  brush_->setConnectedOnly(s.value("brush/connected", brush_->connectedOnly()).toBool());
+  brush_->setTolerance(s.value("brush/tolerance", brush_->tolerance()).toInt());
   rebuildRecentMenu();
 }
 
@@ -335,6 +351,8 @@ void MainWindow::saveSettings() const {
   s.setValue("window/state", saveState());
   s.setValue("brush/imageRadius", brush_->imageRadius());
   s.setValue("brush/colourRadius", brush_->colourRadius());
+  s.setValue("brush/connected", brush_->connectedOnly());
+  s.setValue("brush/tolerance", brush_->tolerance());
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

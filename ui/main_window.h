@@ -29,6 +29,7 @@ class QTabBar;
 namespace studio {
 
 class Autosave;
+class BrushControls;
 class BrushState;
 class ClassEditorDialog;
 class ComparisonPreview;
@@ -42,6 +43,7 @@ class MotionPreview;
 class SegmentationPreview;
 class SliceOverview;
 class SlicePanel;
+class StageTimesPanel;
 class StatisticsPanel;
 
 class MainWindow : public QMainWindow {
@@ -56,6 +58,7 @@ class MainWindow : public QMainWindow {
   MotionPreview* motion() const { return motion_; }
   ComparisonPreview* comparison() const { return comparison_; }
   BrushState* brush() const { return brush_; }
+  ImageBrushTool* imageTool() const { return imageTool_; }
   ImageViewArea* imageArea() const { return imageArea_; }
   SlicePanel* slicePanel() const { return slicePanel_; }
   SliceOverview* overview() const { return overview_; }
@@ -172,6 +175,7 @@ class MainWindow : public QMainWindow {
   SlicePanel* slicePanel_;
   SliceOverview* overview_;
   StatisticsPanel* statistics_;
+  StageTimesPanel* stageTimes_;
   MotionPreview* motion_;
   ComparisonPreview* comparison_;
   MotionPanel* motionPanel_;
@@ -186,13 +190,13 @@ class MainWindow : public QMainWindow {
   int shownTableId_ = 0;
   QMenu* copyFromTableMenu_ = nullptr;
   QMenu* compareWithTableMenu_ = nullptr;
-  QSpinBox* imageRadius_;
-  QSpinBox* colourRadius_;
+  BrushControls* brushControls_ = nullptr;
   QSlider* opacity_;
   QSpinBox* minBlobArea_;
   QDockWidget* sliceDock_ = nullptr;
   QDockWidget* overviewDock_ = nullptr;
   QDockWidget* statisticsDock_ = nullptr;
+  QDockWidget* stageTimesDock_ = nullptr;
   QDockWidget* motionDock_ = nullptr;
   QDockWidget* framesDock_ = nullptr;
   QDockWidget* problemsDock_ = nullptr;
@@ -211,6 +215,7 @@ class MainWindow : public QMainWindow {
     QAction *editClasses, *cdtMode;
     QAction *modeAdd, *modeReplace, *modeRemove, *modeErase;
     QAction *imageSmaller, *imageLarger, *colourSmaller, *colourLarger;
+    QAction *connectedDab, *toleranceSmaller, *toleranceLarger;
     QAction *viewOriginal, *viewRaw, *viewResolved, *viewBlobs, *viewSplit;
     QAction *fit, *actualSize, *zoomIn, *zoomOut;
     QAction* help;

@@ -13,6 +13,7 @@
 
 #include "document/editor_document.h"
 #include "main_window.h"
+#include "panels/brush_controls.h"
 #include "panels/class_palette.h"
 #include "panels/help_overlay.h"
 #include "preview/comparison_preview.h"
@@ -153,16 +154,35 @@ void MainWindow::createActions() {
   a_.modeRemove = mode(tr("Remove &Class"), "D", tr("Remove the chosen classes from the cells"),
                        ctab::PaintOp::Remove);
   a_.modeErase = mode(tr("&Erase"), "E", tr("Cells become none"), ctab::PaintOp::Clear);
+  a_.modeRemove->setIconText(tr("Remove"));  // the toolbar's short name; menus say which
   a_.modeAdd->setChecked(true);
 
   a_.imageSmaller =
       makeAction(tr("Smaller Image Brush"), {K("[")}, tr("Brush radius in image pixels"));
   a_.imageLarger =
       makeAction(tr("Larger Image Brush"), {K("]")}, tr("Brush radius in image pixels"));
-  a_.colourSmaller = makeAction(tr("Smaller Colour Brush"), {K("Shift+["), K("{"), K("Shift+{")},
-                                tr("Brush radius in table cells"));
-  a_.colourLarger = makeAction(tr("Larger Colour Brush"), {K("Shift+]"), K("}"), K("Shift+}")},
-                               tr("Brush radius in table cells"));
+  // One sequence per key press: "{" is what Shift+[ types, and X11 matches a press
+  // against every spelling of it, so a second one ("Shift+[") made each press an
+  // ambiguous overload that triggered nothing.
+  a_.colourSmaller =
+      makeAction(tr("Smaller Colour Brush"), {K("{")}, tr("Brush radius in table cells"));
+  a_.colourLarger =
+      makeAction(tr("Larger Colour Brush"), {K("}")}, tr("Brush radius in table cells"));
+  a_.connectedDab = makeAction(
+      tr("Connected Pixels Only"), {K("W")},
+      tr("A dab takes only the pixels joined to the one under the cursor through similar "
+         "colours (within the tolerance); off: every pixel of the disc"));
+  a_.connectedDab->setCheckable(true);
+  a_.connectedDab->setIconText(tr("Connected"));
+  a_.toleranceSmaller = makeAction(tr("Smaller Tolerance"), {K(",")},
+                                   tr("Colour tolerance of a connected dab, in cells"));
+  a_.toleranceLarger = makeAction(tr("Larger Tolerance"), {K(".")},
+                                  tr("Colour tolerance of a connected dab, in cells"));
+  connect(a_.connectedDab, &QAction::toggled, brush_, &BrushState::setConnectedOnly);
+  connect(a_.toleranceSmaller, &QAction::triggered, this,
+          [this] { brush_->setTolerance(brush_->tolerance() - 1); });
+  connect(a_.toleranceLarger, &QAction::triggered, this,
+          [this] { brush_->setTolerance(brush_->tolerance() + 1); });
   connect(a_.imageSmaller, &QAction::triggered, this,
           [this] { brush_->setImageRadius(brush_->imageRadius() - 1); });
   connect(a_.imageLarger, &QAction::triggered, this,
@@ -196,7 +216,8 @@ void MainWindow::createActions() {
   connect(a_.viewSplit, &QAction::toggled, imageArea_, &ImageViewArea::setSplit);
   a_.fit = makeAction(tr("&Fit"), {K("Ctrl+0")}, tr("The whole frame in the view"));
   a_.actualSize = makeAction(tr("&1:1"), {K("Ctrl+1")}, tr("One frame pixel per screen pixel"));
-  a_.zoomIn = makeAction(tr("Zoom &In"), {K::ZoomIn}, {});
+  // Ctrl+= too: + is Shift+= on most keyboards, and users press Ctrl+= for it.
+  a_.zoomIn = makeAction(tr("Zoom &In"), {K::ZoomIn, K("Ctrl+=")}, {});
   a_.zoomOut = makeAction(tr("Zoom O&ut"), {K::ZoomOut}, {});
   connect(a_.fit, &QAction::triggered, imageArea_, &ImageViewArea::fit);
   connect(a_.actualSize, &QAction::triggered, imageArea_, &ImageViewArea::actualSize);
@@ -269,6 +290,8 @@ void MainWindow::createMenusAndToolbars() {
   brush->addSeparator();
   brush->addActions({a_.imageSmaller, a_.imageLarger, a_.colourSmaller, a_.colourLarger});
   brush->addSeparator();
+  brush->addActions({a_.connectedDab, a_.toleranceSmaller, a_.toleranceLarger});
+  brush->addSeparator();
   brush->addActions(a_.classes);
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->addActions(a_.overlays->actions());
@@ -277,7 +300,8 @@ void MainWindow::createMenusAndToolbars() {
   view->addActions({a_.fit, a_.actualSize, a_.zoomIn, a_.zoomOut});
   QMenu* panels = view->addMenu(tr("&Panels"));
   for (QDockWidget* dock :
-       {sliceDock_, overviewDock_, statisticsDock_, motionDock_, framesDock_, problemsDock_})
+       {sliceDock_, overviewDock_, statisticsDock_, stageTimesDock_, motionDock_, framesDock_,
+        problemsDock_})
     panels->addAction(dock->toggleViewAction());
   menuBar()->addMenu(tr("&Help"))->addAction(a_.help);
 
@@ -287,26 +311,30 @@ void MainWindow::createMenusAndToolbars() {
   fileBar->addSeparator();
   fileBar->addActions({a_.undo, a_.redo});
 
-  QToolBar* brushBar = addToolBar(tr("Brush"));
-  brushBar->setObjectName("brushToolBar");
-  brushBar->addActions(a_.modes->actions());
-  brushBar->addSeparator();
-  brushBar->addWidget(new QLabel(tr(" Image radius "), brushBar));
-  brushBar->addWidget(imageRadius_);
-  brushBar->addWidget(new QLabel(tr(" Colour radius "), brushBar));
-  brushBar->addWidget(colourRadius_);
-
-  addToolBarBreak();
+  // Three rows that fit a 1000-pixel-wide window: files and views; the brush, its
+  // sizes never in the overflow; the classes. The display settings, which the View
+  // menu and its keys reach too, come last in the first row and overflow first.
   QToolBar* viewBar = addToolBar(tr("View"));
   viewBar->setObjectName("viewToolBar");
   viewBar->addActions(a_.overlays->actions());
   viewBar->addActions({a_.viewBlobs, a_.viewSplit});
-  viewBar->addWidget(new QLabel(tr(" Opacity "), viewBar));
-  viewBar->addWidget(opacity_);
-  viewBar->addWidget(new QLabel(tr(" Blobs \u2265 "), viewBar));
-  viewBar->addWidget(minBlobArea_);
-  viewBar->addSeparator();
-  viewBar->addActions({a_.fit, a_.actualSize});
+  QToolBar* displayBar = addToolBar(tr("Display"));
+  displayBar->setObjectName("displayToolBar");
+  displayBar->addWidget(new QLabel(tr(" Opacity "), displayBar));
+  displayBar->addWidget(opacity_);
+  displayBar->addWidget(new QLabel(tr(" Blobs \u2265 "), displayBar));
+  displayBar->addWidget(minBlobArea_);
+  displayBar->addSeparator();
+  displayBar->addActions({a_.fit, a_.actualSize});
+
+  addToolBarBreak();
+  QToolBar* brushBar = addToolBar(tr("Brush"));
+  brushBar->setObjectName("brushToolBar");
+  brushBar->addActions(a_.modes->actions());
+  brushBar->addSeparator();
+  brushControls_ = new BrushControls(brush_, a_.connectedDab, brushBar);
+  brushControls_->addTo(brushBar);
+
 
   addToolBarBreak();
   QToolBar* classBar = addToolBar(tr("Classes"));

@@ -8,12 +8,14 @@
 #include <QUndoStack>
 
 #include "ctab/brush_sampling.h"
+#include "ctab/image_io.h"
 #include "ctab/table_io.h"
 
 #include "document/editor_document.h"
 #include "render/class_overlay.h"
 #include "studio_test_support.h"
 #include "tools/brush_state.h"
+#include "tools/image_brush_tool.h"
 #include "views/image_view_area.h"
 #include "views/slice_canvas.h"
 #include "views/slice_panel.h"
@@ -87,6 +89,75 @@ class TestEditorPainting : public QObject {
     QCOMPARE(window_->document()->undoStack()->count(), 1);  // one stroke, one undo
   }
 
+  // Issue 19: with the defaults, a dab at the ball's edge takes the ball's pixels,
+  // not the field beside it; the pixels it will take are outlined before the press,
+  // and the slice is given their colours to draw the colour radius around.
+  void aDabAtTheBallsEdgeTakesTheBallAndShowsWhatItTakes() {
+    auto truth =
+        ctab::loadLabelImage(sourcePath("sample_images/truth/scene_001.pgm").toStdString());
+    QVERIFY(truth.ok());
+    std::optional<QPoint> edge;  // a ball pixel with the field two pixels to its left
+    for (int y = 2; y < truth->height - 2 && !edge; ++y)
+      for (int x = 2; x < truth->width - 2 && !edge; ++x)
+        if (truth->at(x, y) == 1 && truth->at(x - 2, y) == 32 && truth->at(x + 2, y) == 1)
+          edge = QPoint(x, y);
+    QVERIFY(edge);
+    const ctab::ImageView view = window_->frames()->current()->view();
+    const QPoint at = viewPoint(canvas(), edge->x(), edge->y());
+    const QPointF imagePos = canvas()->transform()->toImage(QPointF(at));
+    moveWithButton(canvas(), at, Qt::NoButton);  // a hover, as mouse tracking sends it
+    const ctab::PixelMask expected = ctab::selectDab(view, imagePos.x(), imagePos.y(),
+                                                     window_->brush()->dabOptions());
+    QCOMPARE(window_->brush()->dabOptions().shape, ctab::DabShape::Connected);
+    QVERIFY(window_->imageTool()->selection() == expected);
+    QVERIFY(expected.count() > 3);
+    const auto colours = ctab::coloursOf(view, expected);
+    QCOMPARE(window_->slicePanel()->canvas()->reach().size(), colours.size());
+    // The outline is on screen: the canvas's pixels along the dab's edge changed.
+    const QImage withOutline = canvas()->grab().toImage();
+    canvas()->setFocus();
+    QTest::keyClick(window_.get(), Qt::Key_W);  // every pixel of the disc
+    QCOMPARE(window_->brush()->dabOptions().shape, ctab::DabShape::Disc);
+    const ctab::PixelMask disc = window_->imageTool()->selection();
+    QVERIFY(disc.count() > expected.count());
+    QVERIFY(canvas()->grab().toImage() != withOutline);
+    QTest::keyClick(window_.get(), Qt::Key_W);
+
+    // A click paints exactly the outlined pixels' colours, and none of the field's.
+    ctab::ColorTable painted = coreTable();
+    painted.paint(colours, window_->brush()->colourRadius(), ctab::PaintOp::Add, 1);
+    QTest::mouseClick(canvas(), Qt::LeftButton, {}, at);
+    settle(*window_);
+    QVERIFY(coreTable() == painted);
+    auto fieldColoursTurnedOrange = [&] {
+      int n = 0;
+      for (int y = 0; y < truth->height; ++y)
+        for (int x = 0; x < truth->width; ++x) {
+          // The field proper: the renderer blurs the ball's rim, whose pixels the truth
+          // calls field but whose colours are the ball's.
+          bool nearBall = false;
+          for (int dy = -3; dy <= 3; ++dy)
+            for (int dx = -3; dx <= 3; ++dx) {
+              const int nx = std::clamp(x + dx, 0, truth->width - 1);
+              const int ny = std::clamp(y + dy, 0, truth->height - 1);
+              nearBall = nearBall || truth->at(nx, ny) == 1;
+            }
+          if (truth->at(x, y) != 32 || nearBall) continue;
+          std::uint8_t p[3];
+          ctab::pixelAt(view, x, y, p);
+          n += (coreTable().classify(p[0], p[1], p[2]) & 1) != 0;
+        }
+      return n;
+    };
+    QCOMPARE(fieldColoursTurnedOrange(), 0);
+    // The old dab (the whole disc) turns field colours orange|green.
+    QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+    QTest::keyClick(window_.get(), Qt::Key_W);
+    QTest::mouseClick(canvas(), Qt::LeftButton, {}, at);
+    settle(*window_);
+    QVERIFY(fieldColoursTurnedOrange() > 0);
+  }
+
   void paintingTheBallOrangeMakesItOrange() {
     const QPoint c = ballCentre();
     drag(canvas(), ballStroke());
@@ -144,7 +215,7 @@ class TestEditorPainting : public QObject {
       QTest::keyClick(window_.get(), classes[rng() % 7]);
       for (int k = int(rng() % 3); k > 0; --k)
         QTest::keyClick(window_.get(), rng() % 2 ? Qt::Key_BracketRight : Qt::Key_BracketLeft);
-      if (rng() % 2) QTest::keyClick(window_.get(), Qt::Key_BraceRight, Qt::ShiftModifier);
+      if (rng() % 2) QTest::keyClick(window_.get(), Qt::Key_BraceRight);
       std::vector<QPoint> path;
       for (int p = 0; p < 4; ++p)
         path.push_back(viewPoint(canvas(), rng() % w, rng() % h));

@@ -7,6 +7,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QDockWidget>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -16,12 +17,17 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScreen>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QToolButton>
 #include <QSettings>
 #include <QUndoStack>
 
 #include "ctab/table_io.h"
 
 #include "document/editor_document.h"
+#include "panels/class_button.h"
 #include "panels/help_overlay.h"
 #include "studio_test_support.h"
 #include "tools/brush_state.h"
@@ -82,7 +88,8 @@ class TestEditorWindow : public QObject {
     QCOMPARE(window_->brush()->classes(), ctab::ClassBits{1 << 2});
     pressKey(window_.get(), Qt::Key_BracketRight);
     QCOMPARE(window_->brush()->imageRadius(), image + 1);
-    pressKey(window_.get(), Qt::Key_BraceRight, Qt::ShiftModifier);
+    // The character Shift+] types (test_editor_shortcuts presses the real keys on X11).
+    pressKey(window_.get(), Qt::Key_BraceRight);
     QCOMPARE(window_->brush()->colourRadius(), colour + 1);
     pressKey(window_.get(), Qt::Key_E);
     QCOMPARE(window_->brush()->mode(), ctab::PaintOp::Clear);
@@ -113,6 +120,71 @@ class TestEditorWindow : public QObject {
     QCOMPARE(window_->helpOverlay()->geometry(), window_->rect());
     QTest::keyClick(window_->helpOverlay(), Qt::Key_Escape);
     QVERIFY(!window_->helpOverlay()->isVisible());
+  }
+
+  // Issue 19: at the smallest window the layout allows, the list is cut off nowhere:
+  // it wraps into the columns that fit and scrolls to its last line.
+  void theHelpOverlayScrollsToItsLastLineInASmallWindow() {
+    window_->resize(window_->minimumSizeHint());
+    QApplication::processEvents();
+    pressKey(window_.get(), Qt::Key_F1);
+    HelpOverlay* help = window_->helpOverlay();
+    QVERIFY(help->isVisible());
+    QApplication::processEvents();
+    QScrollArea* scroll = help->scrollArea();
+    QWidget* list = scroll->widget();
+    QVERIFY(list->width() <= scroll->viewport()->width());  // nothing cut at the side
+    QVERIFY(scroll->horizontalScrollBar()->maximum() == 0);
+    const bool fits = list->height() <= scroll->viewport()->height();
+    QVERIFY(fits || scroll->verticalScrollBar()->maximum() > 0);
+    scroll->verticalScrollBar()->setValue(scroll->verticalScrollBar()->maximum());
+    QApplication::processEvents();
+    // The list's bottom edge is inside the viewport once scrolled to the end.
+    const QPoint bottom = list->mapTo(scroll->viewport(), QPoint(0, list->height()));
+    QVERIFY(bottom.y() <= scroll->viewport()->height());
+    QTest::keyClick(help, Qt::Key_Escape);
+  }
+
+  // Issue 19: the first start opens at most of the screen, not at the layout's hint.
+  void theFirstWindowTakesMostOfTheScreen() {
+    closeWindow();
+    QSettings().clear();
+    MainWindow fresh;
+    const QRect room = QGuiApplication::primaryScreen()->availableGeometry();
+    if (room.width() < 1200 || room.height() < 800)
+      QSKIP("needs a screen larger than the window's minimum (offscreen's is 800x600)");
+    QVERIFY2(fresh.width() >= room.width() * 0.85 && fresh.height() >= room.height() * 0.85,
+             qPrintable(QString("%1x%2 on %3x%4")
+                            .arg(fresh.width())
+                            .arg(fresh.height())
+                            .arg(room.width())
+                            .arg(room.height())));
+    QVERIFY2(room.contains(fresh.geometry()),
+             qPrintable(QString("%1,%2 %3x%4 in %5,%6 %7x%8")
+                            .arg(fresh.x())
+                            .arg(fresh.y())
+                            .arg(fresh.width())
+                            .arg(fresh.height())
+                            .arg(room.x())
+                            .arg(room.y())
+                            .arg(room.width())
+                            .arg(room.height())));
+    openWindow();
+  }
+
+  // Issue 19: names are cut at their end, never their start; the tooltip has them whole.
+  void narrowClassButtonsKeepTheStartOfTheirNames() {
+    window_->resize(700, 600);
+    QApplication::processEvents();
+    auto* orange = qobject_cast<ClassButton*>(window_->findChild<QToolButton*>("classButton1"));
+    QVERIFY(orange);
+    QVERIFY(orange->isVisible());
+    const QString shown = orange->shownText();
+    QVERIFY2(shown.startsWith("1 o"), qPrintable(shown));
+    QVERIFY(orange->toolTip().contains("orange"));
+    window_->resize(1600, 1000);
+    QApplication::processEvents();
+    QCOMPARE(orange->shownText(), QString("1 orange"));
   }
 
   void everyShortcutIsInItsTooltip() {
@@ -210,29 +282,40 @@ class TestEditorWindow : public QObject {
     QCOMPARE(window_->document()->path(), QFileInfo(table).absoluteFilePath());
   }
 
-  // At 1280x800 the colour space has room to paint single cells in (at least 4 px a
-  // cell); the stage times are one click away, remembered, and make room again when
-  // hidden.
+  // The colour space has room to paint single cells in (at least 4 px a cell) at every
+  // size the window takes (issue 19: 1.5 px a cell once the stage times were shown),
+  // with the stage times in front or not; they are a tab of their own, remembered.
   void theColourSpaceHasRoomToPaintCells() {
     QTest::qWait(50);  // the first layout's dock sizes are set after the first show
     QApplication::processEvents();
     auto* canvas = window_->slicePanel()->canvas();
-    QVERIFY2(std::min(canvas->width(), canvas->height()) >= 64 * 4,
-             qPrintable(QString("%1x%2").arg(canvas->width()).arg(canvas->height())));
-    auto* toggle = window_->findChild<QCheckBox*>("stageTimesToggle");
+    auto* stagesDock = window_->findChild<QDockWidget*>("stageTimesDock");
+    auto* statisticsDock = window_->findChild<QDockWidget*>("statisticsDock");
+    QVERIFY(stagesDock && statisticsDock);
+    auto roomy = [canvas] {
+      return std::min(canvas->width(), canvas->height()) - 22 >= 64 * 4;  // minus the axes
+    };
+    for (const QSize size : {QSize(1002, 666), QSize(1280, 800), QSize(1600, 1000), QSize(1400, 500)}) {
+      window_->resize(size);
+      for (QDockWidget* front : {stagesDock, statisticsDock}) {
+        front->raise();
+        QTest::qWait(20);
+        QApplication::processEvents();
+        QVERIFY2(roomy(), qPrintable(QString("%1x%2 at %3x%4 with %5")
+                                         .arg(canvas->width())
+                                         .arg(canvas->height())
+                                         .arg(size.width())
+                                         .arg(size.height())
+                                         .arg(front->objectName())));
+      }
+    }
+    stagesDock->raise();
     auto* stages = window_->findChild<QWidget*>("stageTable");
-    QVERIFY(toggle && stages);
-    QVERIFY(!stages->isVisible());
-    QTest::mouseClick(toggle, Qt::LeftButton, {}, QPoint(6, toggle->height() / 2));
-    QVERIFY(toggle->isChecked());
     QTRY_VERIFY(stages->isVisible() && stages->height() > 0);
-    QApplication::processEvents();
-    // Every row of the times shows: the dock grew to hold them.
-    QVERIFY(stages->visibleRegion().boundingRect().height() == stages->height());
     closeWindow();
     openWindow();
     stages = window_->findChild<QWidget*>("stageTable");
-    QVERIFY(stages->isVisible());
+    QVERIFY(stages->isVisible());  // the tab in front is remembered
   }
 
   void theStatusBarExplainsThePixelUnderTheCursor() {

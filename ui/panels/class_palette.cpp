@@ -6,6 +6,7 @@
 #include <QPixmap>
 #include <QToolButton>
 
+#include "panels/class_button.h"
 #include "render/class_overlay.h"
 #include "tools/brush_state.h"
 
@@ -29,10 +30,9 @@ void ClassPalette::setClasses(const ctab::ClassSet& classes) {
     delete b;
   buttons_.clear();
   for (int bit = 0; bit < classes.size(); ++bit) {
-    auto* button = new QToolButton(this);
+    auto* button = new ClassButton(this);
     button->setObjectName(QString("classButton%1").arg(bit + 1));
     button->setCheckable(true);
-    button->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
     button->setIcon(QPixmap::fromImage(classSwatch(ctab::ClassBits(1u << bit), classes, 16)));
     button->setText(QString("%1 %2").arg(bit + 1).arg(QString::fromStdString(classes.at(bit).name)));
     button->setToolTip(tr("Paint %1 (%2). Ctrl+click adds it to an ambiguous set, e.g. red|orange.")

@@ -2,27 +2,55 @@
 
 #include <QAction>
 #include <QKeyEvent>
+#include <QLabel>
 #include <QPainter>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QVBoxLayout>
 
 namespace studio {
 namespace {
 
 const char* const kMouseBindings[][2] = {
     {"Drag", "Paint with the brush (image or slice)"},
-    {"Shift+Drag", "Paint the colours of a rectangle of the image"},
+    {"Shift+Drag", "Paint the colours of a rectangle (image or slice)"},
     {"Alt+Click", "Eyedropper: pick the classes under the cursor, move the slice to its Y"},
     {"Ctrl+Click class", "Add the class to an ambiguous set"},
     {"Wheel", "Zoom about the cursor (image); change the Y level (slice)"},
     {"Middle drag, Space+Drag", "Pan the image"},
     {"Drop files", "Open frames or a table"},
 };
+constexpr int kColumnWidth = 430;  // one binding's key and description, at a glance
+constexpr int kMargin = 40;
 
 }  // namespace
 
-HelpOverlay::HelpOverlay(QWidget* parent) : QWidget(parent) {
+HelpOverlay::HelpOverlay(QWidget* parent)
+    : QWidget(parent), scroll_(new QScrollArea(this)), list_(new QLabel(this)) {
   setObjectName("helpOverlay");
   setFocusPolicy(Qt::StrongFocus);
+  list_->setObjectName("helpList");
+  list_->setTextFormat(Qt::RichText);
+  list_->setWordWrap(true);
+  list_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+  list_->setStyleSheet("QLabel { color: white; background: transparent; }");
+  scroll_->setWidget(list_);
+  scroll_->setWidgetResizable(true);
+  scroll_->setFrameShape(QFrame::NoFrame);
+  scroll_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll_->setStyleSheet("QScrollArea, QScrollArea > QWidget > QWidget { background: transparent; }");
+  scroll_->viewport()->installEventFilter(this);
+  list_->installEventFilter(this);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(kMargin, 16, kMargin / 2, 16);
+  layout->addWidget(scroll_);
   hide();
+}
+
+void HelpOverlay::setActions(const QList<QAction*>& actions) {
+  actions_ = actions;
+  columns_ = 0;
+  rebuild();
 }
 
 QStringList HelpOverlay::bindings() const {
@@ -39,43 +67,61 @@ QStringList HelpOverlay::bindings() const {
   return lines;
 }
 
+void HelpOverlay::rebuild() {
+  // Column-major, as a printed list reads: down the first column, then the next.
+  const int columns = std::max(1, (width() - 2 * kMargin) / kColumnWidth);
+  if (columns == columns_ && !list_->text().isEmpty()) return;
+  columns_ = columns;
+  const QStringList lines = bindings();
+  const int rows = (lines.size() + columns - 1) / columns;
+  QString html = "<h3>" + tr("Keys and mouse  (F1 or Esc closes)").toHtmlEscaped() +
+                 "</h3><table cellspacing='0' cellpadding='3' width='100%'>";
+  for (int r = 0; r < rows; ++r) {
+    html += "<tr>";
+    for (int c = 0; c < columns; ++c) {
+      const int i = c * rows + r;
+      const QStringList parts = i < lines.size() ? lines[i].split('\t') : QStringList{"", ""};
+      html += QString("<td width='%1%' style='color:#ffd278'><b>%2</b></td>"
+                      "<td width='%3%'>%4</td>")
+                  .arg(35 / columns)
+                  .arg(parts.value(0).toHtmlEscaped())
+                  .arg(65 / columns)
+                  .arg(parts.value(1).toHtmlEscaped());
+    }
+    html += "</tr>";
+  }
+  list_->setText(html + "</table>");
+}
+
 void HelpOverlay::toggle() {
   if (isVisible()) {
     hide();
     return;
   }
   setGeometry(parentWidget()->rect());
+  rebuild();
   raise();
   show();
   setFocus();
 }
 
+void HelpOverlay::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  rebuild();
+}
+
 void HelpOverlay::paintEvent(QPaintEvent*) {
   QPainter p(this);
-  p.fillRect(rect(), QColor(0, 0, 0, 200));
-  const QStringList lines = bindings();
-  QFont font = p.font();
-  const int columns = 2;
-  const int perColumn = (lines.size() + columns - 1) / columns;
-  const int lineHeight = p.fontMetrics().height() + 3;
-  const int columnWidth = (width() - 80) / columns;
-  font.setBold(true);
-  p.setFont(font);
-  p.setPen(Qt::white);
-  p.drawText(QRect(40, 16, width() - 80, lineHeight + 8), Qt::AlignLeft,
-             tr("Keys and mouse  (F1 or Esc closes)"));
-  font.setBold(false);
-  p.setFont(font);
-  for (int i = 0; i < lines.size(); ++i) {
-    const QStringList parts = lines[i].split('\t');
-    const int x = 40 + (i / perColumn) * columnWidth;
-    const int y = 24 + lineHeight * 2 + (i % perColumn) * lineHeight;
-    p.setPen(QColor(255, 210, 120));
-    p.drawText(QRect(x, y, columnWidth / 3 + 20, lineHeight), Qt::AlignLeft, parts.value(0));
-    p.setPen(Qt::white);
-    p.drawText(QRect(x + columnWidth / 3 + 24, y, columnWidth * 2 / 3 - 30, lineHeight),
-               Qt::AlignLeft, parts.value(1));
+  p.fillRect(rect(), QColor(0, 0, 0, 210));
+}
+
+bool HelpOverlay::eventFilter(QObject* watched, QEvent* event) {
+  // A click anywhere on the list closes it, as on the overlay around it.
+  if (event->type() == QEvent::MouseButtonPress) {
+    hide();
+    return true;
   }
+  return QWidget::eventFilter(watched, event);
 }
 
 void HelpOverlay::mousePressEvent(QMouseEvent*) {

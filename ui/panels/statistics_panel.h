@@ -1,15 +1,10 @@
 // The statistics dock: for the current frame, the shares of none, ambiguous and
-// resolved pixels and the blobs, and on request (a check box, remembered) the live
-// segmentation's per-stage times (classify, group, vote, resolve, merge, blobs; last,
-// min, max and mean since start). The times are off at first, so that the colour
-// space above keeps room to paint cells in at 1280x800.
+// resolved pixels and the blobs, three short lines read at a glance.
 #pragma once
 
 #include <QWidget>
 
-class QCheckBox;
 class QLabel;
-class QTableWidget;
 
 namespace studio {
 
@@ -23,14 +18,8 @@ class StatisticsPanel : public QWidget {
  public slots:
   void refresh();
 
- signals:
-  /// The stage times were shown or hidden: the panel's height changed.
-  void stagesShown(bool shown);
-
  private:
   SegmentationPreview* preview_;
-  QCheckBox* showStages_;
-  QTableWidget* stages_;
   QLabel* shares_;
 };
 

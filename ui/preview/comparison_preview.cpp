@@ -31,6 +31,7 @@ void ComparisonPreview::clear() {
   comparison_ = {};
   cells_.clear();
   overlay_ = QImage();
+  pixels_ = {};
   emit changed();
 }
 
@@ -48,14 +49,17 @@ void ComparisonPreview::recomputeCells() {
 
 void ComparisonPreview::recomputePixels() {
   overlay_ = QImage();
+  pixels_ = {};
   if (const Frame* frame = preview_->frame()) {
     const ctab::ClassImage mask =
         ctab::differingPixels(frame->view(), document_->table(), other_->table);
-    overlay_ = QImage(mask.width, mask.height, QImage::Format_ARGB32);
+    pixels_ = ctab::nonZeroPixels(mask);
+    overlay_ = QImage(mask.width, mask.height, QImage::Format_ARGB32_Premultiplied);
+    const QRgb tint = qPremultiply(qRgba(255, 0, 255, 80));
     for (int y = 0; y < mask.height; ++y) {
       auto* line = reinterpret_cast<QRgb*>(overlay_.scanLine(y));
       for (int x = 0; x < mask.width; ++x)
-        line[x] = mask.at(x, y) ? qRgba(255, 0, 255, 255) : qRgba(0, 0, 0, 0);
+        line[x] = mask.at(x, y) ? tint : qRgba(0, 0, 0, 0);
     }
   }
   emit changed();

@@ -9,6 +9,7 @@
 #include <QObject>
 #include <QString>
 
+#include "ctab/pixel_mask.h"
 #include "ctab/table_comparison.h"
 #include "ctab/table_document.h"
 
@@ -30,8 +31,11 @@ class ComparisonPreview : public QObject {
   const ctab::TableComparison& comparison() const { return comparison_; }
   /// ctab diff's text for the two tables.
   QString summary() const;
-  /// Magenta where the frame's pixels would change class (null when inactive).
+  /// A light magenta tint where the frame's pixels would change class (null when
+  /// inactive): the class colours stay readable through it.
   const QImage& pixelOverlay() const { return overlay_; }
+  /// Those pixels as a set, for their outline.
+  const ctab::PixelMask& pixelMask() const { return pixels_; }
   /// Per cell index: 1 where the tables differ (empty when inactive).
   const std::vector<std::uint8_t>& differingCells() const { return cells_; }
 
@@ -49,6 +53,7 @@ class ComparisonPreview : public QObject {
   ctab::TableComparison comparison_;
   std::vector<std::uint8_t> cells_;
   QImage overlay_;
+  ctab::PixelMask pixels_;
 };
 
 }  // namespace studio

@@ -30,4 +30,17 @@ void BrushState::setColourRadius(int radius) {
   emit changed();
 }
 
+void BrushState::setConnectedOnly(bool connected) {
+  if (connected == connected_) return;
+  connected_ = connected;
+  emit changed();
+}
+
+void BrushState::setTolerance(int cells) {
+  cells = std::clamp(cells, 0, kMaxTolerance);
+  if (cells == tolerance_) return;
+  tolerance_ = cells;
+  emit changed();
+}
+
 }  // namespace studio

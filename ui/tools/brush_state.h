@@ -1,10 +1,12 @@
 // What the brush paints and how big it is: the mode, the class set, the image radius
-// (pixels) and the colour radius (cells). Shared by the tools, the palette and the
-// toolbar; settings keep the sizes between sessions.
+// (pixels), the colour radius (cells) and which pixels of its disc a dab takes (those
+// joined to the cursor's pixel within a colour tolerance, or all). Shared by the
+// tools, the palette and the toolbar; settings keep the sizes between sessions.
 #pragma once
 
 #include <QObject>
 
+#include "ctab/brush_sampling.h"
 #include "ctab/color_table.h"
 
 namespace studio {
@@ -14,6 +16,7 @@ class BrushState : public QObject {
  public:
   static constexpr int kMaxImageRadius = 64;
   static constexpr int kMaxColourRadius = 16;
+  static constexpr int kMaxTolerance = 16;
 
   explicit BrushState(QObject* parent = nullptr) : QObject(parent) {}
 
@@ -21,11 +24,21 @@ class BrushState : public QObject {
   ctab::ClassBits classes() const { return classes_; }
   int imageRadius() const { return imageRadius_; }
   int colourRadius() const { return colourRadius_; }
+  /// Connected dabs take only the pixels joined to the cursor's within the tolerance.
+  bool connectedOnly() const { return connected_; }
+  int tolerance() const { return tolerance_; }
+  /// The dab these settings make, for the core's selection.
+  ctab::DabOptions dabOptions() const {
+    return {static_cast<double>(imageRadius_), tolerance_,
+            connected_ ? ctab::DabShape::Connected : ctab::DabShape::Disc};
+  }
 
   void setMode(ctab::PaintOp mode);
   void setClasses(ctab::ClassBits classes);
   void setImageRadius(int radius);
   void setColourRadius(int radius);
+  void setConnectedOnly(bool connected);
+  void setTolerance(int cells);
 
  signals:
   void changed();
@@ -35,6 +48,8 @@ class BrushState : public QObject {
   ctab::ClassBits classes_ = 1;  // the first class: a new user's first drag paints
   int imageRadius_ = 3;
   int colourRadius_ = 1;
+  bool connected_ = true;
+  int tolerance_ = ctab::DabOptions{}.tolerance;
 };
 
 }  // namespace studio

@@ -24,6 +24,10 @@ class CanvasTool {
   virtual void press(const CanvasEvent& e) = 0;
   virtual void move(const CanvasEvent& e) = 0;
   virtual void release(const CanvasEvent& e) = 0;
+  /// The cursor moved with no button down (e.g. to show what a press would take).
+  virtual void hover(const CanvasEvent&) {}
+  /// The cursor left the view.
+  virtual void leave() {}
   /// Feedback drawn in view coordinates; imageToView maps image coordinates there.
   virtual void paintFeedback(QPainter& painter, const QTransform& imageToView) const = 0;
   /// The cursor over a position when no button is down (e.g. a resize arrow on an edge).

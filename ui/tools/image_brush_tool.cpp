@@ -1,11 +1,12 @@
 #include "tools/image_brush_tool.h"
 
 #include <QPainter>
+#include <algorithm>
 #include <cmath>
 
-#include "ctab/brush_sampling.h"
 #include "document/editor_document.h"
 #include "document/frame_library.h"
+#include "render/mask_outline.h"
 #include "tools/brush_state.h"
 
 namespace studio {
@@ -17,7 +18,11 @@ int nextStrokeNumber() {
 
 ImageBrushTool::ImageBrushTool(EditorDocument* document, FrameLibrary* frames, BrushState* brush,
                                QObject* parent)
-    : QObject(parent), document_(document), frames_(frames), brush_(brush) {}
+    : QObject(parent), document_(document), frames_(frames), brush_(brush) {
+  // What a press would take changes with the frame and the brush, not only the cursor.
+  connect(brush_, &BrushState::changed, this, &ImageBrushTool::refreshHover);
+  connect(frames_, &FrameLibrary::currentChanged, this, &ImageBrushTool::refreshHover);
+}
 
 void ImageBrushTool::press(const CanvasEvent& e) {
   const Frame* frame = frames_->current();
@@ -34,14 +39,18 @@ void ImageBrushTool::press(const CanvasEvent& e) {
   anchor_ = last_ = e.pos;
   if (e.modifiers & Qt::ShiftModifier) {
     gesture_ = Gesture::Rectangle;
+    selection_ = {};
+    setReach({});
     emit feedbackChanged();
     return;
   }
   gesture_ = Gesture::Stroke;
+  setReach({});
   dab(e.pos, e.pos);
 }
 
 void ImageBrushTool::move(const CanvasEvent& e) {
+  hovered_ = e.pos;
   if (gesture_ == Gesture::Stroke) dab(last_, e.pos);
   last_ = e.pos;
   if (gesture_ == Gesture::Rectangle) emit feedbackChanged();
@@ -59,27 +68,84 @@ void ImageBrushTool::release(const CanvasEvent& e) {
     dab(last_, e.pos);
   }
   gesture_ = Gesture::None;
+  hovered_ = e.pos;
+  refreshHover();
+}
+
+void ImageBrushTool::hover(const CanvasEvent& e) {
+  // Shift and Alt presses take a rectangle or a single colour, not a dab.
+  hovered_ = e.modifiers & (Qt::ShiftModifier | Qt::AltModifier) ? std::nullopt
+                                                                  : std::optional<QPointF>(e.pos);
+  refreshHover();
+}
+
+void ImageBrushTool::leave() {
+  if (gesture_ != Gesture::None) return;
+  hovered_.reset();
+  refreshHover();
+}
+
+void ImageBrushTool::refreshHover() {
+  if (gesture_ != Gesture::None) return;  // a stroke shows its own dabs
+  const Frame* frame = frames_->current();
+  if (!frame || !hovered_) {
+    selection_ = {};
+    setReach({});
+  } else {
+    selection_ = ctab::selectDab(frame->view(), hovered_->x(), hovered_->y(), brush_->dabOptions());
+    setReach(ctab::coloursOf(frame->view(), selection_));
+  }
   emit feedbackChanged();
 }
 
 void ImageBrushTool::dab(QPointF from, QPointF to) {
   const Frame* frame = frames_->current();
   if (!frame) return;
-  const auto colours = ctab::coloursAlongStroke(frame->view(), from.x(), from.y(), to.x(), to.y(),
-                                                brush_->imageRadius());
+  const ctab::DabOptions options = brush_->dabOptions();
+  const ctab::PixelMask taken =
+      ctab::selectStroke(frame->view(), from.x(), from.y(), to.x(), to.y(), options);
+  const auto colours = ctab::coloursOf(frame->view(), taken);
   document_->paintColours(stroke_, colours, brush_->colourRadius(), brush_->mode(),
                           brush_->classes());
   last_ = to;
+  // The outline follows the cursor's dab; the slice shows the whole stroke's reach.
+  selection_ = ctab::selectDab(frame->view(), to.x(), to.y(), options);
+  std::vector<ctab::Ycbcr> reach = reach_;
+  reach.insert(reach.end(), colours.begin(), colours.end());
+  setReach(std::move(reach));
+  emit feedbackChanged();
+}
+
+void ImageBrushTool::setReach(std::vector<ctab::Ycbcr> colours) {
+  auto cell = [](const ctab::Ycbcr& c) { return ctab::cellIndex(c.y, c.cb, c.cr); };
+  std::sort(colours.begin(), colours.end(),
+            [&](const ctab::Ycbcr& a, const ctab::Ycbcr& b) { return cell(a) < cell(b); });
+  colours.erase(std::unique(colours.begin(), colours.end(),
+                            [&](const ctab::Ycbcr& a, const ctab::Ycbcr& b) {
+                              return cell(a) == cell(b);
+                            }),
+                colours.end());
+  const bool same = colours.size() == reach_.size() &&
+                    std::equal(colours.begin(), colours.end(), reach_.begin(),
+                               [&](const ctab::Ycbcr& a, const ctab::Ycbcr& b) {
+                                 return cell(a) == cell(b);
+                               });
+  if (same) return;
+  reach_ = std::move(colours);
+  emit reachChanged();
 }
 
 void ImageBrushTool::paintFeedback(QPainter& painter, const QTransform& imageToView) const {
-  if (gesture_ != Gesture::Rectangle) return;
-  const QRectF image = QRectF(anchor_, last_).normalized();
-  const QRectF pixels(QPointF(std::floor(image.left()), std::floor(image.top())),
-                      QPointF(std::floor(image.right()) + 1, std::floor(image.bottom()) + 1));
-  painter.setPen(QPen(Qt::white, 1, Qt::DashLine));
-  painter.setBrush(Qt::NoBrush);
-  painter.drawRect(imageToView.mapRect(pixels));
+  if (gesture_ == Gesture::Rectangle) {
+    const QRectF image = QRectF(anchor_, last_).normalized();
+    const QRectF pixels(QPointF(std::floor(image.left()), std::floor(image.top())),
+                        QPointF(std::floor(image.right()) + 1, std::floor(image.bottom()) + 1));
+    painter.setPen(QPen(Qt::white, 1, Qt::DashLine));
+    painter.setBrush(Qt::NoBrush);
+    painter.drawRect(imageToView.mapRect(pixels));
+    return;
+  }
+  drawMaskOutline(painter, selection_, imageToView, QColor(255, 255, 120));
 }
 
 }  // namespace studio

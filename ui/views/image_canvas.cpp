@@ -8,6 +8,7 @@
 #include <QWheelEvent>
 
 #include "render/class_overlay.h"
+#include "render/mask_outline.h"
 #include "tools/canvas_tool.h"
 #include "views/view_transform.h"
 
@@ -90,6 +91,7 @@ void ImageCanvas::paintEvent(QPaintEvent*) {
   }
   if (!marks_.isNull()) painter.drawImage(QPointF(0, 0), marks_);
   painter.resetTransform();
+  drawMaskOutline(painter, marksOutline_, transform_->imageToView(), QColor(255, 0, 255));
   painter.setRenderHint(QPainter::Antialiasing, true);
   if (blobs_ && classes_) paintBlobs(painter);
   if (shifts_) paintCentroidShifts(painter);
@@ -105,8 +107,9 @@ void ImageCanvas::paintEvent(QPaintEvent*) {
   }
 }
 
-void ImageCanvas::setMarks(const QImage& marks) {
+void ImageCanvas::setMarks(const QImage& marks, const ctab::PixelMask& outline) {
   marks_ = marks;
+  marksOutline_ = outline;
   update();
 }
 
@@ -180,6 +183,8 @@ void ImageCanvas::mouseMoveEvent(QMouseEvent* event) {
     panFrom_ = event->localPos();
   } else if (toolActive_) {
     tool_->move({transform_->toImage(event->localPos()), event->modifiers()});
+  } else if (tool_ && !image_.isNull() && !spaceHeld_) {
+    tool_->hover({transform_->toImage(event->localPos()), event->modifiers()});
   }
   reportHover(event->localPos());
   update();
@@ -224,6 +229,7 @@ void ImageCanvas::keyReleaseEvent(QKeyEvent* event) {
 
 void ImageCanvas::leaveEvent(QEvent*) {
   mouse_.reset();
+  if (tool_) tool_->leave();
   emit hovered(QPoint(-1, -1));
   update();
 }

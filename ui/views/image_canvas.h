@@ -11,6 +11,7 @@
 #include <QWidget>
 
 #include "ctab/class_set.h"
+#include "ctab/pixel_mask.h"
 #include "ctab/segmentation.h"
 
 #include "preview/motion_preview.h"
@@ -31,8 +32,9 @@ class ImageCanvas : public QWidget {
   void setEmptyText(const QString& text);
   void setOverlay(const QImage& overlay);  ///< a null image shows none
   void setOverlayOpacity(double opacity);
-  /// A layer over the overlay, always opaque where set (a comparison's changed pixels).
-  void setMarks(const QImage& marks);
+  /// A translucent layer over the overlay and the outline of the pixels it marks (a
+  /// comparison's changed pixels): what is painted stays visible under them.
+  void setMarks(const QImage& marks, const ctab::PixelMask& outline);
   const QImage& marks() const { return marks_; }
   void setBlobs(const std::vector<ctab::Blob>* blobs, const ctab::ClassSet* classes, int minArea);
   /// Lines from recorded to corrected blob centroids (null: none), drawn over the frame.
@@ -68,6 +70,7 @@ class ImageCanvas : public QWidget {
 
   ViewTransform* transform_;
   QImage image_, overlay_, marks_;
+  ctab::PixelMask marksOutline_;
   double overlayOpacity_ = 0.85;
   const std::vector<ctab::Blob>* blobs_ = nullptr;
   const ctab::ClassSet* classes_ = nullptr;

@@ -7,10 +7,12 @@
 #include <QPainter>
 #include <QWheelEvent>
 
+#include "ctab/brush_sampling.h"
 #include "ctab/image_io.h"
 
 #include "document/editor_document.h"
 #include "render/class_overlay.h"
+#include "render/mask_outline.h"
 #include "tools/brush_state.h"
 #include "tools/canvas_tool.h"
 
@@ -54,6 +56,17 @@ void SliceCanvas::setHighlighted(const std::vector<std::uint8_t>* cells) {
   update();
 }
 
+void SliceCanvas::setReach(std::vector<ctab::Ycbcr> colours) {
+  reach_ = std::move(colours);
+  update();
+}
+
+QTransform SliceCanvas::cellToView() const {
+  const QRectF g = gridRect();
+  const double cell = g.width() / kSide;
+  return QTransform(cell, 0, 0, -cell, g.left(), g.top() + kSide * cell);
+}
+
 void SliceCanvas::rebuildTrueColours() {
   // The colour at each cell's centre, converted by the core's BT.601 equations.
   std::vector<std::uint8_t> ycbcr(static_cast<std::size_t>(kSide) * kSide * 3);
@@ -70,6 +83,11 @@ void SliceCanvas::rebuildTrueColours() {
   for (int cr = 0; cr < kSide; ++cr)
     std::copy_n(&rgb[static_cast<std::size_t>(cr) * kSide * 3], kSide * 3,
                 trueColours_.scanLine(cr));
+}
+
+QSize SliceCanvas::minimumSizeHint() const {
+  const int side = 4 * kSide + kAxisMargin + 4;
+  return {side, side};
 }
 
 QRectF SliceCanvas::gridRect() const {
@@ -130,16 +148,23 @@ void SliceCanvas::paintEvent(QPaintEvent*) {
         painter.drawEllipse(r.center(), radius, radius);
       }
   }
-  // Cells a compared table classifies differently.
+  // Cells a compared table classifies differently: their outline, which leaves the
+  // cells' own colours visible.
   if (highlighted_ && !highlighted_->empty()) {
-    painter.setBrush(Qt::NoBrush);
-    painter.setPen(QPen(QColor(255, 0, 255), std::max(1.0, cell * 0.15)));
+    ctab::PixelMask differing(0, 0, kSide, kSide);
     for (int cb = 0; cb < kSide; ++cb)
       for (int cr = 0; cr < kSide; ++cr)
         if ((*highlighted_)[ctab::cellIndex(ctab::CellCoord{level_, cb, cr})])
-          painter.drawRect(cellRect(cb, cr).adjusted(1, 1, -1, -1));
+          differing.insert(cb, cr);
+    drawMaskOutline(painter, differing, cellToView(), QColor(255, 0, 255),
+                    std::max(1.0, cell * 0.1));
   }
   if (const ctab::ColorDetectionTable* cdt = document_->cdt()) drawCdtOutlines(painter, *cdt);
+  // How far the frame brush reaches in colour space: its colour radius around each
+  // colour it takes, cut by this level.
+  if (!reach_.empty())
+    drawMaskOutline(painter, ctab::sliceReach(reach_, brush_->colourRadius(), level_), cellToView(),
+                    QColor(255, 255, 120), std::max(1.0, cell * 0.12));
   // The brush's footprint under the cursor.
   if (hoverCell_) {
     const int rad = brush_->colourRadius();

@@ -12,6 +12,8 @@
 #include <QImage>
 #include <QWidget>
 
+#include "ctab/color_table.h"
+
 namespace ctab {
 class ColorDetectionTable;
 }
@@ -38,6 +40,10 @@ class SliceCanvas : public QWidget {
   /// compared table differs; null for none.
   void setHighlighted(const std::vector<std::uint8_t>* cells);
   void setTool(CanvasTool* tool) { tool_ = tool; }
+  /// The colours a brush on the frame reaches from: the cells its colour radius
+  /// covers at this level are outlined (empty: none).
+  void setReach(std::vector<ctab::Ycbcr> colours);
+  const std::vector<ctab::Ycbcr>& reach() const { return reach_; }
 
   /// The view rectangle of cell (cb, cr).
   QRectF cellRect(int cb, int cr) const;
@@ -45,7 +51,9 @@ class SliceCanvas : public QWidget {
   std::optional<QPoint> cellAt(QPointF viewPos) const;
 
   QSize sizeHint() const override { return {320, 320}; }
-  QSize minimumSizeHint() const override { return {120, 120}; }
+  /// Four screen pixels a cell at least, so that single cells can be painted in every
+  /// layout the docks allow.
+  QSize minimumSizeHint() const override;
 
  signals:
   void hovered(int cb, int cr);  ///< (-1, -1) when outside
@@ -61,6 +69,9 @@ class SliceCanvas : public QWidget {
 
  private:
   QRectF gridRect() const;
+  /// Maps cell coordinates (Cb, Cr; cell (cb, cr) spans [cb, cb + 1) x [cr, cr + 1))
+  /// to the view, Cr upwards.
+  QTransform cellToView() const;
   QPointF toCell(QPointF viewPos) const;  ///< continuous cell coordinates
   void rebuildTrueColours();
   void drawCdtOutlines(QPainter& painter, const ctab::ColorDetectionTable& cdt) const;
@@ -74,6 +85,7 @@ class SliceCanvas : public QWidget {
   QImage trueColours_;  ///< 64x64, the colour at each cell's centre
   const std::vector<std::uint32_t>* histogram_ = nullptr;
   const std::vector<std::uint8_t>* highlighted_ = nullptr;
+  std::vector<ctab::Ycbcr> reach_;
   std::optional<QPoint> hoverCell_;
   bool toolActive_ = false;
 };

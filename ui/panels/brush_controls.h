@@ -1,0 +1,40 @@
+// The brush's sizes in the toolbar: image radius (pixels), colour radius (cells) and,
+// beside them, whether a dab takes only the pixels joined to the cursor's and within
+// which colour tolerance (cells). They follow the brush state both ways. Each control
+// is a toolbar item of its own, so that a narrow window hides only the last ones.
+#pragma once
+
+#include <QObject>
+
+class QAction;
+class QSpinBox;
+class QToolBar;
+
+namespace studio {
+
+class BrushState;
+
+class BrushControls : public QObject {
+  Q_OBJECT
+ public:
+  /// @param connectedAction the checkable action that switches Connected dabs
+  BrushControls(BrushState* brush, QAction* connectedAction, QObject* parent = nullptr);
+
+  /// Adds the controls to a toolbar, which then owns their widgets.
+  void addTo(QToolBar* bar);
+
+  QSpinBox* imageRadius() const { return imageRadius_; }
+  QSpinBox* colourRadius() const { return colourRadius_; }
+  QSpinBox* tolerance() const { return tolerance_; }
+
+ private:
+  void sync();
+
+  BrushState* brush_;
+  QAction* connected_;
+  QSpinBox* imageRadius_;
+  QSpinBox* colourRadius_;
+  QSpinBox* tolerance_;
+};
+
+}  // namespace studio
