@@ -18,7 +18,7 @@ PACKAGES=(
   zlib1g-dev libpng-dev libjpeg-dev libbz2-dev libpugixml-dev libyaml-cpp-dev
   nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev
-  qtbase5-dev libqt5test5 fonts-dejavu-core xvfb xauth
+  qtbase5-dev libqt5test5 fonts-dejavu-core xvfb xauth xdotool
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   libeigen3-dev
 )

@@ -35,7 +35,10 @@ add_library(ctab_ui STATIC
   dialogs/metadata_dialog.cpp
   dialogs/raw_format_dialog.cpp
   dialogs/copy_classes_dialog.cpp
+  dialogs/table_name_dialog.cpp
   dialogs/conversion_dialog.cpp
+  dialogs/import_classes_dialog.cpp
+  dialogs/class_map_form.cpp
   dialogs/class_editor_dialog.cpp
   main_window.cpp
   main_window_actions.cpp
@@ -71,7 +74,10 @@ add_library(ctab_ui STATIC
   dialogs/metadata_dialog.h
   dialogs/raw_format_dialog.h
   dialogs/copy_classes_dialog.h
+  dialogs/table_name_dialog.h
   dialogs/conversion_dialog.h
+  dialogs/import_classes_dialog.h
+  dialogs/class_map_form.h
   dialogs/class_editor_dialog.h
   main_window.h
 )

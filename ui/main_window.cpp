@@ -103,6 +103,8 @@ MainWindow::MainWindow(QWidget* parent)
   connect(frames_, &FrameLibrary::currentChanged, this, &MainWindow::frameChanged);
   connect(frames_, &FrameLibrary::problemsChanged, this, &MainWindow::refreshProblems);
   connect(imageArea_, &ImageViewArea::hovered, this, &MainWindow::showHover);
+  connect(preview_, &SegmentationPreview::updated, this, &MainWindow::refreshHover);
+  connect(document_, &EditorDocument::tableChanged, this, &MainWindow::refreshHover);
   connect(slicePanel_, &SlicePanel::hovered, this, &MainWindow::showSliceHover);
   connect(imageTool_, &ImageBrushTool::picked, this, &MainWindow::pickColour);
   connect(imageTool_, &ImageBrushTool::feedbackChanged, imageArea_->primary(),
@@ -139,8 +141,16 @@ MainWindow::MainWindow(QWidget* parent)
   });
   connect(motion_, &MotionPreview::changed, imageArea_, &ImageViewArea::refresh);
   connect(motion_, &MotionPreview::changed, this, [this] {
-    // The corrected frame is shown beside the recorded one.
-    if (motion_->showCorrectedImage() && !a_.viewSplit->isChecked()) a_.viewSplit->setChecked(true);
+    // The corrected frame is shown beside the recorded one; unticked, the view is
+    // again as the option found it.
+    const bool corrected = motion_->showCorrectedImage();
+    if (corrected && !splitBeforeCorrected_) {
+      splitBeforeCorrected_ = a_.viewSplit->isChecked();
+      a_.viewSplit->setChecked(true);
+    } else if (!corrected && splitBeforeCorrected_) {
+      a_.viewSplit->setChecked(*splitBeforeCorrected_);
+      splitBeforeCorrected_.reset();
+    }
   });
 
   classesChanged();
@@ -219,11 +229,22 @@ void MainWindow::frameChanged() {
   preview_->setFrame(frame);
   slicePanel_->setFrame(frame);
   imageArea_->refresh();
+  refreshHover();
+}
+
+void MainWindow::refreshHover() {
+  // What is under the cursor changed without the cursor moving (an undo, another
+  // frame, the preview catching up): the readout follows.
+  if (hoveredPixel_) showHover(*hoveredPixel_);
+  if (hoveredCell_) showSliceHover(hoveredCell_->level, hoveredCell_->cb, hoveredCell_->cr);
 }
 
 void MainWindow::showHover(QPoint pixel) {
   const Frame* frame = frames_->current();
-  if (!frame || pixel.x() < 0) {
+  hoveredPixel_ = pixel.x() < 0 ? std::nullopt : std::optional<QPoint>(pixel);
+  if (pixel.x() >= 0) hoveredCell_.reset();
+  if (!frame || pixel.x() < 0 || pixel.x() >= frame->view().width ||
+      pixel.y() >= frame->view().height) {
     hoverLabel_->clear();
     return;
   }
@@ -262,9 +283,12 @@ void MainWindow::showHover(QPoint pixel) {
 
 void MainWindow::showSliceHover(int level, int cb, int cr) {
   if (cb < 0) {
+    hoveredCell_.reset();
     hoverLabel_->clear();
     return;
   }
+  hoveredCell_ = HoveredCell{level, cb, cr};
+  hoveredPixel_.reset();
   const ctab::ClassBits cell = document_->table().cell(ctab::CellCoord{level, cb, cr});
   hoverLabel_->setText(tr("cell Y %1 Cb %2 Cr %3 (colours Y %4-%5, Cb %6-%7, Cr %8-%9)   %10")
                            .arg(level)

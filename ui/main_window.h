@@ -146,17 +146,22 @@ class MainWindow : public QMainWindow {
   void rebuildRecentMenu();
   std::optional<RawFrameFormat> askRawFormat(const QString& folder, const QString& sample);
   void showError(const QString& message);
+  /// Where file dialogs start: the current document's folder ("" without a file).
+  QString startFolder() const;
   // main_window_table.cpp
   /// Runs a whole-table operation on the brush's class and says how many cells changed.
   void runTableOperation(const QString& what, int (EditorDocument::*operation)(int));
   void classesChanged();
   void followClassEdit(const ctab::ClassMapping& mapping);
   void cdtModeChanged(bool cdtMode);
+  /// The actions that edit free cells, greyed out with the reason in CDT mode.
+  void updateFreeCellActions();
   // main_window.cpp
   void createDocks();
   void applyDefaultDockSizes();
   void updateTitle();
   void showHover(QPoint pixel);
+  void refreshHover();
   void showSliceHover(int level, int cb, int cr);
   void frameChanged();
   void pickColour(ctab::Ycbcr colour, ctab::ClassBits classes);
@@ -204,6 +209,14 @@ class MainWindow : public QMainWindow {
   QLabel* modeLabel_ = nullptr;
   QPointer<ClassEditorDialog> classEditor_;
   std::optional<RawFrameFormat> fixedRawFormat_;
+  /// Whether the split view was on when the Motion dock's corrected frame turned it on.
+  std::optional<bool> splitBeforeCorrected_;
+  /// What the status bar's readout explains: an image pixel or a slice cell.
+  std::optional<QPoint> hoveredPixel_;
+  struct HoveredCell {
+    int level, cb, cr;
+  };
+  std::optional<HoveredCell> hoveredCell_;
   bool layoutRestored_ = false, defaultDocksApplied_ = false;
 
   struct Actions {

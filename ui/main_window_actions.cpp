@@ -278,6 +278,9 @@ void MainWindow::createMenusAndToolbars() {
   copyFromTableMenu_ = table->addMenu(tr("Copy Classes From Ta&ble"));
   copyFromTableMenu_->setObjectName("copyFromTableMenu");
   copyFromTableMenu_->setToolTipsVisible(true);
+  copyFromTableMenu_->menuAction()->setToolTip(
+      tr("Copy classes by name from another table of this document"));
+  table->setToolTipsVisible(true);
   table->addAction(a_.compare);
   compareWithTableMenu_ = table->addMenu(tr("Compare With Tab&le"));
   compareWithTableMenu_->setObjectName("compareWithTableMenu");

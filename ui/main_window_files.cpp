@@ -12,6 +12,7 @@
 #include <QSettings>
 #include <QStatusBar>
 
+#include "dialogs/import_classes_dialog.h"
 #include "dialogs/metadata_dialog.h"
 #include "dialogs/raw_format_dialog.h"
 #include "document/autosave.h"
@@ -99,9 +100,20 @@ bool MainWindow::openTable(const QString& path) {
 }
 
 void MainWindow::openFrames(const QStringList& paths) {
+  const int before = frames_->count();
   const int added = frames_->open(paths);
-  if (added > 0) statusBar()->showMessage(tr("Opened %n frame(s)", "", added), 4000);
+  if (added > 0) {
+    // The frames just opened are the ones the user wants to see (issue 19: an added
+    // frame went to the end of the strip and the old one stayed on screen).
+    if (before > 0) frames_->setCurrentIndex(before);
+    statusBar()->showMessage(tr("Opened %n frame(s)", "", added), 4000);
+  }
   rememberTableFrames();
+}
+
+QString MainWindow::startFolder() const {
+  // File dialogs start where the document's table is, not in the working folder.
+  return document_->path().isEmpty() ? QString() : QFileInfo(document_->path()).absolutePath();
 }
 
 void MainWindow::newTable() {
@@ -111,19 +123,20 @@ void MainWindow::newTable() {
 void MainWindow::openTableDialog() {
   if (!maybeSave()) return;
   const QString path =
-      QFileDialog::getOpenFileName(this, tr("Open table"), QString(), tr(kOpenFilter));
+      QFileDialog::getOpenFileName(this, tr("Open table"), startFolder(), tr(kOpenFilter));
   if (!path.isEmpty()) openTable(path);
 }
 
 void MainWindow::openFramesDialog() {
   const QString filter = tr("Camera frames (*.png *.jpg *.jpeg *.bmp *.yuyv *.yuv)");
   const QStringList paths =
-      QFileDialog::getOpenFileNames(this, tr("Open frames"), QString(), filter);
+      QFileDialog::getOpenFileNames(this, tr("Open frames"), startFolder(), filter);
   if (!paths.isEmpty()) openFrames(paths);
 }
 
 void MainWindow::openFolderDialog() {
-  const QString dir = QFileDialog::getExistingDirectory(this, tr("Open a folder of frames"));
+  const QString dir =
+      QFileDialog::getExistingDirectory(this, tr("Open a folder of frames"), startFolder());
   if (!dir.isEmpty()) openFrames({dir});
 }
 
@@ -141,8 +154,9 @@ bool MainWindow::save() {
 }
 
 bool MainWindow::saveAs() {
-  // In CDT mode the rectangles are the document (.cdt); a .ctab keeps their cells.
-  const bool cdt = document_->isCdtMode();
+  // In CDT mode the rectangles are the document (.cdt); a .ctab keeps their cells. A
+  // set's tables go to a .ctab, whatever mode one of them is in: a .cdt holds one.
+  const bool cdt = document_->isCdtMode() && document_->tableCount() == 1;
   QString suggested = document_->path();
   if (!cdt && isCdtPath(suggested))
     suggested =
@@ -179,7 +193,7 @@ bool MainWindow::maybeSave() {
 
 void MainWindow::importTable() {
   QString selected;
-  const QString path = QFileDialog::getOpenFileName(this, tr("Import table"), QString(),
+  const QString path = QFileDialog::getOpenFileName(this, tr("Import table"), startFolder(),
                                                     foreignFilters(), &selected);
   if (path.isEmpty()) return;
   importTableFile(path, forcedFormat(selected, path));
@@ -241,8 +255,17 @@ void MainWindow::importTableFile(const QString& path, const std::string& format)
     showError(QString::fromStdString(loaded.error().message));
     return;
   }
+  // Into a set, whose tables share their classes: the file's classes it lacks are
+  // mapped onto the set's or left out (a dead end before, issue 19).
+  ctab::ForeignClassMap mapping;
+  const auto missing = ctab::classesWithoutCounterpart(loaded->classes, document_->classes());
+  if (document_->tableCount() > 1 && !missing.empty()) {
+    ImportClassesDialog dialog(QFileInfo(path).fileName(), missing, document_->classes(), this);
+    if (dialog.exec() != QDialog::Accepted) return;
+    mapping = dialog.mapping();
+  }
   const ctab::Status imported =
-      document_->importDocument(loaded.value(), QFileInfo(path).fileName());
+      document_->importDocument(loaded.value(), QFileInfo(path).fileName(), mapping);
   if (!imported) {
     showError(QString::fromStdString(imported.error().message));
     return;
@@ -252,7 +275,7 @@ void MainWindow::importTableFile(const QString& path, const std::string& format)
 
 void MainWindow::exportTable() {
   QString selected;
-  const QString path = QFileDialog::getSaveFileName(this, tr("Export table"), QString(),
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export table"), startFolder(),
                                                     foreignFilters(), &selected);
   if (path.isEmpty()) return;
   const std::string format = forcedFormat(selected, path);
@@ -302,7 +325,7 @@ void MainWindow::editMetadata() {
 }
 
 void MainWindow::copyClassesDialog() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Copy classes from"), QString(),
+  const QString path = QFileDialog::getOpenFileName(this, tr("Copy classes from"), startFolder(),
                                                     tr("Colour tables (*.ctab *.c64 *.cdt)"));
   if (path.isEmpty()) return;
   auto source = ctab::loadTable(path.toStdString());
@@ -314,7 +337,7 @@ void MainWindow::copyClassesDialog() {
 }
 
 void MainWindow::compareDialog() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Compare with"), QString(),
+  const QString path = QFileDialog::getOpenFileName(this, tr("Compare with"), startFolder(),
                                                     tr("Colour tables (*.ctab *.c64 *.cdt)"));
   if (path.isEmpty()) return;
   auto other = ctab::loadTable(path.toStdString());

@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QLabel>
 #include <QLocale>
+#include <QMenu>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QStatusBar>
@@ -94,11 +95,27 @@ void MainWindow::setCdtMode(bool on) {
 
 void MainWindow::cdtModeChanged(bool cdtMode) {
   a_.cdtMode->setChecked(cdtMode);
-  // Growing, shrinking and copying work on free cells; a CDT edits rectangles.
-  for (QAction* act : {a_.growClass, a_.shrinkClass, a_.copyClasses})
-    act->setEnabled(!cdtMode);
+  updateFreeCellActions();
   modeLabel_->setVisible(cdtMode);
   updateTitle();
+}
+
+void MainWindow::updateFreeCellActions() {
+  // Growing, shrinking and copying work on free cells; a CDT edits rectangles. Greyed
+  // out in CDT mode, with the reason where the tip was (a copy refused only after its
+  // dialog, issue 19).
+  const bool cdtMode = document_->isCdtMode();
+  const QString why = tr("Needs free painting: leave CDT mode first (Table > CDT Mode, Ctrl+Shift+D)");
+  QList<QAction*> actions = {a_.growClass, a_.shrinkClass, a_.copyClasses};
+  if (copyFromTableMenu_) actions << copyFromTableMenu_->menuAction();
+  for (QAction* act : actions) {
+    if (!act->property("freeTip").isValid()) act->setProperty("freeTip", act->toolTip());
+    act->setToolTip(cdtMode ? why : act->property("freeTip").toString());
+  }
+  for (QAction* act : {a_.growClass, a_.shrinkClass, a_.copyClasses})
+    act->setEnabled(!cdtMode);
+  if (copyFromTableMenu_)
+    copyFromTableMenu_->setEnabled(!cdtMode && !copyFromTableMenu_->isEmpty());
 }
 
 }  // namespace studio

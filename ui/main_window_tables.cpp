@@ -13,6 +13,7 @@
 #include <QVBoxLayout>
 
 #include "dialogs/copy_classes_dialog.h"
+#include "dialogs/table_name_dialog.h"
 #include "document/editor_document.h"
 #include "main_window.h"
 #include "preview/comparison_preview.h"
@@ -61,6 +62,7 @@ void MainWindow::createTableTabs() {
     // A new document: the frames on screen stay with its first table (or, when there
     // are none, it gets the frames it had the last time).
     parkedFrames_.clear();
+    comparison_->forgetAll();
     shownTableId_ = document_->tableId(document_->currentTable());
     openRememberedFrames();
   });
@@ -122,6 +124,7 @@ void MainWindow::showCurrentTable() {
     tableTabs_->setCurrentIndex(document_->currentTable());
   }
   const int id = document_->tableId(document_->currentTable());
+  const int previousId = shownTableId_;
   if (id != shownTableId_) {
     parkedFrames_[shownTableId_] = frames_->take();
     auto parked = parkedFrames_.find(id);
@@ -132,7 +135,13 @@ void MainWindow::showCurrentTable() {
     shownTableId_ = id;
     openRememberedFrames();
   }
-  comparison_->clear();  // it compared the table that was shown
+  // Each table keeps its own comparison; say so when this one takes one up again.
+  comparison_->tableShown(previousId, id);
+  if (comparison_->active() && id != previousId)
+    statusBar()->showMessage(
+        tr("Table %1 is compared with %2").arg(document_->tableName(document_->currentTable()),
+                                               comparison_->name()),
+        6000);
   updateEmptyFrameText();
   rebuildTableMenus();
   updateTitle();
@@ -161,30 +170,46 @@ void MainWindow::rememberTableFrames() {
   if (!key.isEmpty()) QSettings().setValue(key, frames_->opened());
 }
 
+namespace {
+// Why the document refuses a name for a table other than `except` ("" if it takes it).
+TableNameDialog::Refusal refusalOf(const EditorDocument* document, int except) {
+  return [document, except](const QString& name) {
+    const ctab::Status ok = document->checkTableName(name, except);
+    return ok ? QString() : QString::fromStdString(ok.error().message);
+  };
+}
+}  // namespace
+
 void MainWindow::addTableDialog(bool copyCurrent) {
-  bool ok = false;
-  const QString suggestion = document_->tableCount() == 1 ? "bottom" : QString();
-  const QString name = QInputDialog::getText(
-      this, copyCurrent ? tr("Duplicate table") : tr("Add table"),
-      tr("Name of the new table (letters, digits, _ and -), e.g. top, bottom, robot3:"),
-      QLineEdit::Normal, suggestion, &ok);
-  if (!ok) return;
-  const ctab::Status added = document_->addTable(name.trimmed(), copyCurrent);
+  // A copy is proposed as "NAME_copy" (table names take no spaces), numbered when taken.
+  QString proposal = document_->tableCount() == 1 ? "bottom" : QString();
+  if (copyCurrent) {
+    const QString current = document_->tableName(document_->currentTable());
+    const QString base = (current.isEmpty() ? "table1" : current) + "_copy";
+    proposal = base;
+    for (int n = 2; !document_->checkTableName(proposal, -1); ++n)
+      proposal = base + QString::number(n);
+  }
+  TableNameDialog dialog(
+      copyCurrent ? tr("Duplicate table") : tr("Add table"),
+      tr("Name of the new table (letters, digits, _ and -), e.g. top, bottom, robot3:"), proposal,
+      refusalOf(document_, -1), this);
+  if (dialog.exec() != QDialog::Accepted) return;
+  const ctab::Status added = document_->addTable(dialog.name(), copyCurrent);
   if (!added) {
     showError(QString::fromStdString(added.error().message));
     return;
   }
   statusBar()->showMessage(
-      tr("Added table %1: open its frames (each table keeps its own)").arg(name), 6000);
+      tr("Added table %1: open its frames (each table keeps its own)").arg(dialog.name()), 6000);
 }
 
 void MainWindow::renameTableDialog(int index) {
-  bool ok = false;
-  const QString name = QInputDialog::getText(
-      this, tr("Rename table"), tr("New name of table %1:").arg(document_->tableName(index)),
-      QLineEdit::Normal, document_->tableName(index), &ok);
-  if (!ok) return;
-  const ctab::Status renamed = document_->renameTable(index, name.trimmed());
+  TableNameDialog dialog(tr("Rename table"),
+                         tr("New name of table %1:").arg(document_->tableName(index)),
+                         document_->tableName(index), refusalOf(document_, index), this);
+  if (dialog.exec() != QDialog::Accepted) return;
+  const ctab::Status renamed = document_->renameTable(index, dialog.name());
   if (!renamed) showError(QString::fromStdString(renamed.error().message));
 }
 
@@ -211,8 +236,8 @@ void MainWindow::rebuildTableMenus() {
     copyFromTableMenu_->addAction(name, this, [this, i] { copyClassesFromTable(i); });
     compareWithTableMenu_->addAction(name, this, [this, i] { compareWithTable(i); });
   }
-  copyFromTableMenu_->setEnabled(!copyFromTableMenu_->isEmpty());
   compareWithTableMenu_->setEnabled(!compareWithTableMenu_->isEmpty());
+  updateFreeCellActions();
 }
 
 void MainWindow::copyClassesFromTable(int index) {
@@ -238,7 +263,7 @@ void MainWindow::copyClassesFrom(const ctab::TableDocument& source, const QStrin
 
 void MainWindow::compareWithTable(int index) {
   const QString name = tr("table %1").arg(document_->tableName(index));
-  comparison_->compareWith(document_->tableContent(index), name);
+  comparison_->compareWith(document_->tableContent(index), name, document_->tableId(index));
   showComparison(name);
 }
 
@@ -247,8 +272,10 @@ void MainWindow::showComparison(const QString& name) {
                   comparison_->summary(), QMessageBox::Ok, this);
   box.setObjectName("comparisonBox");
   box.setInformativeText(
-      tr("Differing cells are outlined in magenta in the colour space, and the "
-         "frame's pixels whose class would change are magenta."));
+      comparison_->legend() + "\n\n" +
+      tr("Differing cells are outlined in magenta in the colour space, and the frame's "
+         "pixels whose class would change are tinted and outlined in magenta. Each table "
+         "keeps its own comparison."));
   box.exec();
 }
 
@@ -258,8 +285,17 @@ void MainWindow::updateUndoActions() {
   a_.undo->setEnabled(document_->undoStack()->canUndo());
   a_.redo->setEnabled(document_->undoStack()->canRedo());
   const QString undo = document_->undoText(), redo = document_->redoText();
+  // The Edit menu and the tooltips name the step; the toolbar's buttons stay short,
+  // or a long name ("Copy orange, yellow, ... from table top") pushes the brush's
+  // sizes into the toolbar's overflow.
   a_.undo->setText(undo.isEmpty() ? tr("&Undo") : tr("&Undo %1").arg(undo));
   a_.redo->setText(redo.isEmpty() ? tr("&Redo") : tr("&Redo %1").arg(redo));
+  a_.undo->setIconText(tr("Undo"));
+  a_.redo->setIconText(tr("Redo"));
+  a_.undo->setToolTip(tr("%1  (%2)")
+                          .arg(undo.isEmpty() ? tr("Undo") : tr("Undo %1").arg(undo))
+                          .arg(QKeySequence(QKeySequence::Undo).toString(QKeySequence::NativeText)));
+  a_.redo->setToolTip(tr("%1  (Ctrl+Shift+Z)").arg(redo.isEmpty() ? tr("Redo") : tr("Redo %1").arg(redo)));
   const QString undoWhy = document_->undoBlocker(), redoWhy = document_->redoBlocker();
   a_.undo->setStatusTip(undoWhy);
   a_.redo->setStatusTip(redoWhy);

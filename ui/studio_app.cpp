@@ -3,11 +3,15 @@
 #include <cstdio>
 #include <cstring>
 
+#include <initializer_list>
+
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QFileInfo>
 #include <QSaveFile>
 #include <QTimer>
+
+#include "ctab/table_io.h"
 
 #include "document/editor_document.h"
 #include "main_window.h"
@@ -20,12 +24,77 @@ bool hasDisplay() {
   return !qEnvironmentVariableIsEmpty("DISPLAY") || !qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY");
 }
 
-bool wantsScreenshot(int argc, char** argv) {
+bool hasArgument(int argc, char** argv, std::initializer_list<const char*> names) {
   for (int i = 1; i < argc; ++i)
-    if (std::strcmp(argv[i], "--screenshot") == 0 ||
-        std::strncmp(argv[i], "--screenshot=", 13) == 0)
-      return true;
+    for (const char* name : names) {
+      const std::size_t n = std::strlen(name);
+      if (std::strcmp(argv[i], name) == 0 || (std::strncmp(argv[i], name, n) == 0 && argv[i][n] == '='))
+        return true;
+    }
   return false;
+}
+
+bool wantsScreenshot(int argc, char** argv) {
+  return hasArgument(argc, argv, {"--screenshot"});
+}
+
+// --help and --version print and exit, on any machine: no window, so no display.
+bool wantsTextOnly(int argc, char** argv) {
+  return hasArgument(argc, argv, {"-h", "--help", "--help-all", "-v", "--version"});
+}
+
+// The command line: the same options whether a window follows or only text.
+struct Options {
+  QCommandLineOption table{
+      "table", "The colour table to open (else a new one); FILE:NAME shows a set's table NAME.",
+      "T"};
+  QCommandLineOption shot{"screenshot", "Render the window once to OUT.png and exit.", "OUT.png"};
+  QCommandLineOption view{"view", "The view of the screenshot: original, raw, resolved, blobs or split.",
+                          "VIEW", "resolved"};
+  QCommandLineOption raw{"raw", "Raw frames' format: yuv444, yuyv or yuyv-macro.", "FORMAT"};
+  QCommandLineOption frameSize{"size", "Raw frames' size.", "WxH"};
+  QCommandLineOption window{"window", "The screenshot's window size.", "WxH", "1280x800"};
+
+  void addTo(QCommandLineParser& parser) const {
+    parser.setApplicationDescription(
+        "Colortable Studio: paint colour tables onto camera frames. A table file among the "
+        "PATHS (.ctab, .cdt, .c64, ...) opens as the table, as --table does.");
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addOptions({table, shot, view, raw, frameSize, window});
+    parser.addPositionalArgument("PATHS", "Frames or folders of frames to open, and a table.",
+                                 "[PATHS...]");
+  }
+};
+
+void nameApplication() {
+  QCoreApplication::setOrganizationName("ColortableStudio");
+  QCoreApplication::setApplicationName("ctab-studio");
+  QCoreApplication::setApplicationVersion("0.1.0");
+}
+
+// The table among the positional paths (what users type: ctab-studio robot.ctab
+// frames/), the frames and folders apart from it; an error for two tables.
+struct SplitPaths {
+  QString table;
+  QStringList frames;
+  QString error;
+};
+SplitPaths splitPaths(const QStringList& paths, bool tableGiven) {
+  SplitPaths split;
+  for (const QString& path : paths) {
+    const bool isTable =
+        !QFileInfo(path).isDir() && ctab::formatFromPath(path.toStdString()).has_value();
+    if (!isTable) {
+      split.frames << path;
+    } else if (tableGiven || !split.table.isEmpty()) {
+      split.error = QString("%1: a second table (%2 is opened already); give one table")
+                        .arg(path, split.table.isEmpty() ? "the one of --table" : split.table);
+    } else {
+      split.table = path;
+    }
+  }
+  return split;
 }
 
 int fail(const QString& message) {
@@ -74,35 +143,39 @@ int screenshot(MainWindow& window, const QString& out, const QSize& size) {
 }  // namespace
 
 int runStudio(int argc, char** argv) {
+  if (wantsTextOnly(argc, argv)) {
+    QCoreApplication app(argc, argv);
+    nameApplication();
+    QCommandLineParser parser;
+    Options().addTo(parser);
+    parser.process(app);  // prints the help or the version and exits 0
+    return 0;
+  }
   const bool shot = wantsScreenshot(argc, argv);
-  // A screenshot needs no display: without one, render offscreen.
-  if (shot && !hasDisplay() && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+  // A screenshot needs no display: without one, render offscreen. The window does:
+  // say so in one line instead of Qt's abort about its platform plugin.
+  if (!hasDisplay() && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+    if (!shot)
+      return fail("no display to open the window on (DISPLAY and WAYLAND_DISPLAY are unset); "
+                  "--screenshot OUT.png renders the window without one");
     qputenv("QT_QPA_PLATFORM", "offscreen");
+  }
   QApplication::setAttribute(Qt::AA_EnableHighDpiScaling);
   QApplication::setAttribute(Qt::AA_UseHighDpiPixmaps);
   QApplication app(argc, argv);
-  QApplication::setOrganizationName("ColortableStudio");
-  QApplication::setApplicationName("ctab-studio");
-  QApplication::setApplicationVersion("0.1.0");
+  nameApplication();
 
   QCommandLineParser parser;
-  parser.setApplicationDescription("Colortable Studio: paint colour tables onto camera frames.");
-  parser.addHelpOption();
-  parser.addVersionOption();
-  const QCommandLineOption table(
-      "table", "The colour table to open (else a new one); FILE:NAME shows a set's table NAME.",
-      "T");
-  const QCommandLineOption shotOption("screenshot", "Render the window once to OUT.png and exit.",
-                                      "OUT.png");
-  const QCommandLineOption view(
-      "view", "The view of the screenshot: original, raw, resolved, blobs or split.", "VIEW",
-      "resolved");
-  const QCommandLineOption raw("raw", "Raw frames' format: yuv444, yuyv or yuyv-macro.", "FORMAT");
-  const QCommandLineOption frameSize("size", "Raw frames' size.", "WxH");
-  const QCommandLineOption window("window", "The screenshot's window size.", "WxH", "1280x800");
-  parser.addOptions({table, shotOption, view, raw, frameSize, window});
-  parser.addPositionalArgument("PATHS", "Frames or folders of frames to open.", "[PATHS...]");
-  parser.process(app);  // --help, --version and unknown options end here
+  const Options options;
+  options.addTo(parser);
+  parser.process(app);  // unknown options end here
+  const QCommandLineOption &table = options.table, &shotOption = options.shot,
+                           &view = options.view, &raw = options.raw,
+                           &frameSize = options.frameSize, &window = options.window;
+  const SplitPaths paths = splitPaths(parser.positionalArguments(), parser.isSet(table));
+  if (!paths.error.isEmpty()) return fail(paths.error);
+  // The table: --table's, or the table file among the paths.
+  const QString tableSpec = parser.isSet(table) ? parser.value(table) : paths.table;
 
   std::optional<RawFrameFormat> rawFormat;
   if (parser.isSet(raw) || parser.isSet(frameSize)) {
@@ -125,8 +198,8 @@ int runStudio(int argc, char** argv) {
   mainWindow.setFixedRawFormat(rawFormat);
   if (shot) {
     // No dialogs in a script: every problem is one line and exit code 2.
-    if (parser.isSet(table)) {
-      const auto [file, name] = ctab::splitTableSpec(parser.value(table).toStdString());
+    if (!tableSpec.isEmpty()) {
+      const auto [file, name] = ctab::splitTableSpec(tableSpec.toStdString());
       ctab::Status opened = mainWindow.document()->open(QString::fromStdString(file));
       if (opened) opened = showTable(mainWindow, file, name);
       if (!opened) return fail(QString::fromStdString(opened.error().message));
@@ -134,8 +207,8 @@ int runStudio(int argc, char** argv) {
     mainWindow.frames()->setRawFormatProvider(
         [rawFormat](const QString&, const QString&) { return rawFormat; });
     // Exactly the frames given: a table's frames of the last session are not mixed in.
-    if (!parser.positionalArguments().isEmpty()) mainWindow.frames()->clear();
-    mainWindow.openFrames(parser.positionalArguments());
+    if (!paths.frames.isEmpty()) mainWindow.frames()->clear();
+    mainWindow.openFrames(paths.frames);
     if (!mainWindow.frames()->problems().empty()) {
       const FrameProblem& p = mainWindow.frames()->problems().front();
       return fail(p.reason.contains("no format given")
@@ -148,17 +221,17 @@ int runStudio(int argc, char** argv) {
   mainWindow.show();
   mainWindow.raise();
   mainWindow.activateWindow();
-  if (parser.isSet(table)) {
-    const auto [file, name] = ctab::splitTableSpec(parser.value(table).toStdString());
+  if (!tableSpec.isEmpty()) {
+    const auto [file, name] = ctab::splitTableSpec(tableSpec.toStdString());
     if (!mainWindow.openTable(QString::fromStdString(file))) {
       std::fprintf(stderr, "ctab-studio: started with a new table instead\n");
     } else if (const ctab::Status shown = showTable(mainWindow, file, name); !shown) {
       std::fprintf(stderr, "ctab-studio: %s\n", shown.error().message.c_str());
     }
   }
-  if (!parser.positionalArguments().isEmpty()) {
+  if (!paths.frames.isEmpty()) {
     mainWindow.frames()->clear();  // the frames given, not the table's of last time
-    mainWindow.openFrames(parser.positionalArguments());
+    mainWindow.openFrames(paths.frames);
   }
   // Last, so that recovered work is what the window shows.
   QTimer::singleShot(0, &mainWindow, &MainWindow::offerRecovery);

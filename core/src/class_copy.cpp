@@ -1,5 +1,8 @@
 #include "ctab/class_copy.h"
 
+#include <algorithm>
+#include <array>
+
 namespace ctab {
 namespace {
 
@@ -10,6 +13,56 @@ int bitOf(const ClassSet& set, const std::string& name) {
 }
 
 }  // namespace
+
+std::vector<std::string> classesWithoutCounterpart(const ClassSet& source,
+                                                   const ClassSet& target) {
+  std::vector<std::string> missing;
+  for (int i = 0; i < source.size(); ++i)
+    if (bitOf(target, source.at(i).name) < 0) missing.push_back(source.at(i).name);
+  return missing;
+}
+
+Result<ColorTable> translateClasses(const TableDocument& source, const ClassSet& target,
+                                    const ForeignClassMap& mapping) {
+  // Per source bit, the target bits it becomes (0: left out).
+  std::array<ClassBits, kMaxClasses> into{};
+  std::string missing;
+  for (const auto& [from, to] : mapping.pairs) {
+    if (bitOf(source.classes, from) < 0)
+      return Error{"the class map names '" + from + "', which the table does not have"};
+    if (bitOf(target, to) < 0)
+      return Error{"the class map maps '" + from + "' onto '" + to + "', which is not a class here"};
+  }
+  for (int s = 0; s < source.classes.size(); ++s) {
+    const std::string& name = source.classes.at(s).name;
+    if (std::find(mapping.drop.begin(), mapping.drop.end(), name) != mapping.drop.end()) continue;
+    int t = -1;
+    for (const auto& [from, to] : mapping.pairs)
+      if (from == name) t = bitOf(target, to);
+    if (t < 0) t = bitOf(target, name);
+    if (t < 0) {
+      missing += (missing.empty() ? "" : ", ") + name;
+      continue;
+    }
+    into[std::size_t(s)] = ClassBits(1u << t);
+  }
+  if (!missing.empty()) {
+    std::string names;
+    for (const BaseClass& c : target.all()) names += (names.empty() ? "" : ", ") + c.name;
+    return Error{"no class " + missing + " here: map it onto one of " + names + ", or leave it out"};
+  }
+  ColorTable table;
+  std::vector<std::uint32_t> cells;
+  for (std::uint32_t i = 0; i < std::uint32_t(kTableCells); ++i) {
+    const ClassBits from = source.table.cell(i);
+    if (!from) continue;
+    ClassBits to = 0;
+    for (int s = 0; s < kMaxClasses; ++s)
+      if (from & (1u << s)) to |= into[std::size_t(s)];
+    if (to) (void)table.setCell(i, to);
+  }
+  return table;
+}
 
 std::vector<std::string> sharedClassNames(const ClassSet& target, const ClassSet& source) {
   std::vector<std::string> names;

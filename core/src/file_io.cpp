@@ -14,6 +14,19 @@ std::string reason(int err) {
   return std::strerror(err);
 }
 
+// Why the temporary file beside `path` could not be created, in words about the
+// folder: the system's ENOENT for a folder that exists (/proc) read as "no such file".
+std::string cannotCreateBeside(const std::string& path, int err) {
+  const std::size_t slash = path.find_last_of('/');
+  const std::string folder =
+      slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  struct stat st {};
+  if (::stat(folder.c_str(), &st) != 0) return "cannot save: the folder " + folder + " does not exist";
+  if (!S_ISDIR(st.st_mode)) return "cannot save: " + folder + " is not a folder";
+  return "cannot save: cannot create a file in " + folder + " (the system says: " + reason(err) +
+         ")";
+}
+
 }  // namespace
 
 Result<Bytes> readFileBytes(const std::string& path) {
@@ -53,7 +66,7 @@ Status writeFileAtomically(const std::string& path, const Bytes& bytes) {
   // file system and is atomic.
   const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) return fileError(path, "cannot save: " + reason(errno));
+  if (fd < 0) return fileError(path, cannotCreateBeside(path, errno));
   std::size_t written = 0;
   while (written < bytes.size()) {
     const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);

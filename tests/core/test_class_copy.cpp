@@ -66,5 +66,52 @@ TEST(ClassCopy, ANameMissingFromEitherTableIsAnError) {
   EXPECT_NE(missingInSource.error().message.find("source"), std::string::npos);
 }
 
+// Issue 19: an import into a set maps the file's classes onto the set's (or leaves
+// them out), as ctab convert --class-map does; against a reference that works on the
+// names of each cell's classes.
+TEST(ClassCopy, TranslatingClassesFollowsTheMapByName) {
+  const TableDocument source = randomDocument("orange,pink,green,goal,white", 5);
+  const ClassSet target = ClassSet::fromList("white,green,orange,red").value();
+  ForeignClassMap map;
+  map.pairs = {{"pink", "red"}, {"goal", "orange"}};  // goal merges into orange
+  auto translated = translateClasses(source, target, map);
+  ASSERT_TRUE(translated.ok()) << translated.error().message;
+  for (std::uint32_t i = 0; i < std::uint32_t(kTableCells); ++i) {
+    std::set<std::string> expected;
+    for (const std::string& name : classNamesOf(source.table.cell(i), source.classes))
+      expected.insert(name == "pink" ? "red" : name == "goal" ? "orange" : name);
+    ASSERT_EQ(classNamesOf(translated->cell(i), target), expected) << "cell " << i;
+  }
+  // Left out: its bit goes, the other members of an ambiguous set stay.
+  map.pairs = {{"goal", "orange"}};
+  map.drop = {"pink"};
+  translated = translateClasses(source, target, map);
+  ASSERT_TRUE(translated.ok());
+  for (std::uint32_t i = 0; i < std::uint32_t(kTableCells); ++i) {
+    std::set<std::string> expected;
+    for (const std::string& name : classNamesOf(source.table.cell(i), source.classes))
+      if (name != "pink") expected.insert(name == "goal" ? "orange" : name);
+    ASSERT_EQ(classNamesOf(translated->cell(i), target), expected) << "cell " << i;
+  }
+  EXPECT_EQ(classesWithoutCounterpart(source.classes, target),
+            (std::vector<std::string>{"pink", "goal"}));
+}
+
+TEST(ClassCopy, TranslatingRefusesWhatTheMapLeavesOpen) {
+  const TableDocument source = randomDocument("orange,pink,goal", 6);
+  const ClassSet target = ClassSet::fromList("orange,red").value();
+  auto refused = translateClasses(source, target, {});
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("no class pink, goal here"), std::string::npos)
+      << refused.error().message;
+  EXPECT_NE(refused.error().message.find("orange, red"), std::string::npos);
+  ForeignClassMap bad;
+  bad.pairs = {{"pink", "magenta"}};
+  bad.drop = {"goal"};
+  refused = translateClasses(source, target, bad);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("'magenta'"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace ctab

@@ -154,5 +154,21 @@ TEST(TableIo, AFailedSaveLeavesTheOldFileAndNoTemporary) {
   EXPECT_EQ(entries, 1u);  // only t.ctab
 }
 
+// Issue 19: a save into /proc said "No such file or directory" of a folder that exists.
+TEST(TableIo, ASaveThatCannotCreateItsFileSaysWhyAboutTheFolder) {
+  auto proc = saveTable("/proc/table.ctab", sample(8));
+  ASSERT_FALSE(proc.ok());
+  EXPECT_NE(proc.error().message.find("/proc/table.ctab: cannot save: cannot create a file in /proc"),
+            std::string::npos)
+      << proc.error().message;
+  ScratchDir dir;
+  const std::string missing = dir.file("no-such-folder") + "/t.ctab";
+  auto absent = saveTable(missing, sample(8));
+  ASSERT_FALSE(absent.ok());
+  EXPECT_NE(absent.error().message.find("the folder " + dir.file("no-such-folder") + " does not exist"),
+            std::string::npos)
+      << absent.error().message;
+}
+
 }  // namespace
 }  // namespace ctab

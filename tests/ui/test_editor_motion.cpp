@@ -124,6 +124,17 @@ class TestEditorMotion : public QObject {
     settle(*window_);
     QVERIFY(window_->imageArea()->secondary()->image().convertToFormat(QImage::Format_RGB888) !=
             expected);
+    // Unticked, the view is as the option found it (issue 19: split stayed on).
+    child<QCheckBox>("motionShowImage")->click();
+    settle(*window_);
+    QVERIFY(!window_->imageArea()->split());
+    // A split the user had on stays on.
+    pressKey(window_.get(), Qt::Key_F5);
+    QVERIFY(window_->imageArea()->split());
+    child<QCheckBox>("motionShowImage")->click();
+    child<QCheckBox>("motionShowImage")->click();
+    settle(*window_);
+    QVERIFY(window_->imageArea()->split());
   }
 
   void aMotionTypedInIsUsed() {

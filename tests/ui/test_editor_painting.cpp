@@ -350,6 +350,20 @@ class TestEditorPainting : public QObject {
                    expected.end());
     QCOMPARE(got, expected);
     QCOMPARE(got.size(), std::size_t(5 * 9));
+
+    // Shift+drag paints the cells of a rectangle, as on the frame (issue 19), one undo.
+    const ctab::ColorTable beforeRect = coreTable();
+    const int steps = window_->document()->undoStack()->count();
+    drag(slice,
+         {slice->cellRect(30, 20).center().toPoint(), slice->cellRect(33, 22).center().toPoint(),
+          slice->cellRect(36, 25).center().toPoint()},
+         Qt::ShiftModifier);
+    std::vector<std::uint32_t> rect;
+    for (const auto& ch : ctab::diff(beforeRect, coreTable()))
+      rect.push_back(ch.index);
+    QCOMPARE(rect, ctab::sliceCellsInRect(5, 30, 20, 36, 25));
+    QCOMPARE(rect.size(), std::size_t(7 * 6));
+    QCOMPARE(window_->document()->undoStack()->count(), steps + 1);
   }
 };
 

@@ -4,15 +4,19 @@
 // class edits changing every table and undone together; tables added, renamed and
 // removed; imports keeping the set's classes; recovery holding every table.
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDialogButtonBox>
 #include <QInputDialog>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenu>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QRadioButton>
 #include <QStatusBar>
 #include <QTabBar>
+#include <QToolBar>
+#include <QToolButton>
 #include <QUndoStack>
 
 #include "ctab/table_comparison.h"
@@ -66,6 +70,16 @@ class TestEditorTables : public QObject {
     for (QAction* a : menu->actions())
       if (a->text() == entry) return a;
     return nullptr;
+  }
+  // Answers the next table-name dialog with `name` ("": its proposal) and Enter.
+  void answerTableName(const QString& name) {
+    answerNextDialog([name](QWidget* dialog) {
+      QCOMPARE(dialog->objectName(), QString("tableNameDialog"));
+      auto* edit = dialog->findChild<QLineEdit*>("tableName");
+      QVERIFY(edit);
+      if (!name.isEmpty()) edit->setText(name);
+      QTest::keyClick(edit, Qt::Key_Return);
+    });
   }
   QAction* action(const QString& text) {
     for (QAction* a : window_->actions())
@@ -182,6 +196,26 @@ class TestEditorTables : public QObject {
     clickTab(0);
     QVERIFY(doc()->isCdtMode());
     QVERIFY(doc()->table() == doc()->cdt()->rasterize());
+    // Copying cells needs free painting: greyed out, saying why, before any dialog.
+    auto* copyMenu = window_->findChild<QMenu*>("copyFromTableMenu");
+    QVERIFY(copyMenu);
+    QVERIFY(!copyMenu->menuAction()->isEnabled());
+    QVERIFY(copyMenu->menuAction()->toolTip().contains("CDT mode"));
+    QVERIFY(!action("Copy Classes From...")->isEnabled());
+    clickTab(1);
+    QVERIFY(copyMenu->menuAction()->isEnabled());
+    QVERIFY(!copyMenu->menuAction()->toolTip().contains("CDT mode"));
+    clickTab(0);
+    // Save As offers a .ctab for a set even in CDT mode (a .cdt holds one table).
+    QString filter;
+    answerNextDialog([&filter](QWidget* dialog) {
+      auto* files = qobject_cast<QFileDialog*>(dialog);
+      QVERIFY(files);
+      filter = files->selectedNameFilter();
+      files->reject();
+    });
+    action("Save As...")->trigger();
+    QVERIFY2(filter.contains("*.ctab") && !filter.contains("*.cdt"), qPrintable(filter));
   }
 
   void saveWritesEveryTable() {
@@ -227,6 +261,17 @@ class TestEditorTables : public QObject {
     fillBlock(expected, 30, 10, 40, 1);
     QVERIFY(doc()->table() == expected);
     QCOMPARE(doc()->undoStack()->count(), steps + 1);
+    // The toolbar's Undo stays short; the menu and the tooltip name the step.
+    QAction* undo = nullptr;
+    for (QAction* a : window_->actions())
+      if (a->shortcuts().contains(QKeySequence(QKeySequence::Undo))) undo = a;
+    QVERIFY(undo);
+    auto* bar = window_->findChild<QToolBar*>("fileToolBar");
+    auto* button = qobject_cast<QToolButton*>(bar->widgetForAction(undo));
+    QVERIFY(button);
+    QCOMPARE(button->text(), QString("Undo"));
+    QVERIFY2(undo->text().contains("Copy") && undo->toolTip().contains("Copy"),
+             qPrintable(undo->text() + " / " + undo->toolTip()));
     key(Qt::Key_Z);
     QVERIFY(doc()->table() == set_.tables[1].table);
     clickTab(0);
@@ -252,8 +297,31 @@ class TestEditorTables : public QObject {
     for (std::uint8_t c : window_->comparison()->differingCells())
       marked += c;
     QCOMPARE(marked, expected.changes.size());
-    // The comparison belongs to the table shown: another tab ends it.
+    // The box says which table has the cells that "+N -M" count.
+    QString legend;
+    answerNextDialog([&legend](QWidget* box) {
+      legend = static_cast<QMessageBox*>(box)->informativeText();
+      static_cast<QMessageBox*>(box)->accept();
+    });
+    withTop->trigger();
+    QVERIFY2(legend.contains("in table top that table bottom lacks"), qPrintable(legend));
+    // The comparison belongs to the table shown (issue 19: it ended silently): another
+    // tab has none of its own, and coming back takes it up against top as it is now.
     clickTab(0);
+    QVERIFY(!window_->comparison()->active());
+    paintStroke();  // top changes while bottom's comparison waits
+    const ctab::ColorTable topNow = doc()->table();
+    clickTab(1);
+    QVERIFY(window_->comparison()->active());
+    QCOMPARE(window_->comparison()->name(), QString("table top"));
+    QVERIFY(window_->statusBar()->currentMessage().contains("compared with table top"));
+    QCOMPARE(window_->comparison()->comparison().changes.size(),
+             ctab::compareTables(doc()->table(), topNow).changes.size());
+    QVERIFY(topNow != set_.tables[0].table);
+    // Ending it on bottom ends it there only.
+    window_->comparison()->clear();
+    clickTab(0);
+    clickTab(1);
     QVERIFY(!window_->comparison()->active());
   }
 
@@ -304,11 +372,7 @@ class TestEditorTables : public QObject {
   void tablesAreAddedRenamedAndRemoved() {
     QVERIFY(window_->openTable(sourcePath("resources/default.ctab")));
     const ctab::ColorTable original = doc()->table();
-    answerNextDialog([](QWidget* dialog) {
-      auto* input = static_cast<QInputDialog*>(dialog);
-      input->setTextValue("bottom");
-      input->accept();
-    });
+    answerTableName("bottom");
     key(Qt::Key_T);  // Ctrl+T: Add Table
     QVERIFY(tabs()->isVisible());
     QCOMPARE(doc()->tableNames(), QStringList({"table1", "bottom"}));
@@ -316,29 +380,34 @@ class TestEditorTables : public QObject {
     QVERIFY(doc()->table() == ctab::ColorTable());
     QVERIFY(doc()->isModified());
 
-    answerNextDialog([](QWidget* dialog) {
-      auto* input = static_cast<QInputDialog*>(dialog);
-      input->setTextValue("top");
-      input->accept();
-    });
+    answerTableName("top");
     QTest::mouseDClick(tabs(), Qt::LeftButton, {}, tabs()->tabRect(0).center());
     QCOMPARE(tabs()->tabText(0), QString("top"));
 
-    // A name the format refuses is refused, with the reason.
-    answerNextDialog([](QWidget* dialog) {
-      auto* input = static_cast<QInputDialog*>(dialog);
-      input->setTextValue("top");
-      answerNextDialog(
-          [](QWidget* error) {
-            QCOMPARE(error->objectName(), QString("errorBox"));
-            QVERIFY(static_cast<QMessageBox*>(error)->text().contains("two tables are called"));
-            static_cast<QMessageBox*>(error)->accept();
-          },
-          input);
-      input->accept();
+    // Duplicate proposes a name; one the format refuses is explained and the dialog
+    // stays open to mend it (issue 19: it started empty, and Enter closed it with an
+    // error).
+    bool refusedAndOpen = false;
+    answerNextDialog([&refusedAndOpen](QWidget* dialog) {
+      QCOMPARE(dialog->objectName(), QString("tableNameDialog"));
+      auto* name = dialog->findChild<QLineEdit*>("tableName");
+      QCOMPARE(name->text(), QString("bottom_copy"));
+      name->setText("top");
+      QTest::keyClick(name, Qt::Key_Return);
+      auto* error = dialog->findChild<QLabel*>("tableNameError");
+      refusedAndOpen = dialog->isVisible() && error->isVisible() &&
+                       error->text().contains("two tables are called");
+      static_cast<QDialog*>(dialog)->reject();
     });
     action("Duplicate Table...")->trigger();
+    QVERIFY(refusedAndOpen);
     QCOMPARE(doc()->tableCount(), 2);
+    answerTableName(QString());  // the proposal as it is
+    action("Duplicate Table...")->trigger();
+    QCOMPARE(doc()->tableNames(), QStringList({"top", "bottom", "bottom_copy"}));
+    answerNextDialog([](QWidget* box) { static_cast<QMessageBox*>(box)->button(QMessageBox::Ok)->click(); });
+    action("Remove Table")->trigger();
+    clickTab(1);
 
     answerNextDialog([](QWidget* box) {
       QCOMPARE(box->objectName(), QString("removeTableBox"));
@@ -377,7 +446,50 @@ class TestEditorTables : public QObject {
     QVERIFY2(QString::fromStdString(refused.error().message).contains("goal.ctab") &&
                  QString::fromStdString(refused.error().message).contains("no class goal"),
              refused.error().message.c_str());
+    // Mapped, it comes in.
+    ctab::ForeignClassMap goalAsOrange;
+    goalAsOrange.pairs = {{"goal", "orange"}};
+    QVERIFY(doc()->importDocument(other, "goal.ctab", goalAsOrange).ok());
     QVERIFY(doc()->table() == expected);
+  }
+
+  // Issue 19: another team's file with a class the set lacks ("no class pink") asks
+  // which of the set's classes it becomes, or leaves it out, instead of refusing.
+  void anImportIntoASetMapsTheClassesItLacks() {
+    clickTab(1);
+    ctab::TableDocument theirs;
+    theirs.classes = ctab::ClassSet::fromList("orange,pink").value();
+    fillBlock(theirs.table, 40, 8, 8, 1u << 1);   // pink
+    fillBlock(theirs.table, 44, 20, 20, 1u << 0);  // orange
+    const QString lut = dir_.filePath("nubots.lut");
+    QVERIFY(ctab::saveTable(lut.toStdString(), theirs).ok());
+    QStringList offered;
+    answerFileDialogThen(lut, [&offered](QWidget* dialog) {
+      QCOMPARE(dialog->objectName(), QString("importClassesDialog"));
+      auto* pink = dialog->findChild<QComboBox*>("mapping_pink");
+      QVERIFY(pink);
+      for (int i = 0; i < pink->count(); ++i) offered << pink->itemText(i);
+      pink->setCurrentText("red");
+      dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+    });
+    action("Import...")->trigger();
+    QCOMPARE(offered.first(), QString("orange"));
+    QCOMPARE(offered.last(), QString("(left out)"));
+    ctab::ColorTable expected;
+    fillBlock(expected, 40, 8, 8, 1u << 3);  // red, the set's fourth class
+    fillBlock(expected, 44, 20, 20, 1u << 0);
+    QVERIFY(doc()->table() == expected);
+    QVERIFY(doc()->classes() == set_.classes);
+    // Left out: only orange comes in.
+    key(Qt::Key_Z);
+    answerFileDialogThen(lut, [](QWidget* dialog) {
+      dialog->findChild<QComboBox*>("mapping_pink")->setCurrentText("(left out)");
+      dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+    });
+    action("Import...")->trigger();
+    ctab::ColorTable orangeOnly;
+    fillBlock(orangeOnly, 44, 20, 20, 1u << 0);
+    QVERIFY(doc()->table() == orangeOnly);
   }
 
   void recoveryHoldsEveryTable() {

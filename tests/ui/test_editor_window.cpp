@@ -101,6 +101,32 @@ class TestEditorWindow : public QObject {
     QCOMPARE(window_->frames()->currentIndex(), 0);
   }
 
+  // Issue 19: Ctrl+O starts in the table's folder, not the working folder; frames
+  // added with Ctrl+Shift+O are shown, not appended out of sight.
+  void fileDialogsStartAtTheTableAndAddedFramesAreShown() {
+    QDir(dir_.path()).mkpath("venue");
+    const QString table = dir_.filePath("venue/robot.ctab");
+    QVERIFY(QFile::copy(sourcePath("resources/default.ctab"), table));
+    QVERIFY(window_->openTable(table));
+    QString started;
+    answerNextDialog([&started](QWidget* modal) {
+      auto* files = qobject_cast<QFileDialog*>(modal);
+      QVERIFY(files);
+      started = files->directory().absolutePath();
+      files->reject();
+    });
+    pressKey(window_.get(), Qt::Key_O, Qt::ControlModifier);
+    QCOMPARE(started, QFileInfo(table).absolutePath());
+    window_->activateWindow();  // as the window manager does when the dialog closes
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    window_->openFrames({sourcePath("sample_images/scene_001.png")});
+    answerFileDialog(sourcePath("sample_images/scene_003.png"));
+    pressKey(window_.get(), Qt::Key_O, Qt::ControlModifier | Qt::ShiftModifier);
+    QCOMPARE(window_->frames()->count(), 2);
+    QCOMPARE(window_->frames()->currentIndex(), 1);
+    QVERIFY(window_->frames()->current()->path.endsWith("scene_003.png"));
+  }
+
   void f1ListsEveryKeyAndMouseBinding() {
     pressKey(window_.get(), Qt::Key_F1);
     QVERIFY(window_->helpOverlay()->isVisible());
@@ -214,6 +240,13 @@ class TestEditorWindow : public QObject {
   }
 
   void unreadableFramesAreListedAndTheRestOpen() {
+    // No problems, no Problems tab (issue 19: an empty one came up in front at the next
+    // start, hiding the frame strip).
+    auto* problemsDock = window_->findChild<QDockWidget*>("problemsDock");
+    auto* framesDock = window_->findChild<QDockWidget*>("framesDock");
+    QVERIFY(problemsDock && framesDock);
+    QVERIFY(!problemsDock->isVisible());
+    QVERIFY(framesDock->isVisible() && !framesDock->visibleRegion().isEmpty());
     QDir folder(dir_.filePath("frames"));
     QVERIFY(folder.mkpath("."));
     QVERIFY(QFile::copy(sourcePath("sample_images/scene_001.png"), folder.filePath("a.png")));
@@ -229,6 +262,14 @@ class TestEditorWindow : public QObject {
     QVERIFY(problems->item(0)->text().contains("b.png"));
     // The reason is the core's one line, not a bare "failed".
     QVERIFY(problems->item(0)->text().length() > QString("b.png").length() + 10);
+    QVERIFY(problemsDock->isVisible() && !problemsDock->visibleRegion().isEmpty());
+    // The next start, with the layout saved while the problems showed: none now, no tab.
+    closeWindow();
+    openWindow();
+    problemsDock = window_->findChild<QDockWidget*>("problemsDock");
+    framesDock = window_->findChild<QDockWidget*>("framesDock");
+    QVERIFY(!problemsDock->isVisible());
+    QVERIFY(!framesDock->visibleRegion().isEmpty());
   }
 
   void rawFramesAreAskedAboutOncePerFolder() {
@@ -357,6 +398,25 @@ class TestEditorWindow : public QObject {
     const QString outcome =
         e.resolved ? QString::fromStdString(classes.describe(e.resolved)) : QString("deleted");
     QVERIFY2(text.endsWith("\u2192 " + outcome), qPrintable(text));
+
+    // The readout follows what is under the cursor without a move (issue 19: it was
+    // stale after an undo or a frame change): an edit, its undo, another frame.
+    const QString cellText = "cell " + QString::fromStdString(classes.describe(e.raw));
+    QVERIFY(text.contains(cellText));
+    window_->document()->clearAll();
+    settle(*window_);
+    QVERIFY2(window_->hoverLabel()->text().contains("cell none"),
+             qPrintable(window_->hoverLabel()->text()));
+    QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+    settle(*window_);
+    QCOMPARE(window_->hoverLabel()->text(), text);
+    window_->openFrames({sourcePath("sample_images/scene_002.png")});
+    window_->frames()->setCurrentIndex(1);
+    settle(*window_);
+    ctab::pixelAt(window_->frames()->current()->view(), voted->x(), voted->y(), p);
+    QVERIFY2(window_->hoverLabel()->text().contains(
+                 QString("Y %1 Cb %2 Cr %3").arg(p[0]).arg(p[1]).arg(p[2])),
+             qPrintable(window_->hoverLabel()->text()));
   }
 
   void exportAndImportThroughTheFileDialogs() {

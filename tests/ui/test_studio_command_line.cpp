@@ -45,6 +45,45 @@ TEST_P(StudioScreenshot, WritesAPngOfTheWindowSizeWithTheFrameInIt) {
 INSTANTIATE_TEST_SUITE_P(EveryView, StudioScreenshot,
                          ::testing::Values("original", "raw", "resolved", "blobs", "split"));
 
+// Issue 19: --help and --version aborted without a display (Qt's platform plugin).
+TEST(StudioCommandLine, HelpAndVersionPrintWithoutADisplay) {
+  ScratchDir dir;
+  const std::string noDisplay = "env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM";
+  const CliRun help = runProgram(CTAB_STUDIO_BINARY, dir, {"--help"}, noDisplay);
+  EXPECT_EQ(help.exitCode, 0) << help.err;
+  EXPECT_NE(help.out.find("--screenshot"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("--table"), std::string::npos);
+  const CliRun version = runProgram(CTAB_STUDIO_BINARY, dir, {"--version"}, noDisplay);
+  EXPECT_EQ(version.exitCode, 0) << version.err;
+  EXPECT_NE(version.out.find("ctab-studio 0.1.0"), std::string::npos) << version.out;
+  // The window itself needs one, and says so in one line.
+  const CliRun window = runProgram(CTAB_STUDIO_BINARY, dir, {}, noDisplay);
+  EXPECT_EQ(window.exitCode, 2);
+  EXPECT_NE(window.err.find("no display"), std::string::npos) << window.err;
+}
+
+// Issue 19: what users type, `ctab-studio mytable.ctab frames/`, opens the table as
+// the table, not as an image that cannot be decoded.
+TEST(StudioCommandLine, ATableAmongThePathsOpensAsTheTable) {
+  ScratchDir dir;
+  const std::string out = dir.file("shot.png");
+  const CliRun r = runStudio(dir, {"--screenshot", out, "--view", "raw",
+                                   source("resources/default.ctab"), source("sample_images")});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  // The same picture as with --table.
+  const std::string expected = dir.file("expected.png");
+  const CliRun withOption =
+      runStudio(dir, {"--screenshot", expected, "--view", "raw", "--table",
+                      source("resources/default.ctab"), source("sample_images")});
+  ASSERT_EQ(withOption.exitCode, 0) << withOption.err;
+  EXPECT_EQ(readText(out), readText(expected));
+  // Two tables are one too many, said in one line.
+  const CliRun two = runStudio(dir, {"--screenshot", out, "--table", source("resources/default.ctab"),
+                                     source("resources/default.ctab")});
+  EXPECT_EQ(two.exitCode, 2);
+  EXPECT_NE(two.err.find("a second table"), std::string::npos) << two.err;
+}
+
 TEST(StudioCommandLine, CorruptTableExitsTwoWithOneLineAndWritesNothing) {
   ScratchDir dir;
   const std::string bad = dir.file("bad.ctab"), out = dir.file("shot.png");

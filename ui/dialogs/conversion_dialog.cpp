@@ -1,5 +1,7 @@
 #include "dialogs/conversion_dialog.h"
 
+#include "dialogs/class_map_form.h"
+
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QFileDialog>
@@ -74,26 +76,25 @@ ConversionDialog::ConversionDialog(const QString& title, const QString& fileName
   const Needed needed = neededPolicies(first, exportSpec);
   if (exportSpec) {
     // Each of our classes as one of the format's (--class-map), or left out (--drop).
+    std::vector<ClassMapForm::Row> rows;
     for (int i = 0; i < classes.size(); ++i) {
       const std::string& ours = classes.at(i).name;
-      auto* box = new QComboBox(this);
-      box->setObjectName(QString::fromStdString("mapping_" + ours));
-      for (const ctab::ForeignClass& c : exportSpec->classes)
-        box->addItem(QString::fromStdString(c.name));
-      box->addItem(tr("(left out)"));
       const int theirs = ctab::foreignClassFor(*exportSpec, {}, ours);
-      box->setCurrentIndex(theirs >= 0 ? theirs : box->count() - 1);
-      box->setToolTip(
-          theirs >= 0
-              ? tr("%1 is written as %2's class of this name")
-                    .arg(QString::fromStdString(ours), QString::fromStdString(exportSpec->title))
-              : tr("%2 has no class of this name: choose one, or leave "
-                   "%1's cells out")
-                    .arg(QString::fromStdString(ours), QString::fromStdString(exportSpec->title)));
-      form->addRow(tr("%1 as").arg(QString::fromStdString(ours)), box);
-      mapping_.emplace_back(ours, box);
-      connect(box, qOverload<int>(&QComboBox::currentIndexChanged), this, schedule);
+      rows.push_back(
+          {ours, theirs,
+           theirs >= 0 ? tr("%1 is written as %2's class of this name")
+                             .arg(QString::fromStdString(ours),
+                                  QString::fromStdString(exportSpec->title))
+                       : tr("%2 has no class of this name: choose one, or leave %1's cells out")
+                             .arg(QString::fromStdString(ours),
+                                  QString::fromStdString(exportSpec->title))});
     }
+    std::vector<std::string> theirNames;
+    for (const ctab::ForeignClass& c : exportSpec->classes)
+      theirNames.push_back(c.name);
+    mapping_ = new ClassMapForm(rows, theirNames, this);
+    form->addRow(mapping_);
+    connect(mapping_, &ClassMapForm::changed, this, schedule);
     auto* load = new QPushButton(tr("Class Map File..."), this);
     load->setObjectName("loadClassMap");
     load->setToolTip(
@@ -147,7 +148,7 @@ ConversionDialog::ConversionDialog(const QString& title, const QString& fileName
   showReport(first);
   // The controls' first state may differ from the defaults (a class without a
   // counterpart starts left out): convert once with it.
-  if (!mapping_.empty()) schedule();
+  if (mapping_ && !mapping_->empty()) schedule();
 }
 
 void ConversionDialog::loadClassMap() {
@@ -161,10 +162,9 @@ void ConversionDialog::loadClassMap() {
   }
   // As ctab convert applies a map: its pairs and drops, the other classes by name; a
   // class neither maps keeps the choice made here.
-  for (const auto& [ours, box] : mapping_) {
+  for (const auto& [ours, chosen] : mapping_->choices()) {
     const int theirs = ctab::foreignClassFor(*exportSpec_, map.value(), ours);
-    if (theirs >= 0) box->setCurrentIndex(theirs);
-    if (theirs == -2) box->setCurrentIndex(box->count() - 1);
+    if (theirs >= 0 || theirs == -2) mapping_->choose(ours, theirs);
   }
   QTimer::singleShot(0, this, &ConversionDialog::rerun);
 }
@@ -208,13 +208,13 @@ void ConversionDialog::collectPolicies() {
   if (ambiguous_)
     policies_.ambiguous = static_cast<ctab::AmbiguousPolicy>(ambiguous_->currentIndex());
   policies_.mapping = {};
-  for (const auto& [ours, box] : mapping_) {
-    if (box->currentIndex() == box->count() - 1)
-      policies_.mapping.drop.push_back(ours);
-    else
-      policies_.mapping.pairs.emplace_back(
-          exportSpec_->classes[static_cast<std::size_t>(box->currentIndex())].name, ours);
-  }
+  if (mapping_)
+    for (const auto& [ours, theirs] : mapping_->choices()) {
+      if (theirs)
+        policies_.mapping.pairs.emplace_back(*theirs, ours);
+      else
+        policies_.mapping.drop.push_back(ours);
+    }
   policies_.priority.clear();
   if (priority_)
     for (int i = 0; i < priority_->count(); ++i)

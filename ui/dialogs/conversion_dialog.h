@@ -23,6 +23,8 @@ class QListWidget;
 
 namespace studio {
 
+class ClassMapForm;
+
 /// The policies a conversion can be given (the core's options).
 struct ConversionPolicies {
   ctab::MergePolicy merge = ctab::MergePolicy::Union;
@@ -72,8 +74,8 @@ class ConversionDialog : public QDialog {
   QComboBox* yMerge_ = nullptr;
   QComboBox* ambiguous_ = nullptr;
   QListWidget* priority_ = nullptr;
-  /// Per class of ours (by name): the format's class it is written as.
-  std::vector<std::pair<std::string, QComboBox*>> mapping_;
+  /// Per class of ours: the format's class it is written as (exports only).
+  ClassMapForm* mapping_ = nullptr;
   const ctab::ForeignSpec* exportSpec_;
   QLabel* report_;
   QDialogButtonBox* buttons_;

@@ -134,29 +134,16 @@ ctab::Status EditorDocument::importFrom(const QString& path, const ctab::LoadOpt
 }
 
 ctab::Status EditorDocument::importDocument(const ctab::TableDocument& imported,
-                                            const QString& fileName) {
+                                            const QString& fileName,
+                                            const ctab::ForeignClassMap& mapping) {
   DocumentStep step;
   if (tables_.size() > 1 && imported.classes != doc_.classes) {
     // The tables share their classes: the file's cells come in under the set's
-    // classes of the same names.
-    std::vector<std::string> names, missing;
-    for (int i = 0; i < imported.classes.size(); ++i) {
-      const std::string& name = imported.classes.at(i).name;
-      names.push_back(name);
-      if (!doc_.classes.indexOf(name)) missing.push_back(name);
-    }
-    if (!missing.empty()) {
-      std::string list;
-      for (const std::string& m : missing)
-        list += (list.empty() ? "" : ", ") + m;
-      return ctab::Error{fileName.toStdString() + ": the set's tables have no class " + list +
-                         " (add it in the class editor first)"};
-    }
-    ctab::TableDocument translated{doc_.classes, ctab::ColorTable(), {}};
-    auto copied = ctab::copyClasses(translated, imported, names, ctab::ClassCopyMode::Replace);
-    if (!copied) return copied.error();
-    translated.table.apply(copied.value());
-    step.changes = ctab::diff(doc_.table, translated.table);
+    // classes of the same names, or those the mapping gives (or are left out).
+    auto translated = ctab::translateClasses(imported, doc_.classes, mapping);
+    if (!translated)
+      return ctab::Error{fileName.toStdString() + ": " + translated.error().message};
+    step.changes = ctab::diff(doc_.table, translated.value());
   } else {
     step.changes = ctab::diff(doc_.table, imported.table);
     if (imported.classes != doc_.classes)

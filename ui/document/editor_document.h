@@ -85,9 +85,11 @@ class EditorDocument : public QObject {
   /// file's, as one undoable command.
   ctab::Status importFrom(const QString& path, const ctab::LoadOptions& options = {});
   /// The same with a table already read (after the user saw its report). In a set the
-  /// classes stay the set's: the file's are matched by name, and one the set lacks is
-  /// refused by name.
-  ctab::Status importDocument(const ctab::TableDocument& doc, const QString& fileName);
+  /// classes stay the set's: the file's are matched by name or by `mapping` (pairs of
+  /// the file's class and the set's; the file's classes it drops are left out), and
+  /// one the set lacks otherwise is refused by name.
+  ctab::Status importDocument(const ctab::TableDocument& doc, const QString& fileName,
+                              const ctab::ForeignClassMap& mapping = {});
 
   // The tables. A document of one table may leave it unnamed; a set's are named.
   int tableCount() const { return static_cast<int>(tables_.size()); }
@@ -109,6 +111,8 @@ class EditorDocument : public QObject {
   /// metadata) and makes it current. An unnamed single table is named "table1" first.
   ctab::Status addTable(const QString& name, bool copyCurrent);
   ctab::Status renameTable(int index, const QString& name);
+  /// Whether `name` can name a table beside all but table `except` (-1: all).
+  ctab::Status checkTableName(const QString& name, int except) const;
   /// Removes a table and its history (the last one stays).
   ctab::Status removeTable(int index);
 
@@ -209,8 +213,6 @@ class EditorDocument : public QObject {
   void push(QUndoCommand* command) { table_().undo->push(command); }
   void updateModified();
   void markStructureChanged();
-  /// Whether `name` can name a table beside all but table `except` (-1: all).
-  ctab::Status checkTableName(const QString& name, int except) const;
   // The tables that a linked step at the current table's undo (redo) end needs at
   // theirs, and the first that has another step there.
   QString linkBlocker(bool undoing) const;

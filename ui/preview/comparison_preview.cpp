@@ -19,15 +19,55 @@ ComparisonPreview::ComparisonPreview(EditorDocument* document, SegmentationPrevi
   });
 }
 
-void ComparisonPreview::compareWith(const ctab::TableDocument& other, const QString& name) {
+void ComparisonPreview::compareWith(const ctab::TableDocument& other, const QString& name,
+                                    int otherTableId) {
   other_ = other;
   name_ = name;
+  otherTableId_ = otherTableId;
   recomputeCells();
   recomputePixels();
 }
 
+void ComparisonPreview::forgetAll() {
+  parked_.clear();
+  clear();
+}
+
+void ComparisonPreview::tableShown(int fromId, int toId) {
+  if (fromId == toId) return;
+  parked_.erase(fromId);
+  if (other_) parked_[fromId] = Target{*other_, name_, otherTableId_};
+  auto parked = parked_.find(toId);
+  if (parked == parked_.end()) {
+    clear();
+    return;
+  }
+  Target target = std::move(parked->second);
+  parked_.erase(parked);
+  if (target.otherTableId >= 0) {  // the other table's cells as they are now
+    int index = -1;
+    for (int i = 0; i < document_->tableCount(); ++i)
+      if (document_->tableId(i) == target.otherTableId) index = i;
+    if (index < 0) {  // it was removed
+      clear();
+      return;
+    }
+    target.other = document_->tableContent(index);
+  }
+  compareWith(target.other, target.name, target.otherTableId);
+}
+
+QString ComparisonPreview::legend() const {
+  const QString self = document_->tableName(document_->currentTable());
+  const QString mine = self.isEmpty() ? tr("this table") : tr("table %1").arg(self);
+  return tr("+N: cells of the class in %1 that %2 lacks; \u2212N: cells of it in %2 that %1 "
+            "lacks.")
+      .arg(name_, mine);
+}
+
 void ComparisonPreview::clear() {
   other_.reset();
+  otherTableId_ = -1;
   comparison_ = {};
   cells_.clear();
   overlay_ = QImage();

@@ -38,7 +38,9 @@ class CdtEdgeTool : public QObject, public CanvasTool {
   void press(const CanvasEvent& e) override;
   void move(const CanvasEvent& e) override;
   void release(const CanvasEvent& e) override;
-  void paintFeedback(QPainter&, const QTransform&) const override {}
+  void paintFeedback(QPainter& painter, const QTransform& toView) const override {
+    painter_->paintFeedback(painter, toView);  // the brush's rectangle, when it has one
+  }
   Qt::CursorShape cursorAt(const CanvasEvent& e) const override;
 
  private:

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <QPainter>
+
 #include "ctab/brush_sampling.h"
 #include "document/editor_document.h"
 #include "tools/brush_state.h"
@@ -25,17 +27,45 @@ void SliceBrushTool::press(const CanvasEvent& e) {
     return;
   }
   stroke_ = nextStrokeNumber();
+  anchor_ = last_ = cell;
+  if (e.modifiers & Qt::ShiftModifier) {
+    rectangle_ = true;  // painted on release, as the frame's rectangle is
+    return;
+  }
   painting_ = true;
   dab(cell, cell);
 }
 
 void SliceBrushTool::move(const CanvasEvent& e) {
-  if (painting_) dab(last_, sliceCellAt(e.pos));
+  if (rectangle_)
+    last_ = sliceCellAt(e.pos);
+  else if (painting_)
+    dab(last_, sliceCellAt(e.pos));
 }
 
 void SliceBrushTool::release(const CanvasEvent& e) {
-  if (painting_) dab(last_, sliceCellAt(e.pos));
-  painting_ = false;
+  if (rectangle_) {
+    last_ = sliceCellAt(e.pos);
+    document_->paintCells(stroke_,
+                          ctab::sliceCellsInRect(level_, anchor_.x(), anchor_.y(), last_.x(),
+                                                 last_.y()),
+                          brush_->mode(), brush_->classes());
+  } else if (painting_) {
+    dab(last_, sliceCellAt(e.pos));
+  }
+  painting_ = rectangle_ = false;
+}
+
+void SliceBrushTool::paintFeedback(QPainter& painter, const QTransform& cellToView) const {
+  if (!rectangle_) return;
+  const QRectF cells(QPointF(std::min(anchor_.x(), last_.x()), std::min(anchor_.y(), last_.y())),
+                     QPointF(std::max(anchor_.x(), last_.x()) + 1,
+                             std::max(anchor_.y(), last_.y()) + 1));
+  painter.setBrush(Qt::NoBrush);
+  painter.setPen(QPen(Qt::black, 3));
+  painter.drawRect(cellToView.mapRect(cells));
+  painter.setPen(QPen(Qt::white, 1, Qt::DashLine));
+  painter.drawRect(cellToView.mapRect(cells));
 }
 
 void SliceBrushTool::dab(QPoint from, QPoint to) {

@@ -1,6 +1,7 @@
 // Painting in the colour-space slice: a drag paints the cells under a square brush of
 // the colour radius at the shown Y level only (what the user sees is what changes);
-// Alt+click picks the cell's class set. Positions are cell coordinates (Cb, Cr).
+// Shift+drag paints the cells of a rectangle, as on the frame; Alt+click picks the
+// cell's class set. Positions are cell coordinates (Cb, Cr).
 #pragma once
 
 #include <QObject>
@@ -24,7 +25,8 @@ class SliceBrushTool : public QObject, public CanvasTool {
   void press(const CanvasEvent& e) override;
   void move(const CanvasEvent& e) override;
   void release(const CanvasEvent& e) override;
-  void paintFeedback(QPainter&, const QTransform&) const override {}
+  /// The Shift+drag rectangle, in cell coordinates mapped by `cellToView`.
+  void paintFeedback(QPainter& painter, const QTransform& cellToView) const override;
 
  signals:
   void picked(ctab::ClassBits classes);
@@ -36,7 +38,8 @@ class SliceBrushTool : public QObject, public CanvasTool {
   int level_ = 32;
   int stroke_ = 0;
   bool painting_ = false;
-  QPoint last_;
+  bool rectangle_ = false;
+  QPoint last_, anchor_;
 };
 
 /// The cell (Cb, Cr) of a slice position, clamped to the table.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <QApplication>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QWheelEvent>
@@ -165,8 +166,9 @@ void SliceCanvas::paintEvent(QPaintEvent*) {
   if (!reach_.empty())
     drawMaskOutline(painter, ctab::sliceReach(reach_, brush_->colourRadius(), level_), cellToView(),
                     QColor(255, 255, 120), std::max(1.0, cell * 0.12));
+  if (tool_) tool_->paintFeedback(painter, cellToView());
   // The brush's footprint under the cursor.
-  if (hoverCell_) {
+  if (hoverCell_ && !(QApplication::keyboardModifiers() & Qt::ShiftModifier)) {
     const int rad = brush_->colourRadius();
     const QRectF a =
         cellRect(std::max(0, hoverCell_->x() - rad), std::min(kSide - 1, hoverCell_->y() + rad));

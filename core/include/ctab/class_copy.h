@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "ctab/formats/foreign_table.h"
 #include "ctab/table_document.h"
 
 namespace ctab {
@@ -20,6 +21,19 @@ enum class ClassCopyMode {
 /// first that is not. Other classes of a cell are kept (a cell may become ambiguous).
 Result<ChangeList> copyClasses(const TableDocument& target, const TableDocument& source,
                                const std::vector<std::string>& names, ClassCopyMode mode);
+
+/// @brief The cells of `source` under the classes of `target` (an import into a set,
+/// whose tables share their classes): each source class becomes the target class the
+/// mapping's pairs (source name, target name) give, else the target class of the same
+/// name; the classes the mapping drops are left out (their bit cleared, an ambiguous
+/// set keeps its other members). Several source classes may become one. Fails, naming
+/// them all, on source classes with no counterpart, and on pairs that name no class.
+Result<ColorTable> translateClasses(const TableDocument& source, const ClassSet& target,
+                                    const ForeignClassMap& mapping);
+
+/// @brief The names of the source's classes with no class of the same name in
+/// `target`, in the source's order.
+std::vector<std::string> classesWithoutCounterpart(const ClassSet& source, const ClassSet& target);
 
 /// @brief The names of the classes two tables share, in the source's order.
 std::vector<std::string> sharedClassNames(const ClassSet& target, const ClassSet& source);
