@@ -32,7 +32,7 @@ const ctab::YcbcrImage& uniformFrame() {
 
 // One dab and its colours, at points spread over the frame.
 void dab(benchmark::State& state, const ctab::YcbcrImage& image, ctab::DabShape shape) {
-  const ctab::DabOptions options{static_cast<double>(state.range(0)), 2, shape};
+  const ctab::DabOptions options{static_cast<double>(state.range(0)), ctab::DabOptions{}.tolerance, shape};
   std::size_t pixels = 0, i = 0;
   for (auto _ : state) {
     const double x = 30 + static_cast<double>((i * 97) % 580), y = 30 + static_cast<double>((i * 61) % 420);
@@ -57,7 +57,8 @@ void BM_DabDiscField(benchmark::State& state) {
 
 // A mouse move of 20 pixels during a drag: one dab per pixel step.
 void BM_StrokeConnectedField(benchmark::State& state) {
-  const ctab::DabOptions options{static_cast<double>(state.range(0)), 2, ctab::DabShape::Connected};
+  const ctab::DabOptions options{static_cast<double>(state.range(0)), ctab::DabOptions{}.tolerance,
+                                 ctab::DabShape::Connected};
   std::size_t i = 0;
   for (auto _ : state) {
     const double x = 30 + static_cast<double>((i * 97) % 560), y = 30 + static_cast<double>((i * 61) % 420);

@@ -23,9 +23,12 @@ enum class DabShape {
 
 /// @brief A dab: its radius in image pixels, and for Connected dabs the largest
 /// difference in cells (in each of Y, Cb and Cr) from the colour under the cursor.
+/// The default tolerance, 3, is the largest at which no dab of radius 3 on a ball,
+/// goal or marker pixel of the sample frames takes a pixel of another object (4
+/// takes some); it takes 19 of a dab's 29 pixels there on average (2: 16).
 struct DabOptions {
   double radius = 3;
-  int tolerance = 2;
+  int tolerance = 3;
   DabShape shape = DabShape::Connected;
 };
 
