@@ -19,6 +19,7 @@ add_executable(ctab_core_tests
   core/test_raw_format.cpp
   core/test_foreign_formats.cpp
   core/test_foreign_policies.cpp
+  core/test_foreign_order.cpp
   core/test_foreign_damage.cpp
   core/test_table_io.cpp
   core/test_image.cpp

@@ -48,7 +48,8 @@ const ForeignSpec& bhumanSpec() {
                                 {0x01, 0x02, 0x04, 0x08, 0x10, 0x20, 0x40, 0x80},
                                 0,
                                 {},
-                                0};
+                                0,
+                                "B-Human's 2009 code"};
   return spec;
 }
 
@@ -118,40 +119,10 @@ Result<Bytes> encodeC64(const TableDocument& doc, const std::string& path,
                         const ExportOptions& options, ConversionReport* report) {
   ConversionReport scratch;
   ConversionReport& out = report ? *report : scratch;
-  // The 2009 robot matches cells against single classes only: ambiguous cells mean
-  // nothing there (and values of 9 or more read out of bounds).
-  TableDocument work = doc;
-  auto ranks = priorityRanks(doc.classes, options.priority);
-  if (!ranks) return ranks.error();
-  const std::vector<int>& rank = ranks.value();
-  std::vector<ClassBits> cells(doc.table.data(), doc.table.data() + kTableCells);
-  std::size_t ambiguous = 0;
-  for (ClassBits& c : cells) {
-    if (!isAmbiguous(c)) continue;
-    ++ambiguous;
-    if (options.ambiguous == AmbiguousPolicy::None) {
-      c = 0;
-    } else if (!options.priority.empty()) {
-      int best = -1;
-      for (int b = 0; b < kMaxClasses; ++b)
-        if ((c & (1u << b)) &&
-            (best < 0 || rank[static_cast<std::size_t>(b)] < rank[static_cast<std::size_t>(best)]))
-          best = b;
-      c = static_cast<ClassBits>(1u << best);
-    }
-  }
-  if (options.ambiguous == AmbiguousPolicy::None)
-    out.count("--ambiguous none", ambiguous);
-  else if (!options.priority.empty())
-    out.count("--priority", ambiguous);
-  else if (ambiguous > 0)
-    out.warnings.push_back(
-        path + ": " +
-        plural(ambiguous, "cell holds an ambiguous set", "cells hold ambiguous sets") +
-        ", which B-Human's 2009 code gives no meaning: resolve them with "
-        "--priority or --ambiguous none");
-  work.table = ColorTable(std::move(cells));
-  auto grid = exportForeign(bhumanSpec(), work, options, path, out);
+  // The 2009 robot matches cells against single classes only: ambiguous sets mean
+  // nothing there (and values of 9 or more read out of bounds). The conversion drops
+  // and maps first and then resolves the sets that are left, as every format does.
+  auto grid = exportForeign(bhumanSpec(), doc, options, path, out);
   if (!grid) return grid.error();
 
   detail::ByteWriter w;

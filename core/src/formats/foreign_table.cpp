@@ -323,7 +323,7 @@ Result<ForeignGrid> exportForeign(const ForeignSpec& spec, const TableDocument& 
   const std::uint8_t emptyValue = spec.bitmask ? 0 : spec.empty;
   // Our byte -> their value, and whether a policy had to decide it.
   std::array<std::uint8_t, 256> valueOf{};
-  std::array<bool, 256> decided{};
+  std::array<bool, 256> decided{}, keptSet{};
   std::array<int, 256> valueRank{};  // for --y-merge priority: best rank among a value's classes
   valueRank.fill(kMaxClasses);
   for (int v = 0; v < 256; ++v) {
@@ -339,6 +339,18 @@ Result<ForeignGrid> exportForeign(const ForeignSpec& spec, const TableDocument& 
     }
     std::uint8_t value = spec.empty;
     if (spec.bitmask) {
+      // A set the robot cannot read, resolved only when asked to (else kept, warned).
+      if (spec.singleClassReader && __builtin_popcount(m) >= 2) {
+        if (options.ambiguous == AmbiguousPolicy::None) {
+          decided[static_cast<std::size_t>(v)] = true;
+          m = 0;
+        } else if (!options.priority.empty()) {
+          decided[static_cast<std::size_t>(v)] = true;
+          m = 1u << bestClass;
+        } else {
+          keptSet[static_cast<std::size_t>(v)] = true;
+        }
+      }
       value = 0;
       for (std::size_t i = 0; i < spec.bits.size(); ++i)
         if (m & (1u << i)) value = static_cast<std::uint8_t>(value | spec.bits[i]);
@@ -363,11 +375,18 @@ Result<ForeignGrid> exportForeign(const ForeignSpec& spec, const TableDocument& 
     if (value != emptyValue) valueRank[value] = std::min(valueRank[value], bestRank);
   }
 
-  std::size_t resolved = 0;
-  for (int i = 0; i < kTableCells; ++i)
+  std::size_t resolved = 0, kept = 0;
+  for (int i = 0; i < kTableCells; ++i) {
     resolved += decided[doc.table.cell(static_cast<std::uint32_t>(i))];
+    kept += keptSet[doc.table.cell(static_cast<std::uint32_t>(i))];
+  }
   report.count(options.ambiguous == AmbiguousPolicy::Priority ? "--priority" : "--ambiguous none",
                resolved);
+  if (kept > 0)
+    report.warnings.push_back(path + ": " + std::to_string(kept) +
+                              (kept == 1 ? " cell holds an ambiguous set" : " cells hold ambiguous sets") +
+                              ", which " + spec.singleClassReader +
+                              " gives no meaning: resolve them with --priority or --ambiguous none");
 
   ForeignGrid grid;
   grid.cells.assign(static_cast<std::size_t>(spec.cellCount()), emptyValue);

@@ -50,6 +50,10 @@ struct ForeignSpec {
   std::uint8_t ignoredBits = 0;  ///< bits with no meaning for classification (tool state)
   std::vector<ForeignValue> values;
   std::uint8_t empty = 0;
+  /// Bitmask formats whose robot code reads single classes only: whose code it is
+  /// ("B-Human's 2009 code"). Their sets are written as they are, with a warning,
+  /// unless --priority or --ambiguous none resolves them. Null: sets mean what they say.
+  const char* singleClassReader = nullptr;
 
   int cellCount() const { return 1 << (bitsY + bitsCb + bitsCr); }
   /// @brief The grid index of a cell of the grid's own resolution.
@@ -133,7 +137,10 @@ Result<TableDocument> importForeign(const ForeignSpec& spec, const ForeignGrid& 
                                     ConversionReport& report);
 
 /// @brief Our table on a format's grid. Fails, naming them, on classes in use that map
-/// to none of the format's (unless dropped).
+/// to none of the format's (unless dropped). The one order for every format: each
+/// cell's classes are dropped and mapped onto the format's first, and only the set
+/// of the format's classes that leaves is decided by the ambiguity policy (a set of
+/// ours that a drop or a merge leaves as one class is that class).
 Result<ForeignGrid> exportForeign(const ForeignSpec& spec, const TableDocument& doc,
                                   const ExportOptions& options, const std::string& path,
                                   ConversionReport& report);
