@@ -1,4 +1,5 @@
 // ctab: the command-line tool. Parses the command line and runs one subcommand.
+#include <string>
 #include <vector>
 
 #include "cli/command.h"
@@ -12,6 +13,15 @@ int main(int argc, char** argv) {
       addInfoCommand(app),   addConvertCommand(app), addSegmentCommand(app), addBenchCommand(app),
       addRenderCommand(app), addEvalCommand(app),    addLearnCommand(app), addDiffCommand(app), addExperimentCommand(app),
       addCompensateCommand(app)};
+  // CLI11 says "A subcommand is required" of a mistyped one: name it and the choices.
+  std::string names;
+  bool known = argc < 2 || argv[1][0] == '-';
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    names += (names.empty() ? "" : ", ") + sub->get_name();
+    known = known || sub->get_name() == argv[1];
+  }
+  if (!known) return fail(std::string("unknown subcommand '") + argv[1] + "' (subcommands: " + names + ")");
+  if (argc < 2) return fail("no subcommand given (subcommands: " + names + "; see ctab --help)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version

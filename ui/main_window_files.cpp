@@ -308,15 +308,22 @@ void MainWindow::exportTable() {
     showError(QString::fromStdString(written.error().message));
     return;
   }
-  QStringList lost;
+  QStringList lost, mapped;
   for (const std::string& w : encoded->warnings)
     lost << QString::fromStdString(w);
+  ctab::ConversionReport final;
+  if (policies) (void)encode(*policies, &final);
+  for (const std::string& m : final.mappings)
+    mapped << QString::fromStdString(m);
   if (!lost.isEmpty())
-    QMessageBox::information(
-        this, tr("Exported with losses"),
-        tr("%1 was written; the format could not keep:\n%2").arg(path, lost.join('\n')));
+    QMessageBox::information(this, tr("Exported with losses"),
+                             tr("%1 was written; the format could not keep:\n%2%3")
+                                 .arg(path, lost.join('\n'),
+                                      mapped.isEmpty() ? QString() : "\n\n" + mapped.join('\n')));
   else
-    statusBar()->showMessage(tr("Exported %1").arg(path), 4000);
+    statusBar()->showMessage(
+        tr("Exported %1%2").arg(path, mapped.isEmpty() ? QString() : ": " + mapped.join(", ")),
+        8000);
 }
 
 void MainWindow::editMetadata() {

@@ -41,14 +41,6 @@ inline Result<LoadOptions> loadOptionsFromClassesFlag(const std::string& classes
   return load;
 }
 
-/// --table FILE[:NAME]: the file's table NAME (a .ctab holding several), or its first.
-inline Result<TableDocument> loadTableSpec(const std::string& spec) {
-  const auto [file, name] = splitTableSpec(spec);
-  LoadOptions load;
-  load.table = name;
-  return loadTable(file, load);
-}
-
 /// One line on stderr: "ctab: <message>". Returns kExitFailure for `return fail(...)`.
 inline int fail(const std::string& message) {
   std::cerr << "ctab: " << message << "\n";
@@ -56,6 +48,37 @@ inline int fail(const std::string& message) {
 }
 inline void warn(const std::string& message) {
   std::cerr << "ctab: warning: " << message << "\n";
+}
+
+/// Every command reads its tables through these: what the load found and mended (a
+/// .c64's end marker, the names a .raw was given, ...) is printed on stderr, once.
+/// The report, when given, keeps the load's counts for the command's own line.
+inline Result<TableSet> readTableSet(const std::string& path, LoadOptions options,
+                                     ConversionReport* report = nullptr) {
+  ConversionReport own;
+  ConversionReport& r = report ? *report : own;
+  options.report = &r;
+  auto set = loadTableSet(path, options);
+  if (set)
+    for (const std::string& w : r.warnings) warn(w);
+  r.warnings.clear();
+  return set;
+}
+inline Result<TableDocument> readTable(const std::string& path, LoadOptions options = {}) {
+  ConversionReport report;
+  options.report = &report;
+  auto doc = loadTable(path, options);
+  if (doc)
+    for (const std::string& w : report.warnings) warn(w);
+  return doc;
+}
+
+/// --table FILE[:NAME]: the file's table NAME (a .ctab holding several), or its first.
+inline Result<TableDocument> loadTableSpec(const std::string& spec) {
+  const auto [file, name] = splitTableSpec(spec);
+  LoadOptions load;
+  load.table = name;
+  return readTable(file, load);
 }
 
 }  // namespace ctab::cli

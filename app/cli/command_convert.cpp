@@ -63,15 +63,16 @@ int runConvert(const ConvertOptions& options) {
 
   auto load = loadOptionsFromClassesFlag(options.classes);
   if (!load) return fail(load.error().message);
-  ConversionReport report;
+  // The load's and the save's reports apart: each prints its own warnings, once; the
+  // policy line counts both.
+  ConversionReport report, saveReport;
   load->format = inFormat;
   load->import.mapping = mapping;
   load->import.merge = options.merge == "majority" ? MergePolicy::Majority : MergePolicy::Union;
-  load->report = &report;
   // A set of tables stays a set from .ctab to .ctab unless --table picks one.
   FileFormat inFormatRead;
   load->formatRead = &inFormatRead;
-  auto set = loadTableSet(options.input, load.value());
+  auto set = readTableSet(options.input, load.value(), &report);
   if (!set) return fail(set.error().message);
   const bool keepSet = options.table.empty() && set->tables.size() > 1 &&
                        resolveFormat(options.output, outFormat)->kind == TableFormat::Ctab;
@@ -97,11 +98,16 @@ int runConvert(const ConvertOptions& options) {
   save.exportOptions.yMerge = options.yMerge == "priority" ? YMergePolicy::Priority
                               : options.yMerge == "any"    ? YMergePolicy::Any
                                                            : YMergePolicy::Majority;
-  save.report = &report;
+  save.report = &saveReport;
   auto saved = saveTable(options.output, doc.value(), save);
   if (!saved) return fail(saved.error().message);
   for (const std::string& warning : saved.value())
     warn(warning);
+  for (const auto& d : saveReport.decided) report.count(d.policy, d.cells, d.ties);
+  // Every class that crossed a format boundary, one line each: a silent red -> pink
+  // (or B-Human's goal blue as NaoTH's robot blue) is a wrong table on the robot.
+  for (const ConversionReport* r : {&report, &saveReport})
+    for (const std::string& line : r->mappings) std::cerr << "ctab: class " << line << "\n";
   const bool foreign = resolveFormat(options.output, outFormat)->kind == TableFormat::Foreign ||
                        doc->metadata.count("imported-from");
   if (foreign || !report.decided.empty()) {
@@ -146,8 +152,8 @@ Command addConvertCommand(CLI::App& app) {
                   "majority (default union)")
       ->check(CLI::IsMember({"union", "majority"}));
   sub->add_option("--y-merge", options->yMerge,
-                  "SSL-Vision export: 4 of our Y levels into one by majority, priority or any "
-                  "(default majority)")
+                  "SSL-Vision export: 4 of our Y levels into one by majority (ties: a class "
+                  "beats empty levels, then --priority), priority or any (default majority)")
       ->check(CLI::IsMember({"majority", "priority", "any"}));
   sub->add_option("--priority", options->priority,
                   "Our classes, comma-separated, highest first: which member an ambiguous set "

@@ -19,9 +19,9 @@ struct DiffOptions {
 };
 
 int runDiff(const DiffOptions& options) {
-  auto a = loadTable(options.a);
+  auto a = readTable(options.a);
   if (!a) return fail(a.error().message);
-  auto b = loadTable(options.b);
+  auto b = readTable(options.b);
   if (!b) return fail(b.error().message);
   const TableComparison comparison = compareTables(a->table, b->table);
   const ChangeList& changes = comparison.changes;

@@ -1,4 +1,5 @@
 // ctab info FILE [--json]: what a table holds, for people and for scripts.
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -43,22 +44,30 @@ nlohmann::json toJson(const std::string& path, const FileFormat& format, const T
 void printText(const std::string& path, const FileFormat& format, const TableSet& set,
                const std::string& shown, const TableDocument& doc, const TableStats& stats) {
   std::printf("%s: %s\n", path.c_str(), format.title().c_str());
+  // Columns as wide as their longest entry: class names run to 32 characters.
+  int tableWidth = 16, nameWidth = 12, setWidth = 24;
+  for (const NamedTable& t : set.tables) tableWidth = std::max(tableWidth, int(t.name.size()));
+  for (int c = 0; c < doc.classes.size(); ++c)
+    nameWidth = std::max(nameWidth, int(doc.classes.at(c).name.size()));
+  for (const auto& entry : stats.ambiguousSets)
+    setWidth = std::max(setWidth, int(doc.classes.describe(entry.first).size()));
   if (set.tables.size() > 1 || !set.tables[0].name.empty()) {
     std::printf("tables: %zu\n", set.tables.size());
     for (const NamedTable& t : set.tables)
-      std::printf("  %-16s %8u classified cells%s\n", t.name.c_str(),
+      std::printf("  %-*s %8u classified cells%s\n", tableWidth, t.name.c_str(),
                   kTableCells - computeStats(t.table).none,
                   t.name == shown || (shown.empty() && &t == &set.tables[0]) ? "  (below)" : "");
   }
   std::printf("classes: %d\n", doc.classes.size());
-  std::printf("  %-3s  %-12s %-8s %8s %13s\n", "bit", "name", "colour", "cells", "in ambiguous");
+  std::printf("  %-3s  %-*s %-8s %8s %13s\n", "bit", nameWidth, "name", "colour", "cells",
+              "in ambiguous");
   for (int c = 0; c < doc.classes.size(); ++c)
-    std::printf("  %-3d  %-12s %-8s %8u %13u\n", c, doc.classes.at(c).name.c_str(),
+    std::printf("  %-3d  %-*s %-8s %8u %13u\n", c, nameWidth, doc.classes.at(c).name.c_str(),
                 toHex(doc.classes.at(c).color).c_str(), stats.exact[c], stats.inAmbiguous[c]);
   std::printf("none: %u\n", stats.none);
   std::printf("ambiguous: %u\n", stats.ambiguous);
   for (const auto& [bits, cells] : stats.ambiguousSets)
-    std::printf("  %-24s %8u\n", doc.classes.describe(bits).c_str(), cells);
+    std::printf("  %-*s %8u\n", setWidth, doc.classes.describe(bits).c_str(), cells);
   std::printf("metadata:%s\n", doc.metadata.empty() ? " none" : "");
   for (const auto& [key, value] : doc.metadata)
     std::printf("  %s: %s\n", key.c_str(), value.c_str());
@@ -87,7 +96,7 @@ Command addInfoCommand(CLI::App& app) {
             FileFormat format;
             load->format = options->format;
             load->formatRead = &format;
-            auto set = loadTableSet(options->file, load.value());
+            auto set = readTableSet(options->file, load.value());
             if (!set) return fail(set.error().message);
             auto doc = tableNamed(set.value(), options->table, options->file);
             if (!doc) return fail(doc.error().message);

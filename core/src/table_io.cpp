@@ -1,6 +1,7 @@
 #include "ctab/table_io.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <filesystem>
 
@@ -138,7 +139,7 @@ namespace {
 FileFormat settleC64(const FileFormat& format, const Bytes& bytes, const std::string& path) {
   if (format.kind != TableFormat::C64 || bytes.size() != static_cast<std::size_t>(kTableCells))
     return format;
-  if (decodeC64(bytes, path).ok()) return format;
+  if (decodeC64(bytes, path, nullptr, {}, nullptr, C64Reading::Exact).ok()) return format;
   return FileFormat{TableFormat::Foreign, &naothFormat()};
 }
 
@@ -154,6 +155,29 @@ Status classesNameEveryBit(const TableDocument& doc, const std::string& path) {
   return {};
 }
 
+// A .raw holds bits, not names: say which were assumed, and when the bits look like
+// an UPennalizers table's (its 0x08 is the field, which the defaults call red; it has
+// no 0x40 and 0x80), say how to read it as one.
+void noteAssumedRawNames(const TableDocument& doc, const std::string& path,
+                         ConversionReport& report) {
+  std::string names;
+  for (const BaseClass& c : doc.classes.all()) names += (names.empty() ? "" : ", ") + c.name;
+  report.warnings.push_back(path + ": a .raw table names no classes; read with the default ones, "
+                            "bit 0 first: " + names + " (give the right ones with --classes)");
+  std::array<std::uint32_t, kMaxClasses> cells{};
+  ClassBits used = 0;
+  for (std::uint32_t i = 0; i < std::uint32_t(kTableCells); ++i) {
+    const ClassBits v = doc.table.cell(i);
+    used = static_cast<ClassBits>(used | v);
+    if (v && !(v & (v - 1))) ++cells[std::size_t(__builtin_ctz(v))];
+  }
+  const auto most = std::max_element(cells.begin(), cells.end()) - cells.begin();
+  if (used && !(used & 0xC0) && most == 3)
+    report.warnings.push_back(
+        path + ": its bits look like an UPennalizers table's (0x08, the most used, is UPenn's "
+               "field; the defaults call it red): read it with --format upenn if it is one");
+}
+
 Result<TableDocument> decodeByFormat(const FileFormat& format, const std::string& path,
                                      const Bytes& bytes, const LoadOptions& options,
                                      ConversionReport& report) {
@@ -163,11 +187,23 @@ Result<TableDocument> decodeByFormat(const FileFormat& format, const std::string
       if (!set) return set.error();
       return tableNamed(set.value(), options.table, path);
     }
-    case TableFormat::C64:
-      return decodeC64(bytes, path, options.classes ? &*options.classes : nullptr, options.import,
-                       &report);
-    case TableFormat::Raw:
-      return decodeRaw(bytes, path, options.classes.value_or(ClassSet::defaults()));
+    case TableFormat::C64: {
+      auto doc = decodeC64(bytes, path, options.classes ? &*options.classes : nullptr,
+                           options.import, &report);
+      // A .c64 by its name alone is B-Human's runs or NaoTH's 262,144 bytes: say that
+      // it is neither, rather than only what B-Human's reading found.
+      if (!doc && options.format.empty() && !bytes.empty() && bytes.size() != std::size_t(kTableCells))
+        return fileError(path, "neither a NaoTH table (262144 bytes; this file has " +
+                                   std::to_string(bytes.size()) +
+                                   ") nor B-Human's runs: " +
+                                   doc.error().message.substr(path.size() + 2));
+      return doc;
+    }
+    case TableFormat::Raw: {
+      auto doc = decodeRaw(bytes, path, options.classes.value_or(ClassSet::defaults()));
+      if (doc && !options.classes) noteAssumedRawNames(doc.value(), path, report);
+      return doc;
+    }
     case TableFormat::Cdt: {
       auto parsed = parseCdt(std::string(bytes.begin(), bytes.end()), path);
       if (!parsed) return parsed.error();

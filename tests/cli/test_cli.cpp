@@ -269,7 +269,7 @@ TEST(Cli, BadInputExitsTwoNamesTheFileAndLeavesNoOutput) {
       {"crc.ctab", damaged, "CRC-32 mismatch"},
       {"newer.ctab", newer, "is newer than this program reads"},
       {"short.c64", Bytes{1, 0, 0}, "truncated"},
-      {"over.c64", Bytes{1, 0, 5, 0, 1, 0, 0, 0, 0}, "overflows the table"},
+      {"value.c64", Bytes{1, 0, 0, 0, 9, 0, 0, 0, 0}, "nor B-Human's runs: unknown class value 9"},
       {"short.raw", Bytes(100, 0), "exactly 262144"},
       {"bad.cdt", Bytes{'x', '\n'}, "not a colour detection table"},
   };

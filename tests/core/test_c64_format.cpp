@@ -219,17 +219,44 @@ TEST(C64Format, AnEndMarkerTheRobotIgnoresLoadsWithAWarningThatSaysSo) {
   EXPECT_TRUE(decodeWarnings(proper).empty());
 }
 
-TEST(C64Format, EachBadInputHasItsOwnMessage) {
-  EXPECT_EQ(decodeError({}), "t.c64: file is empty");
+// Issue 20: B-Human's robot loads a .c64 whose last run reaches past the table's end
+// (it cuts it) and one with a run of no cells (it skips it); so does ctab, saying so.
+TEST(C64Format, WhatTheRobotMendsLoadsWithAWarning) {
   Bytes overflow;
-  putRecord(overflow, kTableCells - 1, 0);
-  putRecord(overflow, 2, 0);
+  putRecord(overflow, kTableCells - 1, 1);
+  putRecord(overflow, 2, 2);
   putEnd(overflow);
-  EXPECT_NE(decodeError(overflow).find("run of 2 cells at byte 5 overflows the table"),
-            std::string::npos);
+  ConversionReport report;
+  auto doc = decodeC64(overflow, "t.c64", nullptr, {}, &report);
+  ASSERT_TRUE(doc.ok()) << doc.error().message;
+  EXPECT_EQ(doc->classes.describe(doc->table.cell(kTableCells - 2)), "orange");
+  EXPECT_EQ(doc->classes.describe(doc->table.cell(kTableCells - 1)), "yellow");
+  ASSERT_EQ(report.warnings.size(), 1u);
+  EXPECT_NE(report.warnings[0].find("the last run reaches 1 cell past the table's end; it was cut"),
+            std::string::npos)
+      << report.warnings[0];
   Bytes huge;
   putRecord(huge, 0xffffffffu, 1);
-  EXPECT_NE(decodeError(huge).find("overflows the table"), std::string::npos);
+  EXPECT_TRUE(decodeC64(huge, "t.c64").ok());
+  Bytes emptyRun;
+  putRecord(emptyRun, 1000, 1);
+  putRecord(emptyRun, 0, 2);
+  putRecord(emptyRun, kTableCells - 1000, 0);
+  putEnd(emptyRun);
+  ConversionReport skipped;
+  doc = decodeC64(emptyRun, "t.c64", nullptr, {}, &skipped);
+  ASSERT_TRUE(doc.ok()) << doc.error().message;
+  EXPECT_EQ(doc->classes.describe(doc->table.cell(999)), "orange");
+  EXPECT_EQ(doc->classes.describe(doc->table.cell(1000)), "none");
+  ASSERT_EQ(skipped.warnings.size(), 1u);
+  EXPECT_NE(skipped.warnings[0].find("1 run of no cells was skipped"), std::string::npos);
+  // Read exactly (to tell B-Human's files from NaoTH's), both are refused.
+  EXPECT_FALSE(decodeC64(overflow, "t.c64", nullptr, {}, nullptr, C64Reading::Exact).ok());
+  EXPECT_FALSE(decodeC64(emptyRun, "t.c64", nullptr, {}, nullptr, C64Reading::Exact).ok());
+}
+
+TEST(C64Format, EachBadInputHasItsOwnMessage) {
+  EXPECT_EQ(decodeError({}), "t.c64: file is empty");
   Bytes shortTable;
   putRecord(shortTable, 1000, 0);
   putEnd(shortTable);

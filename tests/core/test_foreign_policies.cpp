@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "foreign_test_support.h"
+#include "formats/base64.h"
 
 namespace ctab {
 namespace {
@@ -99,6 +100,57 @@ TEST(ForeignFormats, SslVisionExportMergesYLevelsByTheChosenPolicy) {
   ConversionReport r4, r5;
   EXPECT_EQ(sslValue(lone, YMergePolicy::Majority, {}, r4), 0);
   EXPECT_EQ(sslValue(lone, YMergePolicy::Any, {}, r5), 2);
+
+  // Issue 20: a two-two tie never loses the class to the empty levels (it went to the
+  // lowest level, empty or not), whichever levels hold it; two classes tied go by the
+  // priority list; the ties are counted in the line.
+  for (int first : {0, 2}) {
+    TableDocument half{ClassSet::fromNames({"orange", "yellow"}).value(), ColorTable(), {}};
+    (void)half.table.setCell(cellIndex(CellCoord{first, 5, 5}), 1);
+    (void)half.table.setCell(cellIndex(CellCoord{first + 1, 5, 5}), 1);
+    ConversionReport tie;
+    EXPECT_EQ(sslValue(half, YMergePolicy::Majority, {}, tie), 2) << first;  // Orange
+    EXPECT_EQ(tie.policyLine(), "--y-merge majority decided 1 cell (1 tie)");
+  }
+  TableDocument two{ClassSet::fromNames({"orange", "yellow"}).value(), ColorTable(), {}};
+  for (int y : {0, 1}) (void)two.table.setCell(cellIndex(CellCoord{y, 5, 5}), 1);
+  for (int y : {2, 3}) (void)two.table.setCell(cellIndex(CellCoord{y, 5, 5}), 2);
+  ConversionReport r6, r7;
+  EXPECT_EQ(sslValue(two, YMergePolicy::Majority, {"yellow"}, r6), 3);  // Yellow first
+  EXPECT_EQ(sslValue(two, YMergePolicy::Majority, {}, r7), 2);          // the table's order
+}
+
+// Issue 20: SSL-Vision's loader takes a LUT of just its 65,536 cells, and one whose
+// unused second half holds junk; so does ctab, saying what it mended.
+TEST(ForeignFormats, SslVisionLutsTheirLoaderTakesLoadWithAWarning) {
+  auto xmlOf = [](const Bytes& buffer) {
+    std::string text = "<VarXML><Var name=\"LUT Data\" type=\"blob\">";
+    text += detail::encodeBase64(buffer, 72);
+    text += "</Var></VarXML>";
+    return Bytes(text.begin(), text.end());
+  };
+  Bytes cells(65536, 0);
+  cells[sslVisionFormat().spec.index(6, 30, 50)] = 2;  // the spec's worked example
+  for (const bool junk : {false, true}) {
+    Bytes buffer = cells;
+    if (junk) {
+      buffer.resize(131072, 0);
+      buffer[100000] = 7;
+    }
+    ConversionReport report;
+    auto grid = sslVisionFormat().decode(xmlOf(buffer), "t.xml", sslVisionFormat().spec);
+    ASSERT_TRUE(grid.ok()) << grid.error().message;
+    EXPECT_EQ(grid->cells, cells);
+    ASSERT_EQ(grid->warnings.size(), 1u);
+    EXPECT_NE(grid->warnings[0].find(junk ? "1 byte of the LUT's unused second half is not zero"
+                                          : "holds its 65536 cells without"),
+              std::string::npos)
+        << grid->warnings[0];
+  }
+  Bytes odd(1000, 0);
+  auto refused = sslVisionFormat().decode(xmlOf(odd), "t.xml", sslVisionFormat().spec);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("holds 1000 bytes"), std::string::npos);
 }
 
 TEST(ForeignFormats, ClassesMapByNameByClassMapOrAreDropped) {

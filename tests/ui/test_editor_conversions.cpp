@@ -152,6 +152,11 @@ class TestEditorConversions : public QObject {
       goal->setCurrentIndex(goal->findText("yellow"));
       auto* ok = box->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok);
       QTRY_VERIFY(ok->isEnabled());
+      // Every class across the boundary is a line of the report (issue 20).
+      auto* report = box->findChild<QLabel*>("conversionReport");
+      QTRY_VERIFY2(report->text().contains("goal -> NUbots .lut's yellow"),
+                   qPrintable(report->text()));
+      QVERIFY(report->text().contains("orange -> NUbots .lut's orange"));
       ok->click();
     });
     pressKey(window_.get(), Qt::Key_E, Qt::ControlModifier);

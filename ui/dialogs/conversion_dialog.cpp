@@ -186,8 +186,11 @@ void ConversionDialog::showReport(const ctab::Result<ctab::ConversionReport>& re
     return;
   }
   const std::string line = report.value().policyLine();
-  report_->setText(line.empty() ? tr("Exact: no cell needs a policy.")
-                                : QString::fromStdString(line) + '.');
+  QString text = line.empty() ? tr("Exact: no cell needs a policy.") : QString::fromStdString(line) + '.';
+  // Each class across the boundary, one line: a silent red -> pink is a wrong table.
+  for (const std::string& mapped : report.value().mappings)
+    text += "\n" + QString::fromStdString(mapped);
+  report_->setText(text);
 }
 
 QComboBox* ConversionDialog::addPolicyBox(QFormLayout* form, const char* name, const QString& label,

@@ -27,6 +27,10 @@ std::string plural(std::size_t n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
+Result<TableDocument> finishC64(std::vector<ClassBits> cells, const std::string& path,
+                                const ClassSet* classes, const ImportOptions& options,
+                                ConversionReport& out);
+
 }  // namespace
 
 const ForeignSpec& bhumanSpec() {
@@ -55,13 +59,15 @@ const ForeignSpec& bhumanSpec() {
 
 Result<TableDocument> decodeC64(const Bytes& bytes, const std::string& path,
                                 const ClassSet* classes, const ImportOptions& options,
-                                ConversionReport* report) {
+                                ConversionReport* report, C64Reading reading) {
   if (bytes.empty()) return fileError(path, "file is empty");
   ConversionReport scratch;
   ConversionReport& out = report ? *report : scratch;
+  const bool asTheRobot = reading == C64Reading::AsTheRobot;
   detail::ByteReader r(bytes.data(), bytes.size());
   std::vector<ClassBits> cells;
   cells.reserve(kTableCells);
+  std::size_t emptyRuns = 0, clipped = 0;
   // B-Human's loader stops once the runs cover the table: what follows (normally the
   // end marker) it never reads.
   while (cells.size() < static_cast<std::size_t>(kTableCells)) {
@@ -70,22 +76,42 @@ Result<TableDocument> decodeC64(const Bytes& bytes, const std::string& path,
                                  " of 262144 cells, inside a run record");
     const std::size_t recordAt = r.offset();
     const std::uint32_t length = r.u32();
-    if (length == 0)
+    // A zero-length record with runs after it is a run the robot skips; with none
+    // after it, the end marker come too soon.
+    if (length == 0 && (!asTheRobot || r.remaining() < 1 + 5))
       return fileError(
           path, "end marker after only " + std::to_string(cells.size()) + " of 262144 cells");
     if (!r.has(1))
       return fileError(
           path, "truncated: the record at byte " + std::to_string(recordAt) + " has no class byte");
     const std::uint8_t value = r.u8();
-    if (length > kTableCells - cells.size())
-      return fileError(path, "run of " + std::to_string(length) + " cells at byte " +
-                                 std::to_string(recordAt) + " overflows the table (" +
-                                 std::to_string(cells.size()) + " of 262144 cells already filled)");
     const auto bits = bitsOfValue(value);
     if (!bits)
       return fileError(path, "unknown class value " + std::to_string(value) + " at byte " +
                                  std::to_string(recordAt + 4));
-    cells.insert(cells.end(), length, *bits);
+    if (length == 0) {
+      ++emptyRuns;
+      continue;
+    }
+    std::size_t take = length;
+    if (length > kTableCells - cells.size()) {
+      if (!asTheRobot)
+        return fileError(path, "run of " + std::to_string(length) + " cells at byte " +
+                                   std::to_string(recordAt) + " overflows the table (" +
+                                   std::to_string(cells.size()) + " of 262144 cells already filled)");
+      take = kTableCells - cells.size();  // the robot fills the table and stops
+      clipped = length - take;
+    }
+    cells.insert(cells.end(), take, *bits);
+  }
+  if (emptyRuns > 0)
+    out.warnings.push_back(path + ": " + plural(emptyRuns, "run of no cells was", "runs of no cells were") +
+                           " skipped, as B-Human's loader skips them");
+  if (clipped > 0) {
+    out.warnings.push_back(path + ": the last run reaches " + plural(clipped, "cell", "cells") +
+                           " past the table's end; it was cut at the end, as B-Human's loader "
+                           "cuts it");
+    return finishC64(std::move(cells), path, classes, options, out);  // no end marker read
   }
   const std::size_t rest = r.remaining();
   const std::string loads = "; B-Human's loader reads it unchanged, and so did this one";
@@ -101,6 +127,14 @@ Result<TableDocument> decodeC64(const Bytes& bytes, const std::string& path,
     out.warnings.push_back(path + ": " + plural(rest - 4, "byte follows", "bytes follow") +
                            " the end marker" + loads);
   }
+  return finishC64(std::move(cells), path, classes, options, out);
+}
+
+namespace {
+// The decoded cells as a document: under the given names, or B-Human's classes.
+Result<TableDocument> finishC64(std::vector<ClassBits> cells, const std::string& path,
+                                const ClassSet* classes, const ImportOptions& options,
+                                ConversionReport& out) {
   if (classes) {  // --classes: value c is our bit c-1 under the names given
     TableDocument doc{*classes, ColorTable(std::move(cells)), {}};
     if (const ClassBits unknown = unknownBits(doc))
@@ -114,6 +148,7 @@ Result<TableDocument> decodeC64(const Bytes& bytes, const std::string& path,
   if (doc) doc->metadata.erase("imported-from");  // one of our own formats
   return doc;
 }
+}  // namespace
 
 Result<Bytes> encodeC64(const TableDocument& doc, const std::string& path,
                         const ExportOptions& options, ConversionReport* report) {

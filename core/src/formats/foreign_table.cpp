@@ -96,6 +96,18 @@ T mostFrequent(const T* v, int n, bool skipEmpty, T empty) {
   return bestCount == 0 ? empty : best;
 }
 
+// A format's class as its users know it: the name, and the value that stands for it in
+// one-value-per-cell formats ("blue (6)"), since the same name means other colours in
+// other teams' enums.
+std::string foreignClassLabel(const ForeignSpec& spec, int index) {
+  std::string label = spec.classes[std::size_t(index)].name;
+  if (!spec.bitmask)
+    for (const ForeignValue& fv : spec.values)
+      if (fv.classes.size() == 1 && fv.classes[0] == index)
+        label += " (" + std::to_string(fv.value) + ")";
+  return label;
+}
+
 }  // namespace
 
 bool sameClassName(const std::string& a, const std::string& b) {
@@ -136,21 +148,23 @@ Result<ForeignClassMap> parseClassMap(const std::string& text, const std::string
   return mapping;
 }
 
-void ConversionReport::count(const std::string& policy, std::size_t cells) {
+void ConversionReport::count(const std::string& policy, std::size_t cells, std::size_t ties) {
   if (cells == 0) return;
   for (Decided& d : decided)
     if (d.policy == policy) {
       d.cells += cells;
+      d.ties += ties;
       return;
     }
-  decided.push_back({policy, cells});
+  decided.push_back({policy, cells, ties});
 }
 
 std::string ConversionReport::policyLine() const {
   std::string line;
   for (const Decided& d : decided)
     line += (line.empty() ? "" : ", ") + d.policy + " decided " + std::to_string(d.cells) +
-            (d.cells == 1 ? " cell" : " cells");
+            (d.cells == 1 ? " cell" : " cells") +
+            (d.ties ? " (" + std::to_string(d.ties) + (d.ties == 1 ? " tie)" : " ties)") : "");
   return line;
 }
 
@@ -158,6 +172,7 @@ Result<TableDocument> importForeign(const ForeignSpec& formatSpec, const Foreign
                                     const ImportOptions& options, const std::string& path,
                                     ConversionReport& report) {
   ForeignSpec spec = formatSpec;
+  report.warnings.insert(report.warnings.end(), grid.warnings.begin(), grid.warnings.end());
   if (grid.bitsY) spec.bitsY = grid.bitsY;
   if (grid.bitsCb) spec.bitsCb = grid.bitsCb;
   if (grid.bitsCr) spec.bitsCr = grid.bitsCr;
@@ -202,6 +217,11 @@ Result<TableDocument> importForeign(const ForeignSpec& formatSpec, const Foreign
                                "with --drop");
   auto classes = ClassSet::fromNames(names);
   if (!classes) return fileError(path, classes.error().message);
+  for (std::size_t i = 0; i < spec.classes.size(); ++i)
+    if (occurring & (1u << i))
+      report.mappings.push_back(spec.title + "'s " + spec.classes[i].name +
+                                (bitOf[i] >= 0 ? " -> " + names[std::size_t(bitOf[i])]
+                                               : std::string(" left out")));
   auto ourBits = [&](ForeignMask m) {
     ClassBits bits = 0;
     for (; m != 0; m &= m - 1) {
@@ -302,11 +322,31 @@ Result<ForeignGrid> exportForeign(const ForeignSpec& spec, const TableDocument& 
     target[static_cast<std::size_t>(b)] = foreignClassFor(spec, options.mapping, name);
     if (target[static_cast<std::size_t>(b)] == -1 && (used & (1u << b))) unmapped.push_back(name);
   }
-  if (!unmapped.empty())
+  if (!unmapped.empty()) {
+    // A class whose namesake the class map gave to another class of ours: say so, or
+    // the map file's own line reads as the format lacking the class.
+    std::string taken;
+    for (const std::string& name : unmapped)
+      for (const ForeignClass& c : spec.classes)
+        if (sameClassName(c.name, name) || listed(c.ours, name))
+          for (const auto& [theirs, ours] : options.mapping.pairs)
+            if (namesForeignClass(c, theirs) && !sameClassName(ours, name)) {
+              const std::string why = "; the class map's line '" + theirs + " = " + ours +
+                                      "' gives " + spec.title + "'s " + c.name + " to " + ours;
+              if (taken.find(why) == std::string::npos) taken += why;
+            }
     return fileError(path, (unmapped.size() == 1 ? "class " : "classes ") + joined(unmapped) +
                                (unmapped.size() == 1 ? " has" : " have") + " no counterpart in " +
-                               spec.title + ": map with --class-map (theirs = " + unmapped.front() +
-                               ") or leave out with --drop " + unmapped.front());
+                               spec.title + taken + ": map with --class-map (theirs = " +
+                               unmapped.front() + ") or leave out with --drop " + unmapped.front());
+  }
+  for (int b = 0; b < doc.classes.size(); ++b) {
+    if (!(used & (1u << b))) continue;
+    const int t = target[static_cast<std::size_t>(b)];
+    report.mappings.push_back(doc.classes.at(b).name +
+                              (t >= 0 ? " -> " + spec.title + "'s " + foreignClassLabel(spec, t)
+                                      : std::string(" left out")));
+  }
   for (std::size_t i = 0; i < spec.classes.size(); ++i) {
     std::vector<std::string> into;
     for (int b = 0; b < doc.classes.size(); ++b)
@@ -395,7 +435,7 @@ Result<ForeignGrid> exportForeign(const ForeignSpec& spec, const TableDocument& 
     if (bits >= kTableBitsPerChannel) return AxisSpan{g >> (bits - kTableBitsPerChannel), 1};
     return AxisSpan{g << (kTableBitsPerChannel - bits), 1 << (kTableBitsPerChannel - bits)};
   };
-  std::size_t merged = 0;
+  std::size_t merged = 0, ties = 0;
   std::vector<std::uint8_t> values;
   for (int gy = 0; gy < (1 << spec.bitsY); ++gy) {
     const AxisSpan sy = ourSpan(gy, spec.bitsY);
@@ -416,9 +456,27 @@ Result<ForeignGrid> exportForeign(const ForeignSpec& spec, const TableDocument& 
           const std::uint8_t empty = emptyValue;
           const int n = static_cast<int>(values.size());
           switch (options.yMerge) {
-            case YMergePolicy::Majority:
-              value = mostFrequent(values.data(), n, false, empty);
+            case YMergePolicy::Majority: {
+              // The most frequent value. A tie never loses a class to empty levels: a
+              // class beats the empty value, and of tied classes the one first in the
+              // priority list wins (issue 20: ties went to the lowest level, empty or not).
+              int bestCount = 0;
+              bool tie = false;
+              for (int a = 0; a < n; ++a) {
+                int count = 0;
+                for (int b = 0; b < n; ++b) count += values[std::size_t(b)] == values[std::size_t(a)];
+                const std::uint8_t v = values[std::size_t(a)];
+                if (count > bestCount) {
+                  value = v, bestCount = count, tie = false;
+                } else if (count == bestCount && v != value) {
+                  tie = true;
+                  const bool better = value == empty || (v != empty && valueRank[v] < valueRank[value]);
+                  if (better) value = v;
+                }
+              }
+              ties += tie;
               break;
+            }
             case YMergePolicy::Any:
               value = mostFrequent(values.data(), n, true, empty);
               break;
@@ -434,7 +492,7 @@ Result<ForeignGrid> exportForeign(const ForeignSpec& spec, const TableDocument& 
     }
   }
   const char* yMergeNames[] = {"--y-merge majority", "--y-merge priority", "--y-merge any"};
-  report.count(yMergeNames[static_cast<int>(options.yMerge)], merged);
+  report.count(yMergeNames[static_cast<int>(options.yMerge)], merged, ties);
   return grid;
 }
 

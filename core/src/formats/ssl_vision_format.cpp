@@ -32,15 +32,25 @@ Result<ForeignGrid> decodeSslXml(const Bytes& bytes, const std::string& path,
   std::string problem;
   const auto data = detail::decodeBase64(lut.text().get(), problem);
   if (!data) return fileError(path, "broken base64 in the LUT: " + problem);
-  if (data->size() != kBufferBytes)
-    return fileError(path, "the LUT holds " + std::to_string(data->size()) +
-                               " bytes; SSL-Vision's has exactly 131072");
+  // SSL-Vision's own loader takes the cells it needs and ignores the rest: a LUT of
+  // just the 65,536 cells, or one whose unused half holds junk, loads there, and so it
+  // does here, with a warning that says what was mended.
   const auto cells = static_cast<std::size_t>(spec.cellCount());
-  for (std::size_t i = cells; i < kBufferBytes; ++i)
-    if ((*data)[i] != 0)
-      return fileError(path, "byte " + std::to_string(i) +
-                                 " of the LUT is not zero (the second half is unused)");
-  return ForeignGrid{Bytes(data->begin(), data->begin() + static_cast<std::ptrdiff_t>(cells))};
+  if (data->size() != kBufferBytes && data->size() != cells)
+    return fileError(path, "the LUT holds " + std::to_string(data->size()) +
+                               " bytes; SSL-Vision's has 131072 (or its 65536 cells alone)");
+  ForeignGrid grid{Bytes(data->begin(), data->begin() + static_cast<std::ptrdiff_t>(cells))};
+  if (data->size() == cells)
+    grid.warnings.push_back(path + ": the LUT holds its 65536 cells without SSL-Vision's unused "
+                                   "second half; read as SSL-Vision reads it");
+  std::size_t junk = 0;
+  for (std::size_t i = cells; i < data->size(); ++i) junk += (*data)[i] != 0;
+  if (junk > 0)
+    grid.warnings.push_back(path + ": " + std::to_string(junk) +
+                            (junk == 1 ? " byte of the LUT's unused second half is"
+                                       : " bytes of the LUT's unused second half are") +
+                            " not zero; ignored, as SSL-Vision ignores them");
+  return grid;
 }
 
 // The layout SSL-Vision's own writer produces: BOM, declaration, VarXML with one Var,

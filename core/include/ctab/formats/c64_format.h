@@ -16,6 +16,15 @@ namespace ctab {
 /// @brief B-Human's classes as a format's classes (bit c-1 for enum value c).
 const ForeignSpec& bhumanSpec();
 
+/// @brief How strictly a .c64 is read.
+enum class C64Reading {
+  /// As B-Human's robot loads it, each mending said in a warning: a run that reaches
+  /// past the table's end is cut there, a run of no cells with runs after it skipped.
+  AsTheRobot,
+  /// Only files as B-Human's writer makes them (for telling them from NaoTH's).
+  Exact,
+};
+
 /// @brief Reads a .c64 table. Without `classes`, the classes that occur, named from
 /// B-Human's enum (or by the mapping); with `classes` (--classes), value c is our bit
 /// c-1 under those names. A missing, cut or trailing-junk end marker loads (as on the
@@ -23,7 +32,8 @@ const ForeignSpec& bhumanSpec();
 Result<TableDocument> decodeC64(const Bytes& bytes, const std::string& path,
                                 const ClassSet* classes = nullptr,
                                 const ImportOptions& options = {},
-                                ConversionReport* report = nullptr);
+                                ConversionReport* report = nullptr,
+                                C64Reading reading = C64Reading::AsTheRobot);
 
 /// @brief Writes a table as B-Human's code reads it: each class by name into the
 /// enum (the mapping applies; an unmapped class in use is refused by name). Ambiguous

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ctab/file_io.h"
@@ -62,10 +63,14 @@ struct ForeignSpec {
 
 /// @brief A file's cells on its own grid (one byte each, in the format's index order).
 struct ForeignGrid {
+  ForeignGrid() = default;
+  explicit ForeignGrid(std::vector<std::uint8_t> gridCells) : cells(std::move(gridCells)) {}
   std::vector<std::uint8_t> cells;
   /// Set by formats whose files say their own resolution (NUbots' YAML): 0 keeps
   /// the spec's.
   int bitsY = 0, bitsCb = 0, bitsCr = 0;
+  /// What the decoder mended, as the team's own loader does (one line each).
+  std::vector<std::string> warnings;
 };
 
 /// @brief Class names mapped across a format boundary: lines `theirs = ours` of a
@@ -90,7 +95,9 @@ enum class MergePolicy {
 
 /// @brief How several of our Y levels become one of a coarser grid (SSL-Vision: 4).
 enum class YMergePolicy {
-  Majority,  ///< the most frequent value, empty included (ties: the first)
+  /// The most frequent value, empty included. Ties: a class beats the empty value, and
+  /// of tied classes the one first in the priority list (then the lowest level) wins.
+  Majority,
   Priority,  ///< the highest-priority class present in any of them
   Any,       ///< the most frequent non-empty value: a class in any level survives
 };
@@ -121,12 +128,17 @@ struct ConversionReport {
   struct Decided {
     std::string policy;
     std::size_t cells = 0;
+    std::size_t ties = 0;  ///< of them, decided by the policy's tie rule
   };
   std::vector<Decided> decided;
   std::vector<std::string> warnings;
+  /// One line per class that crossed the format boundary, in use: "red -> NUbots .lut's
+  /// pink", "skyblue left out", on import "UPennalizers .raw's field -> green".
+  std::vector<std::string> mappings;
 
-  void count(const std::string& policy, std::size_t cells);
-  /// @brief "--merge union decided 1204 cells, --priority 56" or "" when nothing was.
+  void count(const std::string& policy, std::size_t cells, std::size_t ties = 0);
+  /// @brief "--merge union decided 1204 cells, --y-merge majority decided 90 cells (12
+  /// ties)" or "" when nothing was.
   std::string policyLine() const;
 };
 
