@@ -22,6 +22,7 @@
 #include "synthetic_scene.h"
 #include "tools/brush_state.h"
 #include "views/image_canvas.h"
+#include "views/image_view_area.h"
 #include "views/view_transform.h"
 
 namespace {

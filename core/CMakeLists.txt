@@ -29,6 +29,7 @@ add_library(ctab_core STATIC
   src/formats/nbites_mtb_format.cpp
   src/segmentation/pixel_classifier.cpp
   src/segmentation/row_kernels_c.cpp
+  src/segmentation/cpu_features.cpp
   src/segmentation/row_kernels_dispatch.cpp
   src/segmentation/row_kernels_x86.cpp
   src/segmentation/segmenter.cpp

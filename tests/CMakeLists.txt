@@ -24,6 +24,7 @@ add_executable(ctab_core_tests
   core/test_table_io.cpp
   core/test_image.cpp
   core/test_row_kernels.cpp
+  core/test_cpu_features.cpp
   core/test_segmentation.cpp
   core/test_segmentation_allocations.cpp
   core/segmentation_reference.cpp
@@ -65,7 +66,7 @@ endif()
 foreach(name test_editor_painting test_editor_window test_editor_motion test_editor_autosave
                 test_editor_table_operations test_editor_classes test_editor_cdt
                 test_editor_tables test_document_histories test_editor_conversions
-                test_editor_shortcuts)
+                test_editor_shortcuts test_editor_flows)
   add_executable(${name} ui/${name}.cpp ui/studio_test_support.h)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/ui ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ctab_ui Qt5::Test nlohmann_json::nlohmann_json)

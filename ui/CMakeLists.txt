@@ -40,11 +40,16 @@ add_library(ctab_ui STATIC
   dialogs/import_classes_dialog.cpp
   dialogs/class_map_form.cpp
   dialogs/class_editor_dialog.cpp
+  actions/editor_actions.cpp
+  actions/window_menus.cpp
+  flows/notifier.cpp
+  flows/document_files.cpp
+  flows/conversion_flow.cpp
+  flows/table_set_tabs.cpp
+  flows/table_operations.cpp
+  panels/pixel_readout.cpp
+  panels/problems_panel.cpp
   main_window.cpp
-  main_window_actions.cpp
-  main_window_files.cpp
-  main_window_table.cpp
-  main_window_tables.cpp
   studio_app.cpp
   # Headers with Q_OBJECT are listed so AUTOMOC finds them beside their sources.
   document/editor_document.h
@@ -79,6 +84,14 @@ add_library(ctab_ui STATIC
   dialogs/import_classes_dialog.h
   dialogs/class_map_form.h
   dialogs/class_editor_dialog.h
+  actions/editor_actions.h
+  flows/notifier.h
+  flows/document_files.h
+  flows/conversion_flow.h
+  flows/table_set_tabs.h
+  flows/table_operations.h
+  panels/pixel_readout.h
+  panels/problems_panel.h
   main_window.h
 )
 target_include_directories(ctab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

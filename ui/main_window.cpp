@@ -1,28 +1,37 @@
 #include "main_window.h"
 
 #include <QAction>
-#include <QActionGroup>
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QFileInfo>
-#include <QLabel>
-#include <QListWidget>
-#include <QMimeData>
 #include <QGuiApplication>
+#include <QLabel>
+#include <QMimeData>
 #include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
 #include <QSlider>
 #include <QSpinBox>
 #include <QStatusBar>
+#include <QTabBar>
 #include <QTimer>
+#include <QVBoxLayout>
 
+#include "actions/editor_actions.h"
+#include "actions/window_menus.h"
 #include "document/autosave.h"
 #include "document/editor_document.h"
+#include "flows/conversion_flow.h"
+#include "flows/notifier.h"
+#include "flows/table_operations.h"
+#include "flows/table_set_tabs.h"
+#include "panels/brush_controls.h"
 #include "panels/class_palette.h"
 #include "panels/frame_strip.h"
 #include "panels/help_overlay.h"
 #include "panels/motion_panel.h"
+#include "panels/pixel_readout.h"
+#include "panels/problems_panel.h"
 #include "panels/stage_times_panel.h"
 #include "panels/statistics_panel.h"
 #include "preview/comparison_preview.h"
@@ -32,6 +41,7 @@
 #include "tools/image_brush_tool.h"
 #include "tools/slice_brush_tool.h"
 #include "views/image_canvas.h"
+#include "views/image_view_area.h"
 #include "views/slice_canvas.h"
 #include "views/slice_overview.h"
 #include "views/slice_panel.h"
@@ -55,25 +65,32 @@ MainWindow::MainWindow(QWidget* parent)
       comparison_(new ComparisonPreview(document_, preview_, this)),
       motionPanel_(new MotionPanel(motion_, this)),
       strip_(new FrameStrip(frames_, this)),
-      problems_(new QListWidget(this)),
+      problems_(new ProblemsPanel(frames_, this)),
       palette_(new ClassPalette(brush_, this)),
       help_(new HelpOverlay(this)),
-      hoverLabel_(new QLabel(this)),
+      readout_(new PixelReadout(document_, frames_, preview_, this)),
+      modeLabel_(new QLabel(tr(" CDT mode "), this)),
       opacity_(new QSlider(Qt::Horizontal, this)),
-      minBlobArea_(new QSpinBox(this)) {
+      minBlobArea_(new QSpinBox(this)),
+      notifier_(new Notifier(this)),
+      actions_(new EditorActions(this)),
+      brushControls_(new BrushControls(brush_, actions_->connectedDab, this)),
+      files_(new DocumentFiles(document_, frames_, autosave_, notifier_, this)),
+      conversions_(new ConversionFlow(document_, files_, notifier_, this)),
+      tableOperations_(
+          new TableOperations(document_, brush_, comparison_, files_, notifier_, this)),
+      tables_(new TableSetTabs(document_, frames_, comparison_, imageArea_->primary(), notifier_,
+                               this)) {
   setObjectName("mainWindow");
   setAcceptDrops(true);
   imageArea_->setTool(imageTool_);
   imageArea_->setClasses(&document_->classes());
-  statusBar()->addWidget(hoverLabel_, 1);
-  hoverLabel_->setObjectName("hoverLabel");
-  hoverLabel_->setTextFormat(Qt::PlainText);
-  modeLabel_ = new QLabel(tr(" CDT mode "), this);
+  imageArea_->setMotion(motion_);
+  statusBar()->addWidget(readout_, 1);
   modeLabel_->setObjectName("cdtModeLabel");
   modeLabel_->setToolTip(tr("Painting grows and cuts one rectangle per class and Y level"));
   modeLabel_->setStyleSheet("QLabel { background: #2c3e50; color: white; border-radius: 3px; }");
   statusBar()->addPermanentWidget(modeLabel_);
-
   opacity_->setRange(0, 100);
   opacity_->setValue(85);
   opacity_->setMinimumWidth(80);  // narrower, it is a dot: the toolbar overflows instead
@@ -85,39 +102,120 @@ MainWindow::MainWindow(QWidget* parent)
   minBlobArea_->setMaximumWidth(minBlobArea_->fontMetrics().horizontalAdvance("00000 px") + 40);
   minBlobArea_->setToolTip(tr("Blobs smaller than this are not drawn"));
 
-  createDocks();
-  createActions();
-  createMenusAndToolbars();
-  createTableTabs();
+  // The table tabs above the frame.
+  auto* central = new QWidget(this);
+  auto* layout = new QVBoxLayout(central);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(0);
+  layout->addWidget(tables_->tabBar());
+  layout->addWidget(imageArea_, 1);
+  setCentralWidget(central);
 
+  createDocks();
+  const FilledMenus menus =
+      buildMenus(this, *actions_,
+                 {sliceDock_, overviewDock_, statisticsDock_, stageTimesDock_, motionDock_,
+                  framesDock_, problemsDock_});
+  buildToolBars(this, *actions_, brushControls_, opacity_, minBlobArea_, palette_);
+  actions_->bindBrush(brush_, palette_);
+  actions_->bindViews(imageArea_);
+  actions_->bindHistory(document_, notifier_);
+  files_->bindActions(*actions_, menus.recent);
+  conversions_->bindActions(*actions_);
+  tableOperations_->bindActions(*actions_, menus.copyFromTable);
+  tables_->bindActions(*actions_, menus.copyFromTable, menus.compareWithTable);
+  help_->setActions(actions());
+  connectParts();
+
+  palette_->setClasses(document_->classes());
+  actions_->showClasses(document_->classes());
+  modeLabel_->setVisible(document_->isCdtMode());
+  restoreSettings();
+  imageArea_->setCursorRadius(brush_->imageRadius());
+  updateTitle();
+  problemsDock_->setVisible(false);  // until there is something in it
+  imageArea_->primary()->setFocus();
+}
+
+MainWindow::~MainWindow() = default;
+
+QLabel* MainWindow::hoverLabel() const {
+  return readout_;
+}
+
+QTabBar* MainWindow::tableTabs() const {
+  return tables_->tabBar();
+}
+
+bool MainWindow::setViewByName(const QString& name) {
+  return actions_->setViewByName(name);
+}
+
+void MainWindow::connectParts() {
+  connect(actions_->quit, &QAction::triggered, this, &QWidget::close);
+  connect(actions_->help, &QAction::triggered, help_, &HelpOverlay::toggle);
   connect(opacity_, &QSlider::valueChanged, this,
           [this](int v) { imageArea_->setOverlayOpacity(v / 100.0); });
   connect(minBlobArea_, qOverload<int>(&QSpinBox::valueChanged), imageArea_,
           &ImageViewArea::setMinBlobArea);
-  connect(brush_, &BrushState::changed, this, &MainWindow::syncBrushControls);
+  connect(brush_, &BrushState::changed, this,
+          [this] { imageArea_->setCursorRadius(brush_->imageRadius()); });
+
+  // The document: title, classes (palette, keys, overlays), CDT mode.
   connect(document_, &EditorDocument::modifiedChanged, this, &MainWindow::updateTitle);
   connect(document_, &EditorDocument::pathChanged, this, &MainWindow::updateTitle);
-  connect(document_, &EditorDocument::classesChanged, this, &MainWindow::classesChanged);
-  connect(document_, &EditorDocument::classesRemapped, this, &MainWindow::followClassEdit);
-  connect(document_, &EditorDocument::cdtModeChanged, this, &MainWindow::cdtModeChanged);
-  connect(frames_, &FrameLibrary::currentChanged, this, &MainWindow::frameChanged);
-  connect(frames_, &FrameLibrary::problemsChanged, this, &MainWindow::refreshProblems);
-  connect(imageArea_, &ImageViewArea::hovered, this, &MainWindow::showHover);
-  connect(preview_, &SegmentationPreview::updated, this, &MainWindow::refreshHover);
-  connect(document_, &EditorDocument::tableChanged, this, &MainWindow::refreshHover);
-  connect(slicePanel_, &SlicePanel::hovered, this, &MainWindow::showSliceHover);
-  connect(imageTool_, &ImageBrushTool::picked, this, &MainWindow::pickColour);
+  connect(document_, &EditorDocument::cdtModeChanged, this, [this](bool on) {
+    modeLabel_->setVisible(on);
+    updateTitle();
+  });
+  connect(document_, &EditorDocument::classesChanged, this, [this] {
+    palette_->setClasses(document_->classes());
+    imageArea_->setClasses(&document_->classes());
+    actions_->showClasses(document_->classes());
+  });
+  connect(document_, &EditorDocument::classesRemapped, brush_, &BrushState::followClassEdit);
+  connect(tables_, &TableSetTabs::tablesShown, this, &MainWindow::updateTitle);
+  connect(tables_, &TableSetTabs::tablesShown, tableOperations_,
+          &TableOperations::updateFreeCellActions);
+  connect(tables_, &TableSetTabs::copyClassesRequested, tableOperations_,
+          &TableOperations::copyClassesFromTable);
+  connect(tables_, &TableSetTabs::compareRequested, tableOperations_,
+          &TableOperations::compareWithTable);
+  connect(files_, &DocumentFiles::framesOpened, tables_, &TableSetTabs::rememberFrames);
+
+  // The frame: preview, slice marks, motion file beside it; the problems' dock.
+  connect(frames_, &FrameLibrary::currentChanged, this, [this] {
+    const Frame* frame = frames_->current();
+    if (frame) motion_->lookBeside(frame->path);  // a motion.json beside the frames
+    preview_->setFrame(frame);
+    slicePanel_->setFrame(frame);
+    imageArea_->refresh();
+  });
+  connect(problems_, &ProblemsPanel::problemsShown, this, [this](int count) {
+    // Shown only with something to say: an empty tab in front hid the frame strip.
+    problemsDock_->setWindowTitle(count ? tr("Problems (%1)").arg(count) : tr("Problems"));
+    problemsDock_->setVisible(count > 0);
+    (count ? problemsDock_ : framesDock_)->raise();
+  });
+
+  // The tools and the views.
+  connect(imageArea_, &ImageViewArea::hovered, readout_, &PixelReadout::showPixel);
+  connect(slicePanel_, &SlicePanel::hovered, readout_, &PixelReadout::showCell);
+  connect(imageTool_, &ImageBrushTool::picked, this, [this](ctab::Ycbcr colour, ctab::ClassBits classes) {
+    // The eyedropper: the classes under the cursor, and the slice at its Y level.
+    if (classes) brush_->setClasses(classes);
+    slicePanel_->setLevel(colour.y >> 2);
+    notifier_->say(tr("Picked %1 at Y %2 Cb %3 Cr %4")
+                       .arg(QString::fromStdString(document_->classes().describe(classes)))
+                       .arg(colour.y)
+                       .arg(colour.cb)
+                       .arg(colour.cr));
+  });
   connect(imageTool_, &ImageBrushTool::feedbackChanged, imageArea_->primary(),
           qOverload<>(&QWidget::update));
   connect(imageTool_, &ImageBrushTool::reachChanged, this,
           [this] { slicePanel_->canvas()->setReach(imageTool_->reach()); });
-  connect(slicePanel_->tool(), &SliceBrushTool::picked, this,
-          [this](ctab::ClassBits classes) { brush_->setClasses(classes); });
-  frames_->setRawFormatProvider([this](const QString& folder, const QString& sample) {
-    return askRawFormat(folder, sample);
-  });
-
-  imageArea_->setMotion(motion_);
+  connect(slicePanel_->tool(), &SliceBrushTool::picked, brush_, &BrushState::setClasses);
   connect(overview_, &SliceOverview::levelChosen, this, [this](int level) {
     slicePanel_->setLevel(level);
     sliceDock_->raise();  // open it in the colour-space view
@@ -127,7 +225,6 @@ MainWindow::MainWindow(QWidget* parent)
     imageArea_->primary()->setMarks(comparison_->pixelOverlay(), comparison_->pixelMask());
     slicePanel_->canvas()->setHighlighted(comparison_->active() ? &comparison_->differingCells()
                                                                 : nullptr);
-    a_.endCompare->setEnabled(comparison_->active());
   });
   connect(stageTimesDock_, &QDockWidget::visibilityChanged, this, [this](bool shown) {
     // The tab group follows what it shows: every stage's row when the times are in
@@ -145,25 +242,14 @@ MainWindow::MainWindow(QWidget* parent)
     // again as the option found it.
     const bool corrected = motion_->showCorrectedImage();
     if (corrected && !splitBeforeCorrected_) {
-      splitBeforeCorrected_ = a_.viewSplit->isChecked();
-      a_.viewSplit->setChecked(true);
+      splitBeforeCorrected_ = actions_->viewSplit->isChecked();
+      actions_->viewSplit->setChecked(true);
     } else if (!corrected && splitBeforeCorrected_) {
-      a_.viewSplit->setChecked(*splitBeforeCorrected_);
+      actions_->viewSplit->setChecked(*splitBeforeCorrected_);
       splitBeforeCorrected_.reset();
     }
   });
-
-  classesChanged();
-  cdtModeChanged(document_->isCdtMode());
-  restoreSettings();
-  syncBrushControls();
-  updateTitle();
-  updateUndoActions();
-  refreshProblems();
-  imageArea_->primary()->setFocus();
 }
-
-MainWindow::~MainWindow() = default;
 
 void MainWindow::createDocks() {
   auto dock = [this](QWidget* content, const QString& title, const QString& name,
@@ -193,7 +279,6 @@ void MainWindow::createDocks() {
   tabifyDockWidget(statisticsDock_, motionDock_);
   statisticsDock_->raise();
   framesDock_ = dock(strip_, tr("Frames"), "framesDock", Qt::BottomDockWidgetArea);
-  problems_->setObjectName("problemsList");
   problemsDock_ = dock(problems_, tr("Problems"), "problemsDock", Qt::BottomDockWidgetArea);
   tabifyDockWidget(framesDock_, problemsDock_);
   framesDock_->raise();
@@ -223,133 +308,6 @@ void MainWindow::updateTitle() {
                           document_->isCdtMode() ? tr(" [CDT]") : QString()));
 }
 
-void MainWindow::frameChanged() {
-  const Frame* frame = frames_->current();
-  if (frame) motion_->lookBeside(frame->path);  // a motion.json beside the frames
-  preview_->setFrame(frame);
-  slicePanel_->setFrame(frame);
-  imageArea_->refresh();
-  refreshHover();
-}
-
-void MainWindow::refreshHover() {
-  // What is under the cursor changed without the cursor moving (an undo, another
-  // frame, the preview catching up): the readout follows.
-  if (hoveredPixel_) showHover(*hoveredPixel_);
-  if (hoveredCell_) showSliceHover(hoveredCell_->level, hoveredCell_->cb, hoveredCell_->cr);
-}
-
-void MainWindow::showHover(QPoint pixel) {
-  const Frame* frame = frames_->current();
-  hoveredPixel_ = pixel.x() < 0 ? std::nullopt : std::optional<QPoint>(pixel);
-  if (pixel.x() >= 0) hoveredCell_.reset();
-  if (!frame || pixel.x() < 0 || pixel.x() >= frame->view().width ||
-      pixel.y() >= frame->view().height) {
-    hoverLabel_->clear();
-    return;
-  }
-  std::uint8_t p[3];
-  ctab::pixelAt(frame->view(), pixel.x(), pixel.y(), p);
-  const ctab::ClassSet& classes = document_->classes();
-  const ctab::ClassBits cell = document_->table().classify(p[0], p[1], p[2]);
-  QString text = tr("x %1  y %2   Y %3 Cb %4 Cr %5   cell %6")
-                     .arg(pixel.x())
-                     .arg(pixel.y())
-                     .arg(p[0])
-                     .arg(p[1])
-                     .arg(p[2])
-                     .arg(QString::fromStdString(classes.describe(cell)));
-  if (!preview_->isStale()) {
-    const ctab::PixelExplanation e = preview_->explain(pixel.x(), pixel.y());
-    if (e.votedRegion) {
-      QStringList votes;
-      for (int c = 0; c < ctab::kMaxClasses; ++c)
-        if (e.raw & (1u << c))
-          votes << QString("%1 %2")
-                       .arg(QString::fromStdString(classes.describe(ctab::ClassBits(1u << c))))
-                       .arg(e.votes[static_cast<std::size_t>(c)]);
-      text += tr("   region of %1 runs, votes: %2 (threshold %3) \u2192 %4")
-                  .arg(e.regionRuns)
-                  .arg(votes.join(", "))
-                  .arg(e.threshold)
-                  .arg(e.resolved ? QString::fromStdString(classes.describe(e.resolved))
-                                  : tr("deleted"));
-    } else {
-      text += tr("   \u2192 %1").arg(QString::fromStdString(classes.describe(e.resolved)));
-    }
-  }
-  hoverLabel_->setText(text);
-}
-
-void MainWindow::showSliceHover(int level, int cb, int cr) {
-  if (cb < 0) {
-    hoveredCell_.reset();
-    hoverLabel_->clear();
-    return;
-  }
-  hoveredCell_ = HoveredCell{level, cb, cr};
-  hoveredPixel_.reset();
-  const ctab::ClassBits cell = document_->table().cell(ctab::CellCoord{level, cb, cr});
-  hoverLabel_->setText(tr("cell Y %1 Cb %2 Cr %3 (colours Y %4-%5, Cb %6-%7, Cr %8-%9)   %10")
-                           .arg(level)
-                           .arg(cb)
-                           .arg(cr)
-                           .arg(level * 4)
-                           .arg(level * 4 + 3)
-                           .arg(cb * 4)
-                           .arg(cb * 4 + 3)
-                           .arg(cr * 4)
-                           .arg(cr * 4 + 3)
-                           .arg(QString::fromStdString(document_->classes().describe(cell))));
-}
-
-void MainWindow::pickColour(ctab::Ycbcr colour, ctab::ClassBits classes) {
-  if (classes) brush_->setClasses(classes);
-  slicePanel_->setLevel(colour.y >> 2);
-  statusBar()->showMessage(tr("Picked %1 at Y %2 Cb %3 Cr %4")
-                               .arg(QString::fromStdString(document_->classes().describe(classes)))
-                               .arg(colour.y)
-                               .arg(colour.cb)
-                               .arg(colour.cr),
-                           4000);
-}
-
-void MainWindow::syncBrushControls() {
-  imageArea_->setCursorRadius(brush_->imageRadius());
-  a_.connectedDab->setChecked(brush_->connectedOnly());
-  for (QAction* act : a_.modes->actions())
-    if (act->data().toInt() == static_cast<int>(brush_->mode())) act->setChecked(true);
-}
-
-void MainWindow::refreshProblems() {
-  problems_->clear();
-  for (const FrameProblem& p : frames_->problems())
-    problems_->addItem(p.reason);
-  const bool any = !frames_->problems().empty();
-  problemsDock_->setWindowTitle(any ? tr("Problems (%1)").arg(frames_->problems().size())
-                                    : tr("Problems"));
-  // Shown only with something to say: an empty tab in front hid the frame strip.
-  problemsDock_->setVisible(any);
-  if (any)
-    problemsDock_->raise();
-  else
-    framesDock_->raise();
-}
-
-bool MainWindow::setViewByName(const QString& name) {
-  a_.viewSplit->setChecked(name == "split");
-  a_.viewBlobs->setChecked(name == "blobs");
-  if (name == "original")
-    a_.viewOriginal->trigger();
-  else if (name == "raw")
-    a_.viewRaw->trigger();
-  else if (name == "resolved" || name == "blobs" || name == "split")
-    a_.viewResolved->trigger();
-  else
-    return false;
-  return true;
-}
-
 void MainWindow::restoreSettings() {
   QSettings s;
   if (!restoreGeometry(s.value("window/geometry").toByteArray())) {
@@ -362,25 +320,18 @@ void MainWindow::restoreSettings() {
     }
   }
   layoutRestored_ = restoreState(s.value("window/state").toByteArray());
-  brush_->setImageRadius(s.value("brush/imageRadius", brush_->imageRadius()).toInt());
-  brush_->setColourRadius(s.value("brush/colourRadius", brush_->colourRadius()).toInt());
-  brush_->setConnectedOnly(s.value("brush/connected", brush_->connectedOnly()).toBool());
-  brush_->setTolerance(s.value("brush/tolerance", brush_->tolerance()).toInt());
-  rebuildRecentMenu();
+  brush_->restore(s);
 }
 
 void MainWindow::saveSettings() const {
   QSettings s;
   s.setValue("window/geometry", saveGeometry());
   s.setValue("window/state", saveState());
-  s.setValue("brush/imageRadius", brush_->imageRadius());
-  s.setValue("brush/colourRadius", brush_->colourRadius());
-  s.setValue("brush/connected", brush_->connectedOnly());
-  s.setValue("brush/tolerance", brush_->tolerance());
+  brush_->save(s);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (!maybeSave()) {
+  if (!files_->maybeSave()) {
     event->ignore();
     return;
   }
@@ -399,19 +350,21 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
 }
 
 void MainWindow::dropEvent(QDropEvent* event) {
+  // A .ctab opens as the document, another table format is imported, the rest are
+  // frames and folders.
   QStringList frames;
   for (const QUrl& url : event->mimeData()->urls()) {
     const QString path = url.toLocalFile();
     const auto format = ctab::formatFromPath(path.toStdString());
     if (format == ctab::TableFormat::Ctab) {
-      if (maybeSave()) openTable(path);
+      if (files_->maybeSave()) files_->openTable(path);
     } else if (!QFileInfo(path).isDir() && format) {
-      importTableFile(path, "");
+      conversions_->importFile(path, "");
     } else {
       frames << path;
     }
   }
-  if (!frames.isEmpty()) openFrames(frames);
+  if (!frames.isEmpty()) files_->openFrames(frames);
   event->acceptProposedAction();
 }
 

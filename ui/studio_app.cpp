@@ -115,11 +115,11 @@ std::optional<QSize> parseSize(const QString& text) {
 // first); the error names the file and its tables.
 ctab::Status showTable(MainWindow& window, const std::string& file, const std::string& name) {
   if (name.empty()) return {};
-  const int index = window.document()->tableNames().indexOf(QString::fromStdString(name));
-  if (index < 0)
-    return ctab::Error{file + ": no table '" + name + "' (its tables: " +
-                       window.document()->tableNames().join(", ").toStdString() + ")"};
-  window.document()->setCurrentTable(index);
+  std::vector<std::string> names;
+  for (const QString& n : window.document()->tableNames()) names.push_back(n.toStdString());
+  const auto index = ctab::tableIndex(names, name, file);
+  if (!index) return index.error();
+  window.document()->setCurrentTable(static_cast<int>(index.value()));
   return {};
 }
 

@@ -334,16 +334,27 @@ const ForeignSpec* foreignSpecOf(const FileFormat& format) {
   return nullptr;
 }
 
+Result<std::size_t> tableIndex(const std::vector<std::string>& names, const std::string& name,
+                               const std::string& path) {
+  if (names.empty()) return fileError(path, "holds no table");
+  if (name.empty()) return std::size_t{0};
+  if (names.size() == 1 && names[0].empty())
+    return fileError(path, "holds one table; a table name (" + name + ") picks one of a .ctab's");
+  std::string list;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == name) return i;
+    list += (list.empty() ? "" : ", ") + names[i];
+  }
+  return fileError(path, "has no table '" + name + "' (its tables: " + list + ")");
+}
+
 Result<TableDocument> tableNamed(const TableSet& set, const std::string& name,
                                  const std::string& path) {
-  if (set.tables.empty()) return fileError(path, "holds no table");
-  if (name.empty()) return documentOf(set, 0);
-  if (set.tables.size() == 1 && set.tables[0].name.empty())
-    return fileError(path, "holds one table; a table name (" + name + ") picks one of a .ctab's");
-  const auto index = set.indexOf(name);
-  if (!index)
-    return fileError(path, "has no table '" + name + "' (its tables: " + set.names() + ")");
-  return documentOf(set, *index);
+  std::vector<std::string> names;
+  for (const NamedTable& t : set.tables) names.push_back(t.name);
+  auto index = tableIndex(names, name, path);
+  if (!index) return index.error();
+  return documentOf(set, index.value());
 }
 
 Result<SaveWarnings> saveTableSet(const std::string& path, const TableSet& set,

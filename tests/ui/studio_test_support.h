@@ -26,6 +26,7 @@
 #include "main_window.h"
 #include "preview/segmentation_preview.h"
 #include "views/image_canvas.h"
+#include "views/image_view_area.h"
 #include "views/view_transform.h"
 
 namespace studio::test {

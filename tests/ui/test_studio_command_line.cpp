@@ -166,7 +166,7 @@ TEST(StudioCommandLine, TableFileColonNameShowsThatTableOfASet) {
   const CliRun bad =
       runStudio(dir, {"--screenshot", dir.file("x.png"), "--table", robot + ":side"});
   EXPECT_EQ(bad.exitCode, 2);
-  EXPECT_NE(bad.err.find(robot + ": no table 'side' (its tables: top, bottom)"), std::string::npos)
+  EXPECT_NE(bad.err.find(robot + ": has no table 'side' (its tables: top, bottom)"), std::string::npos)
       << bad.err;
   EXPECT_FALSE(std::filesystem::exists(dir.file("x.png")));
 }

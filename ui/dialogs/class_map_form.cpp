@@ -1,6 +1,7 @@
 #include "dialogs/class_map_form.h"
 
 #include <QComboBox>
+#include <QFileDialog>
 #include <QFormLayout>
 
 namespace studio {
@@ -38,6 +39,13 @@ std::vector<std::pair<std::string, std::optional<std::string>>> ClassMapForm::ch
 void ClassMapForm::choose(const std::string& from, int to) {
   for (const auto& [name, box] : boxes_)
     if (name == from) box->setCurrentIndex(to >= 0 && to < int(to_.size()) ? to : box->count() - 1);
+}
+
+std::optional<ctab::Result<ctab::ForeignClassMap>> ClassMapForm::askForMapFile(QWidget* parent) {
+  const QString path = QFileDialog::getOpenFileName(
+      parent, tr("Class map"), QString(), tr("Class maps (*.map *.txt *.cfg);;All files (*)"));
+  if (path.isEmpty()) return std::nullopt;
+  return ctab::loadClassMap(path.toStdString());
 }
 
 }  // namespace studio

@@ -11,6 +11,8 @@
 
 #include <QWidget>
 
+#include "ctab/formats/foreign_table.h"
+
 class QComboBox;
 class QFormLayout;
 
@@ -33,6 +35,10 @@ class ClassMapForm : public QWidget {
   /// Sets one row: an index into `to`, or -1 to leave it out. Unknown names are ignored.
   void choose(const std::string& from, int to);
   bool empty() const { return boxes_.empty(); }
+
+  /// A class-map file the user chooses (lines `theirs = ours`), read: nullopt when
+  /// cancelled, else the map or why the file cannot be one.
+  static std::optional<ctab::Result<ctab::ForeignClassMap>> askForMapFile(QWidget* parent);
 
  signals:
   void changed();

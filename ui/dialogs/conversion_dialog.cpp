@@ -152,10 +152,9 @@ ConversionDialog::ConversionDialog(const QString& title, const QString& fileName
 }
 
 void ConversionDialog::loadClassMap() {
-  const QString path = QFileDialog::getOpenFileName(
-      this, tr("Class map"), QString(), tr("Class maps (*.map *.txt *.cfg);;All files (*)"));
-  if (path.isEmpty()) return;
-  const auto map = ctab::loadClassMap(path.toStdString());
+  const auto chosen = ClassMapForm::askForMapFile(this);
+  if (!chosen) return;
+  const auto& map = *chosen;
   if (!map) {
     report_->setText(QString::fromStdString(map.error().message));
     return;

@@ -62,10 +62,9 @@ ctab::ForeignClassMap ImportClassesDialog::mapping() const {
 }
 
 void ImportClassesDialog::loadClassMap() {
-  const QString path = QFileDialog::getOpenFileName(
-      this, tr("Class map"), QString(), tr("Class maps (*.map *.txt *.cfg);;All files (*)"));
-  if (path.isEmpty()) return;
-  const auto map = ctab::loadClassMap(path.toStdString());
+  const auto chosen = ClassMapForm::askForMapFile(this);
+  if (!chosen) return;
+  const auto& map = *chosen;
   if (!map) {
     note_->setText(QString::fromStdString(map.error().message));
     return;
@@ -75,7 +74,7 @@ void ImportClassesDialog::loadClassMap() {
       if (ctab::sameClassName(setNames_[i], ours)) form_->choose(theirs, int(i));
   for (const std::string& dropped : map->drop)
     form_->choose(dropped, -1);
-  note_->setText(tr("Choices set from %1").arg(path));
+  note_->setText(tr("Choices set from the class map"));
 }
 
 }  // namespace studio

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <QSettings>
+
 namespace studio {
 
 void BrushState::setMode(ctab::PaintOp mode) {
@@ -41,6 +43,26 @@ void BrushState::setTolerance(int cells) {
   if (cells == tolerance_) return;
   tolerance_ = cells;
   emit changed();
+}
+
+void BrushState::followClassEdit(const ctab::ClassMapping& mapping) {
+  // The brush keeps painting the same classes wherever their bits moved.
+  const ctab::ClassBits moved = ctab::remapBits(classes_, mapping);
+  setClasses(moved ? moved : ctab::ClassBits(1));
+}
+
+void BrushState::restore(const QSettings& s) {
+  setImageRadius(s.value("brush/imageRadius", imageRadius_).toInt());
+  setColourRadius(s.value("brush/colourRadius", colourRadius_).toInt());
+  setConnectedOnly(s.value("brush/connected", connected_).toBool());
+  setTolerance(s.value("brush/tolerance", tolerance_).toInt());
+}
+
+void BrushState::save(QSettings& s) const {
+  s.setValue("brush/imageRadius", imageRadius_);
+  s.setValue("brush/colourRadius", colourRadius_);
+  s.setValue("brush/connected", connected_);
+  s.setValue("brush/tolerance", tolerance_);
 }
 
 }  // namespace studio

@@ -6,7 +6,10 @@
 
 #include <QObject>
 
+class QSettings;
+
 #include "ctab/brush_sampling.h"
+#include "ctab/class_edit.h"
 #include "ctab/color_table.h"
 
 namespace studio {
@@ -39,6 +42,13 @@ class BrushState : public QObject {
   void setColourRadius(int radius);
   void setConnectedOnly(bool connected);
   void setTolerance(int cells);
+  /// The classes again after a class edit moved their bits (the first class if none is
+  /// left).
+  void followClassEdit(const ctab::ClassMapping& mapping);
+
+  /// The sizes kept between sessions (group "brush" of the settings).
+  void restore(const QSettings& settings);
+  void save(QSettings& settings) const;
 
  signals:
   void changed();

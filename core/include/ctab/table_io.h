@@ -90,8 +90,15 @@ Result<SaveWarnings> saveTable(const std::string& path, const TableDocument& doc
 /// (named after nothing: a set of one).
 Result<TableSet> loadTableSet(const std::string& path, const LoadOptions& options = {});
 
+/// @brief The index of table `name` among a file's tables (`names` in their order; a
+/// file of one unnamed table has one empty name). The one wording of "no such table"
+/// for the CLI's and the editor's FILE:NAME: the error names the file and its tables,
+/// or says that the file holds just one table.
+Result<std::size_t> tableIndex(const std::vector<std::string>& names, const std::string& name,
+                               const std::string& path);
+
 /// @brief Table `name` of a set read from `path`, as a document ("": the first). The
-/// error names the file and its tables, or says that the file holds just one table.
+/// error is tableIndex's.
 Result<TableDocument> tableNamed(const TableSet& set, const std::string& name,
                                  const std::string& path);
 

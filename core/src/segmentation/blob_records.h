@@ -42,7 +42,6 @@ std::size_t writeBlobs(const LabelStats* stats, const std::uint32_t* parent, std
 void mergeIntoRootsAvx2(LabelStats* stats, std::uint32_t* parent, std::uint32_t labels);
 std::size_t writeBlobsAvx2(const LabelStats* stats, const std::uint32_t* parent,
                            std::uint32_t labels, std::uint32_t minArea, Blob* out);
-bool blobRecordsAvx2Supported();
 #endif
 
 }  // namespace ctab::detail

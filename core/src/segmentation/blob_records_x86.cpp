@@ -23,10 +23,6 @@ static_assert(offsetof(Blob, cls) == 0 && offsetof(Blob, area) == 4 && offsetof(
                   offsetof(Blob, cy) == 32 && offsetof(Blob, runs) == 40,
               "the stores below write the blob as 32 + 16 + 4 bytes");
 
-bool blobRecordsAvx2Supported() {
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx2");
-}
 
 CTAB_BLOB_TARGET void mergeIntoRootsAvx2(LabelStats* stats, std::uint32_t* parent,
                                          std::uint32_t labels) {

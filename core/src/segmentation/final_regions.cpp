@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "blob_records.h"
+#include "cpu_features.h"
 #include "label_sweep.h"
 #include "segmenter_internal.h"
 
@@ -131,7 +132,7 @@ void Segmenter::labelFinalRegions(const Segmentation& seg) {
   LabelledRun* rows = labelRows_.data();
   LabelTally tally;
 #if defined(__x86_64__)
-  static const bool hybrid = detail::hybridSweepSupported();
+  static const bool hybrid = detail::supportsLabelSweepAvx2(detail::cpuFeatures());
   if (hybrid && options_.connectivity == 4 && options_.kernels == KernelChoice::Best) {
     // The final runs are the raw runs in plain mode, and in the others when no run is
     // ambiguous: then the raw classes are their image. Otherwise the sweep draws the
@@ -173,7 +174,7 @@ void Segmenter::collectBlobs(Segmentation& seg) {
   auto mergeIntoRoots = detail::mergeIntoRoots;
   auto writeBlobs = detail::writeBlobs;
 #if defined(__x86_64__)
-  static const bool avx2 = detail::blobRecordsAvx2Supported();
+  static const bool avx2 = detail::supportsBlobRecordsAvx2(detail::cpuFeatures());
   if (avx2 && options_.kernels == KernelChoice::Best) {
     mergeIntoRoots = detail::mergeIntoRootsAvx2;
     writeBlobs = detail::writeBlobsAvx2;

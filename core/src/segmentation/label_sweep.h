@@ -61,8 +61,7 @@ extern template int walkRows<0, true>(const RunList&, int, int, SweepRows&, std:
 LabelTally labelRunsHybrid(const RunList& runs, const ClassBits* classes, int width, int height,
                            LabelledRun* rowBuffer, std::uint64_t* bits, std::uint32_t* labelRows,
                            ClassBits* classRows, std::uint32_t* parent, LabelStats* stats);
-/// Whether this CPU runs labelRunsHybrid.
-bool hybridSweepSupported();
+/// (Whether this CPU runs labelRunsHybrid: supportsLabelSweepAvx2 in cpu_features.h.)
 /// Words of `bits` and of `labelRows` that labelRunsHybrid needs for a row width.
 inline std::size_t hybridSweepBitWords(int width) {
   return static_cast<std::size_t>(width + 63) / 64 + 2;

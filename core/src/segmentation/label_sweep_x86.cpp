@@ -220,11 +220,6 @@ CTAB_SWEEP_TARGET void drawClasses(const Run* r, const Run* end, int width, Clas
 
 }  // namespace
 
-bool hybridSweepSupported() {
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi") &&
-         __builtin_cpu_supports("bmi2");
-}
 
 CTAB_SWEEP_TARGET LabelTally labelRunsHybrid(const RunList& fr, const ClassBits* classes, int width,
                                              int height, LabelledRun* rowBuffer,

@@ -1,4 +1,5 @@
 // Chooses the row kernels once, from what the CPU reports at run time.
+#include "cpu_features.h"
 #include "row_kernels.h"
 
 namespace ctab::detail {
@@ -39,19 +40,6 @@ const RowKernels kAvx512{"AVX-512+BMI2",
                          ClassifyRow_YUYVMacro_BMI2,
                          EncodeRuns_AVX512};
 
-bool hasBmi2() {
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("bmi2");
-}
-bool hasAvx2() {
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi2");
-}
-bool hasAvx512() {
-  __builtin_cpu_init();
-  return hasAvx2() && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
-         __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512vbmi2");
-}
 #endif
 
 }  // namespace
@@ -63,9 +51,10 @@ const RowKernels& portableKernels() {
 std::vector<const RowKernels*> supportedKernels() {
   std::vector<const RowKernels*> sets{&kPortable};
 #if defined(CTAB_HAS_X86_KERNELS)
-  if (hasBmi2()) sets.push_back(&kBmi2);
-  if (hasAvx2()) sets.push_back(&kAvx2);
-  if (hasAvx512()) sets.push_back(&kAvx512);
+  const CpuFeatures& cpu = cpuFeatures();
+  if (supportsRowKernelsBmi2(cpu)) sets.push_back(&kBmi2);
+  if (supportsRowKernelsAvx2(cpu)) sets.push_back(&kAvx2);
+  if (supportsRowKernelsAvx512(cpu)) sets.push_back(&kAvx512);
 #endif
   return sets;
 }
