@@ -10,6 +10,7 @@ add_library(ctab_cli STATIC
   cli/command_learn.cpp
   cli/command_experiment.cpp
   cli/command_compensate.cpp
+  cli/command_autocal.cpp
   cli/number_list.cpp
   cli/truth_input.cpp
   cli/frame_input.cpp

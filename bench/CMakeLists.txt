@@ -28,3 +28,7 @@ target_link_libraries(ctab_write_bench_scenes PRIVATE ctab_bench_scenes)
 # The brush's dab: the pixels it takes and their colours (issue 19).
 add_executable(ctab_bench_brush bench_brush.cpp)
 target_link_libraries(ctab_bench_brush PRIVATE ctab_bench_scenes benchmark::benchmark)
+
+# A first table from clicks (issue 22).
+add_executable(ctab_bench_autocal bench_autocal.cpp)
+target_link_libraries(ctab_bench_autocal PRIVATE ctab_core benchmark::benchmark)

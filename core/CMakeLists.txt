@@ -10,6 +10,8 @@ add_library(ctab_core STATIC
   src/scene_renderer.cpp
   src/evaluation.cpp
   src/table_learning.cpp
+  src/autocalibration.cpp
+  src/click_samples.cpp
   src/table_document.cpp
   src/table_io.cpp
   src/formats/c64_format.cpp

@@ -31,6 +31,7 @@ add_executable(ctab_core_tests
   core/test_scene_renderer.cpp
   core/test_evaluation.cpp
   core/test_table_learning.cpp
+  core/test_autocalibration.cpp
   core/test_default_table.cpp
   core/test_decoder_robustness.cpp
   core/test_editor_queries.cpp
@@ -46,7 +47,7 @@ target_compile_definitions(ctab_core_tests PRIVATE
 gtest_discover_tests(ctab_core_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(ctab_cli_tests cli/test_cli.cpp cli/test_cli_segment.cpp cli/test_cli_quality.cpp
-  cli/test_cli_conversion_reports.cpp
+  cli/test_cli_conversion_reports.cpp cli/test_cli_autocal.cpp
   cli/test_cli_compensation.cpp)
 target_include_directories(ctab_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ctab_cli_tests PRIVATE ctab_core GTest::gtest_main nlohmann_json::nlohmann_json)

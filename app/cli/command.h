@@ -30,6 +30,7 @@ Command addLearnCommand(CLI::App& app);
 Command addDiffCommand(CLI::App& app);
 Command addExperimentCommand(CLI::App& app);
 Command addCompensateCommand(CLI::App& app);
+Command addAutocalCommand(CLI::App& app);
 
 /// The LoadOptions of a --classes flag (empty: none given), or why it is not a class list.
 inline Result<LoadOptions> loadOptionsFromClassesFlag(const std::string& classesFlag) {

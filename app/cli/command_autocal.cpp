@@ -1,0 +1,92 @@
+// ctab autocal --samples FILE.json --out T.ctab: a first table from clicks (issue 22),
+// by nearest sample in colour space with a reject distance, a margin for ambiguous
+// sets and a weight on Y; prints each class's teach quality.
+#include <memory>
+
+#include "ctab/autocalibration.h"
+#include "ctab/click_samples.h"
+#include "ctab/file_io.h"
+#include "ctab/table_io.h"
+
+#include "command.h"
+#include "frame_input.h"
+
+namespace ctab::cli {
+namespace {
+
+struct AutocalCommandOptions {
+  std::string samples;
+  std::string out;
+  std::string classes;
+  AutocalOptions autocal;
+  FrameOptions frames;
+};
+
+int runAutocal(const AutocalCommandOptions& options) {
+  if (!formatFromPath(options.out))
+    return fail(options.out + ": unknown table format (expected .ctab, .c64, .raw or .cdt)");
+  if (Status s = validate(options.autocal); !s) return fail(s.error().message);
+  auto format = parseFrameFormat(options.frames);
+  if (!format) return fail(format.error().message);
+  ClassSet classes = ClassSet::defaults();
+  if (!options.classes.empty()) {
+    auto given = ClassSet::fromList(options.classes);
+    if (!given) return fail("--classes: " + given.error().message);
+    classes = given.value();
+  }
+  auto text = readFileBytes(options.samples);
+  if (!text) return fail(text.error().message);
+  auto clicks = parseClickSamples(std::string(text->begin(), text->end()), options.samples);
+  if (!clicks) return fail(clicks.error().message);
+  const FrameFormat frameFormat = format.value();
+  auto samples = samplesFromClicks(clicks.value(), classes, options.samples,
+                                   [&](const std::string& path) { return loadFrame(path, frameFormat); });
+  if (!samples) return fail(samples.error().message);
+  TableDocument doc;
+  doc.classes = classes;
+  doc.table = autocalibrate(samples.value(), options.autocal);
+  doc.metadata["notes"] = "autocalibrated by ctab autocal from " + std::to_string(clicks->size()) +
+                          " clicks (" + std::to_string(samples->size()) + " pixels)";
+  stampCreatedIfMissing(doc.metadata);
+  auto saved = saveTable(options.out, doc);
+  if (!saved) return fail(saved.error().message);
+  for (const std::string& warning : saved.value()) warn(warning);
+  std::printf("%s: %zu clicks, %zu pixels, %u cells classified\n", options.out.c_str(),
+              clicks->size(), samples->size(), kTableCells - computeStats(doc.table).none);
+  for (const TeachQuality& q : teachQualities(samples.value(), doc.table))
+    std::printf("  %-12s teach quality %3d  (%d pixels%s)\n",
+                classes.describe(ClassBits(1u << q.classBit)).c_str(), q.quality, q.samples,
+                q.collidesWith >= 0
+                    ? (", collides with " + classes.describe(ClassBits(1u << q.collidesWith))).c_str()
+                    : "");
+  return kExitOk;
+}
+
+}  // namespace
+
+Command addAutocalCommand(CLI::App& app) {
+  auto options = std::make_shared<AutocalCommandOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "autocal",
+      "A first table from clicks: a JSON list of {\"image\", \"x\", \"y\", \"class\", \"radius\"} "
+      "(images relative to the JSON file); each cell within --distance of a clicked colour gets "
+      "the class of the nearest, classes within --margin of it an ambiguous set, farther cells "
+      "none. Prints each class's teach quality (0-100).");
+  sub->add_option("--samples", options->samples, "The clicks, a JSON list")->required();
+  sub->add_option("--out", options->out, "The table to write")->required();
+  sub->add_option("--distance", options->autocal.distance,
+                  "Reject distance D in cells: farther cells stay none")
+      ->capture_default_str();
+  sub->add_option("--margin", options->autocal.margin,
+                  "Margin M in cells: classes this close to the nearest join an ambiguous set")
+      ->capture_default_str();
+  sub->add_option("--y-weight", options->autocal.yWeight,
+                  "Weight W of Y in the distance: a cell of Y counts W cells of Cb or Cr")
+      ->capture_default_str();
+  sub->add_option("--classes", options->classes,
+                  "Class names, comma-separated, lowest bit first (default: the default classes)");
+  addFrameOptions(*sub, options->frames);
+  return {sub, [options]() { return runAutocal(*options); }};
+}
+
+}  // namespace ctab::cli

@@ -1,0 +1,44 @@
+// Clicks on frames as calibration samples (issue 22): a JSON list of
+// `{"image": ..., "x": ..., "y": ..., "class": ..., "radius": ...}`, images relative to
+// the JSON file, each click taking the pixels the editor's default dab of that radius
+// takes (the pixels of its disc joined to the clicked one through similar colours).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "ctab/autocalibration.h"
+#include "ctab/brush_sampling.h"
+#include "ctab/class_set.h"
+#include "ctab/image_io.h"
+
+namespace ctab {
+
+struct ClickSample {
+  std::string image;  ///< as written in the file
+  double x = 0, y = 0;
+  std::string className;
+  double radius = 3;
+};
+
+/// @brief Parses the JSON list; errors name the file and the sample's index (0 first).
+Result<std::vector<ClickSample>> parseClickSamples(const std::string& text, const std::string& path);
+
+/// @brief Reads a frame by its path (image files, or raw frames of a given layout).
+using FrameLoader = std::function<Result<LoadedImage>(const std::string& path)>;
+
+/// @brief The pixels each click's dab takes, as colour samples of its class. Images are
+/// read once each, relative to the folder of `jsonPath`. Errors (an image that cannot
+/// be read, a point outside it, a class not in `classes`) name the file and the
+/// sample's index.
+Result<std::vector<ColourSample>> samplesFromClicks(const std::vector<ClickSample>& clicks,
+                                                    const ClassSet& classes,
+                                                    const std::string& jsonPath,
+                                                    const FrameLoader& load);
+
+/// @brief One colour sample of class `classBit` per pixel of the mask.
+std::vector<ColourSample> colourSamplesOf(const ImageView& image, const PixelMask& pixels,
+                                          int classBit);
+
+}  // namespace ctab

@@ -1,0 +1,221 @@
+#include "ctab/autocalibration.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace ctab {
+namespace {
+
+constexpr float kFar = 1e30f;  // "no sample": large, finite, so differences stay numbers
+
+// One line of the squared distance transform with weight w (Felzenszwalb & Huttenlocher
+// 2012): d[p] = min over q of f[q] + w (p - q)^2 for p, q in [0, n), by the lower
+// envelope of parabolas. Entries of kFar are no seeds: their parabolas never win where
+// a seed is, so only the seeds are put in the envelope.
+void transformLine(const float* f, float* d, int n, float w) {
+  std::array<int, kTableSide> v{};
+  std::array<float, kTableSide + 1> z{};
+  int first = -1;
+  for (int q = 0; q < n && first < 0; ++q)
+    if (f[q] < kFar) first = q;
+  if (first < 0) {  // nothing on this line
+    std::fill(d, d + n, kFar);
+    return;
+  }
+  int k = 0;
+  v[0] = first;
+  z[0] = -std::numeric_limits<float>::infinity();
+  z[1] = std::numeric_limits<float>::infinity();
+  for (int q = first + 1; q < n; ++q) {
+    if (f[q] >= kFar) continue;
+    float s;
+    while (true) {  // z[0] is -infinity: the loop ends at k = 0 at the latest
+      const int r = v[std::size_t(k)];
+      s = ((f[q] + w * float(q * q)) - (f[r] + w * float(r * r))) / (2.0f * w * float(q - r));
+      if (s > z[std::size_t(k)]) break;
+      --k;
+    }
+    ++k;
+    v[std::size_t(k)] = q;
+    z[std::size_t(k)] = s;
+    z[std::size_t(k) + 1] = std::numeric_limits<float>::infinity();
+  }
+  k = 0;
+  for (int p = 0; p < n; ++p) {
+    while (z[std::size_t(k) + 1] < p) ++k;
+    const int r = v[std::size_t(k)];
+    d[p] = f[r] + w * float((p - r) * (p - r));
+  }
+}
+
+// The cells a class's distances matter in: its samples' cells and what lies within the
+// reach around them (farther cells can neither take the class nor join a set with it).
+struct Box {
+  int lo[3] = {kTableSide, kTableSide, kTableSide}, hi[3] = {-1, -1, -1};  // Y, Cb, Cr
+  void add(CellCoord c) {
+    const int v[3] = {c.y, c.cb, c.cr};
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], v[a]), hi[a] = std::max(hi[a], v[a]);
+  }
+  void grow(int y, int chroma) {
+    const int by[3] = {y, chroma, chroma};
+    for (int a = 0; a < 3; ++a)
+      lo[a] = std::max(0, lo[a] - by[a]), hi[a] = std::min(kTableSide - 1, hi[a] + by[a]);
+  }
+};
+
+// A class's squared weighted distances over its box, seeds 0 and the rest kFar at first,
+// then transformed axis by axis: Cr, Cb (weight 1), then Y (weight W^2).
+struct ClassField {
+  Box box;
+  int ny = 0, ncb = 0, ncr = 0;
+  std::vector<float> d;
+  std::size_t index(int y, int cb, int cr) const {
+    return (std::size_t(y - box.lo[0]) * std::size_t(ncb) + std::size_t(cb - box.lo[1])) *
+               std::size_t(ncr) +
+           std::size_t(cr - box.lo[2]);
+  }
+  void allocate() {
+    ny = box.hi[0] - box.lo[0] + 1, ncb = box.hi[1] - box.lo[1] + 1, ncr = box.hi[2] - box.lo[2] + 1;
+    d.assign(std::size_t(ny) * std::size_t(ncb) * std::size_t(ncr), kFar);
+  }
+  void transform(float yWeight) {
+    std::array<float, kTableSide> in{}, out{};
+    for (int y = 0; y < ny; ++y)
+      for (int cb = 0; cb < ncb; ++cb) {
+        float* line = &d[(std::size_t(y) * std::size_t(ncb) + std::size_t(cb)) * std::size_t(ncr)];
+        std::copy(line, line + ncr, in.begin());
+        transformLine(in.data(), line, ncr, 1.0f);
+      }
+    for (int y = 0; y < ny; ++y)
+      for (int cr = 0; cr < ncr; ++cr) {
+        for (int cb = 0; cb < ncb; ++cb)
+          in[std::size_t(cb)] = d[(std::size_t(y) * std::size_t(ncb) + std::size_t(cb)) * std::size_t(ncr) + std::size_t(cr)];
+        transformLine(in.data(), out.data(), ncb, 1.0f);
+        for (int cb = 0; cb < ncb; ++cb)
+          d[(std::size_t(y) * std::size_t(ncb) + std::size_t(cb)) * std::size_t(ncr) + std::size_t(cr)] = out[std::size_t(cb)];
+      }
+    const std::size_t plane = std::size_t(ncb) * std::size_t(ncr);
+    for (std::size_t at = 0; at < plane; ++at) {
+      for (int y = 0; y < ny; ++y) in[std::size_t(y)] = d[std::size_t(y) * plane + at];
+      transformLine(in.data(), out.data(), ny, yWeight * yWeight);
+      for (int y = 0; y < ny; ++y) d[std::size_t(y) * plane + at] = out[std::size_t(y)];
+    }
+  }
+  // Visits every cell of the box with its distance.
+  template <typename Visit>
+  void forEach(Visit visit) const {
+    std::size_t i = 0;
+    for (int y = box.lo[0]; y <= box.hi[0]; ++y)
+      for (int cb = box.lo[1]; cb <= box.hi[1]; ++cb) {
+        std::uint32_t cell = cellIndex(CellCoord{y, cb, box.lo[2]});
+        for (int cr = box.lo[2]; cr <= box.hi[2]; ++cr, ++cell, ++i) visit(cell, d[i]);
+      }
+  }
+};
+
+}  // namespace
+
+Status validate(const AutocalOptions& o) {
+  if (!(o.distance > 0 && o.distance <= 64)) return Error{"--distance must be above 0 and at most 64 cells"};
+  if (!(o.margin >= 0 && o.margin <= 64)) return Error{"--margin must be 0 to 64 cells"};
+  if (!(o.yWeight > 0 && o.yWeight <= 64)) return Error{"--y-weight must be above 0 and at most 64"};
+  return {};
+}
+
+double cellDistance(CellCoord a, CellCoord b, double yWeight) {
+  const double dy = yWeight * (a.y - b.y), dcb = a.cb - b.cb, dcr = a.cr - b.cr;
+  return std::sqrt(dy * dy + dcb * dcb + dcr * dcr);
+}
+
+ColorTable autocalibrate(const std::vector<ColourSample>& samples, const AutocalOptions& options) {
+  std::array<ClassField, kMaxClasses> fields;
+  std::array<bool, kMaxClasses> taught{};
+  for (const ColourSample& s : samples)
+    if (s.classBit >= 0 && s.classBit < kMaxClasses) {
+      taught[std::size_t(s.classBit)] = true;
+      fields[std::size_t(s.classBit)].box.add(cellCoord(cellIndex(s.colour.y, s.colour.cb, s.colour.cr)));
+    }
+  // Each class's distances only within the reach of its samples: beyond it a cell can
+  // neither take the class nor join a set with it.
+  const double reach = options.distance + options.margin;
+  for (int c = 0; c < kMaxClasses; ++c)
+    if (taught[std::size_t(c)]) {
+      fields[std::size_t(c)].box.grow(int(std::ceil(reach / options.yWeight)), int(std::ceil(reach)));
+      fields[std::size_t(c)].allocate();
+    }
+  for (const ColourSample& s : samples)
+    if (s.classBit >= 0 && s.classBit < kMaxClasses) {
+      const CellCoord at = cellCoord(cellIndex(s.colour.y, s.colour.cb, s.colour.cr));
+      ClassField& f = fields[std::size_t(s.classBit)];
+      f.d[f.index(at.y, at.cb, at.cr)] = 0;
+    }
+  std::vector<float> nearest(std::size_t(kTableCells), kFar);
+  for (int c = 0; c < kMaxClasses; ++c) {
+    if (!taught[std::size_t(c)]) continue;
+    fields[std::size_t(c)].transform(float(options.yWeight));
+    fields[std::size_t(c)].forEach([&](std::uint32_t cell, float d) {
+      nearest[cell] = std::min(nearest[cell], d);
+    });
+  }
+  // Compared as squared distances: d <= D is d^2 <= D^2, d_c <= d + M is d_c^2 <= (d + M)^2.
+  const double reject = options.distance * options.distance + 1e-6;
+  std::vector<ClassBits> cells(std::size_t(kTableCells), 0);
+  for (int c = 0; c < kMaxClasses; ++c) {
+    if (!taught[std::size_t(c)]) continue;
+    const auto bit = static_cast<ClassBits>(1u << c);
+    fields[std::size_t(c)].forEach([&](std::uint32_t cell, float d) {
+      const double best = nearest[cell];
+      if (best > reject) return;
+      const double within = std::sqrt(best) + options.margin;
+      if (d <= within * within + 1e-6) cells[cell] = static_cast<ClassBits>(cells[cell] | bit);
+    });
+  }
+  return ColorTable(std::move(cells));
+}
+
+std::vector<TeachQuality> teachQualities(const std::vector<ColourSample>& samples,
+                                         const ColorTable& table) {
+  std::array<int, kMaxClasses> count{}, alone{};
+  std::array<std::array<int, kMaxClasses>, kMaxClasses> with{};
+  for (const ColourSample& s : samples) {
+    if (s.classBit < 0 || s.classBit >= kMaxClasses) continue;
+    const auto c = std::size_t(s.classBit);
+    ++count[c];
+    const ClassBits cell = table.classify(s.colour.y, s.colour.cb, s.colour.cr);
+    if (cell == ClassBits(1u << c)) {
+      ++alone[c];
+      continue;
+    }
+    for (int o = 0; o < kMaxClasses; ++o)
+      if (o != s.classBit && (cell & (1u << o))) ++with[c][std::size_t(o)];
+  }
+  std::vector<TeachQuality> out;
+  for (int c = 0; c < kMaxClasses; ++c) {
+    if (!count[std::size_t(c)]) continue;
+    TeachQuality q;
+    q.classBit = c;
+    q.samples = count[std::size_t(c)];
+    q.quality = static_cast<int>(std::lround(100.0 * alone[std::size_t(c)] / count[std::size_t(c)]));
+    const auto& row = with[std::size_t(c)];
+    const auto most = std::max_element(row.begin(), row.end());
+    if (*most > 0) q.collidesWith = static_cast<int>(most - row.begin());
+    out.push_back(q);
+  }
+  return out;
+}
+
+std::string describeTeachQualities(const std::vector<TeachQuality>& qualities,
+                                   const ClassSet& classes) {
+  std::string text;
+  for (const TeachQuality& q : qualities) {
+    text += (text.empty() ? "" : ", ") + classes.describe(ClassBits(1u << q.classBit)) + " " +
+            std::to_string(q.quality);
+    if (q.collidesWith >= 0)
+      text += " (collides with " + classes.describe(ClassBits(1u << q.collidesWith)) + ")";
+  }
+  return text;
+}
+
+}  // namespace ctab

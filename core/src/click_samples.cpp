@@ -1,0 +1,105 @@
+#include "ctab/click_samples.h"
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace ctab {
+namespace {
+std::string number(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+}  // namespace
+
+Result<std::vector<ClickSample>> parseClickSamples(const std::string& text, const std::string& path) {
+  nlohmann::json list;
+  try {
+    list = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    return fileError(path, std::string("not JSON: ") + e.what());
+  }
+  if (!list.is_array()) return fileError(path, "not a JSON list of samples");
+  std::vector<ClickSample> clicks;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const nlohmann::json& s = list[i];
+    const std::string at = "sample " + std::to_string(i) + ": ";
+    if (!s.is_object()) return fileError(path, at + "not an object");
+    ClickSample c;
+    for (const char* key : {"image", "class"})
+      if (!s.contains(key) || !s[key].is_string())
+        return fileError(path, at + "'" + key + "' must be a string");
+    for (const char* key : {"x", "y"})
+      if (!s.contains(key) || !s[key].is_number())
+        return fileError(path, at + "'" + key + "' must be a number");
+    c.image = s["image"].get<std::string>();
+    c.className = s["class"].get<std::string>();
+    c.x = s["x"].get<double>();
+    c.y = s["y"].get<double>();
+    if (s.contains("radius")) {
+      if (!s["radius"].is_number() || s["radius"].get<double>() < 0 || s["radius"].get<double>() > 64)
+        return fileError(path, at + "'radius' must be a number from 0 to 64");
+      c.radius = s["radius"].get<double>();
+    }
+    if (!std::isfinite(c.x) || !std::isfinite(c.y)) return fileError(path, at + "x and y must be finite");
+    clicks.push_back(std::move(c));
+  }
+  return clicks;
+}
+
+std::vector<ColourSample> colourSamplesOf(const ImageView& image, const PixelMask& pixels,
+                                          int classBit) {
+  std::vector<ColourSample> out;
+  out.reserve(pixels.count());
+  for (int y = pixels.top(); y < pixels.top() + pixels.height(); ++y)
+    for (int x = pixels.left(); x < pixels.left() + pixels.width(); ++x) {
+      if (!pixels.contains(x, y)) continue;
+      std::uint8_t p[3];
+      pixelAt(image, x, y, p);
+      out.push_back({Ycbcr{p[0], p[1], p[2]}, classBit});
+    }
+  return out;
+}
+
+Result<std::vector<ColourSample>> samplesFromClicks(const std::vector<ClickSample>& clicks,
+                                                    const ClassSet& classes,
+                                                    const std::string& jsonPath,
+                                                    const FrameLoader& load) {
+  const std::filesystem::path base = std::filesystem::path(jsonPath).parent_path();
+  std::map<std::string, LoadedImage> frames;
+  std::vector<ColourSample> samples;
+  for (std::size_t i = 0; i < clicks.size(); ++i) {
+    const ClickSample& c = clicks[i];
+    const std::string at = "sample " + std::to_string(i) + ": ";
+    const auto bit = classes.indexOf(c.className);
+    if (!bit) {
+      std::string names;
+      for (const BaseClass& b : classes.all()) names += (names.empty() ? "" : ", ") + b.name;
+      return fileError(jsonPath, at + "unknown class '" + c.className + "' (classes: " + names + ")");
+    }
+    const std::string image = (std::filesystem::path(c.image).is_absolute() ? std::filesystem::path(c.image)
+                                                                             : base / c.image).string();
+    auto found = frames.find(image);
+    if (found == frames.end()) {
+      auto loaded = load(image);
+      if (!loaded) return fileError(jsonPath, at + loaded.error().message);
+      found = frames.emplace(image, std::move(loaded.value())).first;
+    }
+    const ImageView& view = found->second.view;
+    if (c.x < 0 || c.y < 0 || c.x >= view.width || c.y >= view.height)
+      return fileError(jsonPath, at + "point (" + number(c.x) + ", " + number(c.y) +
+                                     ") lies outside " + c.image + " (" + std::to_string(view.width) +
+                                     "x" + std::to_string(view.height) + ")");
+    DabOptions dab;
+    dab.radius = c.radius;
+    const PixelMask pixels = selectDab(view, c.x, c.y, dab);
+    const auto taken = colourSamplesOf(view, pixels, *bit);
+    samples.insert(samples.end(), taken.begin(), taken.end());
+  }
+  return samples;
+}
+
+}  // namespace ctab

@@ -1,0 +1,79 @@
+// ctab autocal as scripts use it (issue 22): a table from a JSON list of clicks, each
+// class's teach quality printed, and one line naming the sample for each bad input.
+#include <filesystem>
+#include <gtest/gtest.h>
+
+#include "ctab/autocalibration.h"
+#include "ctab/click_samples.h"
+#include "ctab/image_io.h"
+#include "ctab/table_io.h"
+
+#include "cli_runner.h"
+
+namespace ctab {
+namespace {
+
+using test::CliRun;
+using test::ScratchDir;
+
+std::string source(const std::string& relative) {
+  return std::string(CTAB_SOURCE_DIR) + "/" + relative;
+}
+
+void writeText(const std::string& path, const std::string& text) {
+  test::writeBytes(path, Bytes(text.begin(), text.end()));
+}
+
+TEST(CliAutocal, ClicksBecomeATableAsTheCoreBuildsIt) {
+  ScratchDir dir;
+  std::filesystem::copy_file(source("sample_images/scene_001.png"), dir.file("f.png"));
+  const std::string clicks =
+      R"([{"image": "f.png", "x": 60, "y": 135, "class": "orange", "radius": 3},
+          {"image": "f.png", "x": 100, "y": 200, "class": "green", "radius": 5},
+          {"image": "f.png", "x": 150, "y": 20, "class": "white"}])";
+  writeText(dir.file("clicks.json"), clicks);
+  const CliRun r = test::runCtab(dir, {"autocal", "--samples", dir.file("clicks.json"), "--out",
+                                       dir.file("t.ctab"), "--distance", "8"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("green        teach quality"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("orange       teach quality"), std::string::npos);
+  // The same table as the core's own, from the same clicks.
+  auto parsed = parseClickSamples(clicks, dir.file("clicks.json"));
+  ASSERT_TRUE(parsed.ok());
+  auto samples = samplesFromClicks(parsed.value(), ClassSet::defaults(), dir.file("clicks.json"),
+                                   [](const std::string& p) { return loadImageFile(p); });
+  ASSERT_TRUE(samples.ok()) << samples.error().message;
+  AutocalOptions options;
+  options.distance = 8;
+  auto written = loadTable(dir.file("t.ctab"));
+  ASSERT_TRUE(written.ok());
+  EXPECT_TRUE(written->table == autocalibrate(samples.value(), options));
+}
+
+TEST(CliAutocal, BadSamplesNameTheirIndexAndExitTwo) {
+  ScratchDir dir;
+  std::filesystem::copy_file(source("sample_images/scene_001.png"), dir.file("f.png"));
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {R"([{"image": "f.png", "x": 5, "y": 5, "class": "orange"},
+           {"image": "gone.png", "x": 5, "y": 5, "class": "orange"}])", "sample 1: "},
+      {R"([{"image": "f.png", "x": 400, "y": 5, "class": "orange"}])",
+       "sample 0: point (400, 5) lies outside f.png (320x240)"},
+      {R"([{"image": "f.png", "x": 5, "y": 5, "class": "pnk"}])", "sample 0: unknown class 'pnk'"},
+      {R"([{"image": "f.png", "y": 5, "class": "orange"}])", "sample 0: 'x' must be a number"},
+      {R"({"image": "f.png"})", "not a JSON list of samples"},
+      {R"([{"image": )", "not JSON"},
+  };
+  for (const auto& [json, expected] : cases) {
+    writeText(dir.file("bad.json"), json);
+    const CliRun r = test::runCtab(dir, {"autocal", "--samples", dir.file("bad.json"), "--out",
+                                         dir.file("t.ctab")});
+    EXPECT_EQ(r.exitCode, 2) << json;
+    EXPECT_NE(r.err.find(dir.file("bad.json") + ": " + expected), std::string::npos)
+        << json << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("t.ctab")));
+  }
+}
+
+}  // namespace
+}  // namespace ctab
