@@ -11,6 +11,7 @@ add_library(ctab_cli STATIC
   cli/command_experiment.cpp
   cli/command_compensate.cpp
   cli/command_autocal.cpp
+  cli/command_calibrate_sim.cpp
   cli/number_list.cpp
   cli/truth_input.cpp
   cli/frame_input.cpp

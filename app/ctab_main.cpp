@@ -12,7 +12,8 @@ int main(int argc, char** argv) {
   const std::vector<Command> commands = {
       addInfoCommand(app),   addConvertCommand(app), addSegmentCommand(app), addBenchCommand(app),
       addRenderCommand(app), addEvalCommand(app),    addLearnCommand(app), addDiffCommand(app), addExperimentCommand(app),
-      addCompensateCommand(app), addAutocalCommand(app)};
+      addCompensateCommand(app), addAutocalCommand(app),
+      addCalibrateSimCommand(app)};
   // CLI11 says "A subcommand is required" of a mistyped one: name it and the choices.
   std::string names;
   bool known = argc < 2 || argv[1][0] == '-';

@@ -12,6 +12,9 @@ add_library(ctab_core STATIC
   src/table_learning.cpp
   src/autocalibration.cpp
   src/click_samples.cpp
+  src/calibration/calibration_methods.cpp
+  src/calibration/calibration_sim.cpp
+  src/calibration/sim_report.cpp
   src/table_document.cpp
   src/table_io.cpp
   src/formats/c64_format.cpp

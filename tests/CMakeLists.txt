@@ -32,6 +32,7 @@ add_executable(ctab_core_tests
   core/test_evaluation.cpp
   core/test_table_learning.cpp
   core/test_autocalibration.cpp
+  core/test_calibration_sim.cpp
   core/test_default_table.cpp
   core/test_decoder_robustness.cpp
   core/test_editor_queries.cpp

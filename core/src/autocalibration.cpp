@@ -130,29 +130,32 @@ double cellDistance(CellCoord a, CellCoord b, double yWeight) {
 }
 
 ColorTable autocalibrate(const std::vector<ColourSample>& samples, const AutocalOptions& options) {
-  std::array<ClassField, kMaxClasses> fields;
-  std::array<bool, kMaxClasses> taught{};
+  // One field per class and one, the last, for the none samples.
+  constexpr int kSlots = kMaxClasses + 1;
+  auto slotOf = [](int classBit) { return classBit == kNoClass ? kMaxClasses : classBit; };
+  std::array<ClassField, kSlots> fields;
+  std::array<bool, kSlots> taught{};
   for (const ColourSample& s : samples)
-    if (s.classBit >= 0 && s.classBit < kMaxClasses) {
-      taught[std::size_t(s.classBit)] = true;
-      fields[std::size_t(s.classBit)].box.add(cellCoord(cellIndex(s.colour.y, s.colour.cb, s.colour.cr)));
+    if (s.classBit >= kNoClass && s.classBit < kMaxClasses) {
+      taught[std::size_t(slotOf(s.classBit))] = true;
+      fields[std::size_t(slotOf(s.classBit))].box.add(cellCoord(cellIndex(s.colour.y, s.colour.cb, s.colour.cr)));
     }
   // Each class's distances only within the reach of its samples: beyond it a cell can
   // neither take the class nor join a set with it.
   const double reach = options.distance + options.margin;
-  for (int c = 0; c < kMaxClasses; ++c)
+  for (int c = 0; c < kSlots; ++c)
     if (taught[std::size_t(c)]) {
       fields[std::size_t(c)].box.grow(int(std::ceil(reach / options.yWeight)), int(std::ceil(reach)));
       fields[std::size_t(c)].allocate();
     }
   for (const ColourSample& s : samples)
-    if (s.classBit >= 0 && s.classBit < kMaxClasses) {
+    if (s.classBit >= kNoClass && s.classBit < kMaxClasses) {
       const CellCoord at = cellCoord(cellIndex(s.colour.y, s.colour.cb, s.colour.cr));
-      ClassField& f = fields[std::size_t(s.classBit)];
+      ClassField& f = fields[std::size_t(slotOf(s.classBit))];
       f.d[f.index(at.y, at.cb, at.cr)] = 0;
     }
   std::vector<float> nearest(std::size_t(kTableCells), kFar);
-  for (int c = 0; c < kMaxClasses; ++c) {
+  for (int c = 0; c < kSlots; ++c) {
     if (!taught[std::size_t(c)]) continue;
     fields[std::size_t(c)].transform(float(options.yWeight));
     fields[std::size_t(c)].forEach([&](std::uint32_t cell, float d) {

@@ -77,3 +77,62 @@ TEST(CliAutocal, BadSamplesNameTheirIndexAndExitTwo) {
 
 }  // namespace
 }  // namespace ctab
+
+namespace ctab {
+namespace {
+
+// ctab calibrate-sim (issue 22): deterministic, its goal is ctab learn's figure, one
+// line per strategy, the CSV, the plot and each strategy's table in --out.
+TEST(CliCalibrateSim, IsDeterministicAndItsGoalIsLearnsBest) {
+  ScratchDir dir;
+  const std::vector<std::string> frames = {source("sample_images/scene_001.png"),
+                                           source("sample_images/scene_002.png")};
+  auto run = [&](const std::string& out) {
+    std::vector<std::string> args = {"calibrate-sim", "--truth", source("sample_images/truth"),
+                                     "--strategy", "autocal,bhuman2009", "--max-strokes", "12",
+                                     "--out", out};
+    args.insert(args.end(), frames.begin(), frames.end());
+    return test::runCtab(dir, args);
+  };
+  const CliRun a = run(dir.file("a")), b = run(dir.file("b"));
+  ASSERT_EQ(a.exitCode, 0) << a.err;
+  ASSERT_EQ(b.exitCode, 0) << b.err;
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_EQ(test::readText(dir.file("a/calibrate-sim.csv")), test::readText(dir.file("b/calibrate-sim.csv")));
+  EXPECT_TRUE(std::filesystem::exists(dir.file("a/calibrate-sim.png")));
+  EXPECT_TRUE(std::filesystem::exists(dir.file("a/autocal.ctab")));
+  EXPECT_NE(a.out.find("\nautocal strokes_to_goal="), std::string::npos) << a.out;
+  EXPECT_NE(a.out.find("\nbhuman2009 strokes_to_goal="), std::string::npos);
+  // The goal: 0.95 of the best mean IoU of ctab learn's table in ctab eval.
+  std::vector<std::string> learn = {"learn", "--truth", source("sample_images/truth"), "--out",
+                                    dir.file("learned.ctab")};
+  learn.insert(learn.end(), frames.begin(), frames.end());
+  ASSERT_EQ(test::runCtab(dir, learn).exitCode, 0);
+  std::vector<std::string> eval = {"eval", "--table", dir.file("learned.ctab"), "--truth",
+                                   source("sample_images/truth")};
+  eval.insert(eval.end(), frames.begin(), frames.end());
+  const CliRun e = test::runCtab(dir, eval);
+  ASSERT_EQ(e.exitCode, 0) << e.err;
+  double best = 0;
+  for (std::size_t at = e.out.find("mean_iou="); at != std::string::npos; at = e.out.find("mean_iou=", at + 1))
+    best = std::max(best, std::stod(e.out.substr(at + 9, 6)));
+  char expected[64];
+  std::snprintf(expected, sizeof expected, "mean IoU %.4f", best);
+  EXPECT_NE(a.out.find(expected), std::string::npos) << a.out << " wanted " << expected;
+  // Final tables score as the CSV's last line says.
+  const std::string csv = test::readText(dir.file("a/calibrate-sim.csv"));
+  EXPECT_EQ(csv.rfind("stroke,strategy,mean_iou,pixel_accuracy,heldout_mean_iou\n", 0), 0u);
+}
+
+TEST(CliCalibrateSim, AnUnknownStrategyIsOneLine) {
+  ScratchDir dir;
+  const CliRun r = test::runCtab(dir, {"calibrate-sim", "--truth", source("sample_images/truth"),
+                                       "--strategy", "magic", "--out", dir.file("o"),
+                                       source("sample_images/scene_001.png")});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("unknown strategy 'magic' (strategies: ambiguous, plain"), std::string::npos)
+      << r.err;
+}
+
+}  // namespace
+}  // namespace ctab

@@ -20,12 +20,12 @@ ColorTable slowAutocalibrate(const std::vector<ColourSample>& samples, const Aut
   std::vector<ClassBits> cells(std::size_t(kTableCells), 0);
   for (std::uint32_t i = 0; i < std::uint32_t(kTableCells); ++i) {
     const CellCoord cell = cellCoord(i);
-    std::array<double, kMaxClasses> nearest;
+    std::array<double, kMaxClasses + 1> nearest;  // the last: the none samples
     nearest.fill(1e300);
     for (const ColourSample& s : samples) {
       const CellCoord at = cellCoord(cellIndex(s.colour.y, s.colour.cb, s.colour.cr));
-      nearest[std::size_t(s.classBit)] =
-          std::min(nearest[std::size_t(s.classBit)], cellDistance(cell, at, o.yWeight));
+      const std::size_t slot = s.classBit == kNoClass ? kMaxClasses : std::size_t(s.classBit);
+      nearest[slot] = std::min(nearest[slot], cellDistance(cell, at, o.yWeight));
     }
     const double best = *std::min_element(nearest.begin(), nearest.end());
     if (best > o.distance + 1e-9) continue;
@@ -46,7 +46,9 @@ TEST(Autocalibration, MatchesNearestSampleByBruteForceOnRandomSamples) {
     const int n = 1 + int(rng() % 25);
     // Clustered, as clicks on objects are, with a few strays.
     for (int i = 0; i < n; ++i) {
-      const int y = cell(rng), cb = cell(rng), cr = cell(rng), c = cls(rng) % (2 + round);
+      // Classes, and now and then none (a colour taught to stay unclassified).
+      const int y = cell(rng), cb = cell(rng), cr = cell(rng),
+                c = rng() % 5 == 0 ? kNoClass : cls(rng) % (2 + round);
       samples.push_back(sampleAt(y, cb, cr, c));
       for (int k = 0; k < 3; ++k)
         samples.push_back(sampleAt(std::clamp(y + int(rng() % 5) - 2, 0, 63),
@@ -85,6 +87,17 @@ TEST(Autocalibration, TiesWithinTheMarginAreSetsAndFarCellsStayEmpty) {
   EXPECT_EQ(t.cell(CellCoord{37, 20, 40}), ClassBits(0));
   EXPECT_EQ(t.cell(CellCoord{30, 24, 40}), ClassBits(0));
   EXPECT_TRUE(autocalibrate({}, exact) == ColorTable());
+}
+
+TEST(Autocalibration, NoneSamplesKeepTheirCellsEmpty) {
+  // Orange at Cb 20, none at Cb 26: the cells nearer the none sample stay empty.
+  const std::vector<ColourSample> samples{sampleAt(30, 20, 40, 0), sampleAt(30, 26, 40, kNoClass)};
+  const ColorTable t = autocalibrate(samples, AutocalOptions{8, 0, 1});
+  EXPECT_EQ(t.cell(CellCoord{30, 22, 40}), ClassBits(0x01));
+  EXPECT_EQ(t.cell(CellCoord{30, 23, 40}), ClassBits(0x01));  // a tie: the class keeps it
+  EXPECT_EQ(t.cell(CellCoord{30, 24, 40}), ClassBits(0));
+  EXPECT_EQ(t.cell(CellCoord{30, 26, 40}), ClassBits(0));
+  EXPECT_EQ(t.cell(CellCoord{30, 16, 40}), ClassBits(0x01));
 }
 
 TEST(Autocalibration, TeachQualityIsTheShareOfSamplesLeftAlone) {

@@ -21,18 +21,23 @@
 
 namespace ctab {
 
-/// @brief A colour of a frame taught as one class (a bit of the table's class set).
+/// @brief A colour of a frame taught as one class (a bit of the table's class set), or
+/// as none (kNoClass): a colour that should stay unclassified, which claims the cells
+/// nearest to it as a class does and leaves them empty.
+constexpr int kNoClass = -1;
 struct ColourSample {
   Ycbcr colour;
   int classBit = 0;
 };
 
 /// @brief D, M and W. The defaults are what the strokes-to-calibrate simulation chose
-/// (docs/QUALITY.md says how).
+/// over a sweep (D 4-16, M 0-2, W 0.1-1) on the sample frames, rendered test frames and
+/// harder ones: the fewest strokes to the goal summed over the three sets (8 + 8 + 11);
+/// docs/QUALITY.md gives the sweep. A small W: Y matters a quarter of chroma.
 struct AutocalOptions {
-  double distance = 10;  ///< D: the reject distance, in cells
-  double margin = 0.5;   ///< M: classes this much farther than the nearest join its set
-  double yWeight = 0.5;  ///< W: a cell of Y counts as W cells of Cb or Cr
+  double distance = 10;   ///< D: the reject distance, in cells
+  double margin = 0.5;    ///< M: classes this much farther than the nearest join its set
+  double yWeight = 0.25;  ///< W: a cell of Y counts as W cells of Cb or Cr
 };
 
 /// @brief D > 0, M >= 0, W > 0, each at most 64.
@@ -42,6 +47,8 @@ Status validate(const AutocalOptions& options);
 double cellDistance(CellCoord a, CellCoord b, double yWeight);
 
 /// @brief The table the samples make. Samples of bits beyond kMaxClasses are ignored.
+/// None samples take part as a class of their own whose cells stay empty; a class tied
+/// with none within the margin keeps the cell.
 ColorTable autocalibrate(const std::vector<ColourSample>& samples, const AutocalOptions& options);
 
 /// @brief How well a class was taught (as Pixy's teaching gives a number): the share of
