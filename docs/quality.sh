@@ -35,3 +35,27 @@ if [ -d "$torso" ]; then
     done
   done
 fi
+
+# Strokes to calibrate (issue 22): the simulated user on the sample frames (held out:
+# the test frames), on harder frames (held out: the rest of them) and on TORSO-21.
+"$ctab" calibrate-sim --truth sample_images/truth --heldout "$work/test" --out "$work/sim_sample" \
+  sample_images/*.png
+mkdir -p "$work/hardheld/truth"
+for n in $(seq 2006 2020); do
+  cp "$work/hard/scene_$n.png" "$work/hardheld/"
+  cp "$work/hard/truth/scene_$n.pgm" "$work/hardheld/truth/"
+done
+"$ctab" calibrate-sim --truth "$work/hard/truth" --heldout "$work/hardheld" --out "$work/sim_hard" \
+  "$work"/hard/scene_200[1-5].png
+if [ -d "$torso" ]; then
+  mkdir -p "$work/torso_held"
+  cp "$torso"/segmentation_2_* "$work/torso_held/"
+  "$ctab" calibrate-sim --truth "$torso" --truth-map resources/truth-maps/torso21.map \
+    --heldout "$work/torso_held" --out "$work/sim_torso" "$torso/segmentation_1_1.png"
+fi
+for brush in "6 2" "10 2" "10 3"; do
+  set -- $brush
+  echo "== brush R $1, C $2"
+  "$ctab" calibrate-sim --truth sample_images/truth --strategy ambiguous,plain --radius "$1" \
+    --colour-radius "$2" --out "$work/sim_brush" sample_images/*.png
+done

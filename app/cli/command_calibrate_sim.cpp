@@ -46,14 +46,19 @@ Result<std::vector<LabelledView>> loadViews(const std::vector<std::string>& inpu
   return views;
 }
 
-// The image files of a folder, in name order (the held-out frames).
-std::vector<std::string> framesIn(const std::string& dir) {
+// The image files of a folder, in name order (the held-out frames); with a truth map
+// that names labels by suffix, only the images (stems ending in its FROM suffix).
+std::vector<std::string> framesIn(const std::string& dir, const std::optional<TruthMapping>& mapping) {
   std::vector<std::string> files;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     const std::string ext = e.path().extension().string();
-    if (e.is_regular_file() && (ext == ".png" || ext == ".jpg" || ext == ".bmp" || ext == ".yuyv" ||
-                                ext == ".yuv"))
+    const std::string stem = e.path().stem().string();
+    const std::string from = mapping ? mapping->fromSuffix : std::string();
+    const bool image = from.empty() || (stem.size() >= from.size() &&
+                                        stem.compare(stem.size() - from.size(), from.size(), from) == 0);
+    if (e.is_regular_file() && image &&
+        (ext == ".png" || ext == ".jpg" || ext == ".bmp" || ext == ".yuyv" || ext == ".yuv"))
       files.push_back(e.path().string());
   }
   std::sort(files.begin(), files.end());
@@ -88,7 +93,7 @@ int runSim(const SimCommandOptions& options) {
   if (!frames) return fail(frames.error().message);
   std::vector<LabelledView> heldout;
   if (!options.heldout.empty()) {
-    const std::vector<std::string> files = framesIn(options.heldout);
+    const std::vector<std::string> files = framesIn(options.heldout, mapping.value());
     if (files.empty()) return fail(options.heldout + ": no frames to hold out");
     // Their truth: DIR/truth as ctab render writes it, or beside them through the map.
     TruthOptions truth = options.truth;
