@@ -32,6 +32,7 @@ add_executable(ctab_core_tests
   core/test_evaluation.cpp
   core/test_table_learning.cpp
   core/test_autocalibration.cpp
+  core/test_click_samples.cpp
   core/test_calibration_sim.cpp
   core/test_default_table.cpp
   core/test_decoder_robustness.cpp
@@ -68,7 +69,7 @@ endif()
 foreach(name test_editor_painting test_editor_window test_editor_motion test_editor_autosave
                 test_editor_table_operations test_editor_classes test_editor_cdt
                 test_editor_tables test_document_histories test_editor_conversions
-                test_editor_shortcuts test_editor_flows)
+                test_editor_shortcuts test_editor_flows test_editor_calibrate)
   add_executable(${name} ui/${name}.cpp ui/studio_test_support.h)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/ui ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ctab_ui Qt5::Test nlohmann_json::nlohmann_json)

@@ -47,6 +47,10 @@ add_library(ctab_ui STATIC
   flows/conversion_flow.cpp
   flows/table_set_tabs.cpp
   flows/table_operations.cpp
+  flows/calibration_flow.cpp
+  tools/calibrate_tool.cpp
+  panels/samples_panel.cpp
+  dialogs/learn_dialog.cpp
   panels/pixel_readout.cpp
   panels/problems_panel.cpp
   main_window.cpp
@@ -90,6 +94,10 @@ add_library(ctab_ui STATIC
   flows/conversion_flow.h
   flows/table_set_tabs.h
   flows/table_operations.h
+  flows/calibration_flow.h
+  tools/calibrate_tool.h
+  panels/samples_panel.h
+  dialogs/learn_dialog.h
   panels/pixel_readout.h
   panels/problems_panel.h
   main_window.h

@@ -21,6 +21,7 @@
 #include "actions/window_menus.h"
 #include "document/autosave.h"
 #include "document/editor_document.h"
+#include "flows/calibration_flow.h"
 #include "flows/conversion_flow.h"
 #include "flows/notifier.h"
 #include "flows/table_operations.h"
@@ -32,12 +33,14 @@
 #include "panels/motion_panel.h"
 #include "panels/pixel_readout.h"
 #include "panels/problems_panel.h"
+#include "panels/samples_panel.h"
 #include "panels/stage_times_panel.h"
 #include "panels/statistics_panel.h"
 #include "preview/comparison_preview.h"
 #include "preview/motion_preview.h"
 #include "preview/segmentation_preview.h"
 #include "tools/brush_state.h"
+#include "tools/calibrate_tool.h"
 #include "tools/image_brush_tool.h"
 #include "tools/slice_brush_tool.h"
 #include "views/image_canvas.h"
@@ -80,7 +83,10 @@ MainWindow::MainWindow(QWidget* parent)
       tableOperations_(
           new TableOperations(document_, brush_, comparison_, files_, notifier_, this)),
       tables_(new TableSetTabs(document_, frames_, comparison_, imageArea_->primary(), notifier_,
-                               this)) {
+                               this)),
+      calibration_(new CalibrationFlow(document_, frames_, brush_, notifier_, this)),
+      calibrateTool_(new CalibrateTool(calibration_, document_, frames_, brush_, this)),
+      samples_(new SamplesPanel(document_, frames_, this)) {
   setObjectName("mainWindow");
   setAcceptDrops(true);
   imageArea_->setTool(imageTool_);
@@ -115,7 +121,7 @@ MainWindow::MainWindow(QWidget* parent)
   const FilledMenus menus =
       buildMenus(this, *actions_,
                  {sliceDock_, overviewDock_, statisticsDock_, stageTimesDock_, motionDock_,
-                  framesDock_, problemsDock_});
+                  framesDock_, problemsDock_, samplesDock_});
   buildToolBars(this, *actions_, brushControls_, opacity_, minBlobArea_, palette_);
   actions_->bindBrush(brush_, palette_);
   actions_->bindViews(imageArea_);
@@ -124,6 +130,7 @@ MainWindow::MainWindow(QWidget* parent)
   conversions_->bindActions(*actions_);
   tableOperations_->bindActions(*actions_, menus.copyFromTable);
   tables_->bindActions(*actions_, menus.copyFromTable, menus.compareWithTable);
+  calibration_->bindActions(*actions_);
   help_->setActions(actions());
   connectParts();
 
@@ -134,6 +141,7 @@ MainWindow::MainWindow(QWidget* parent)
   imageArea_->setCursorRadius(brush_->imageRadius());
   updateTitle();
   problemsDock_->setVisible(false);  // until there is something in it
+  framesDock_->raise();               // not the tab that hiding the problems left in front
   imageArea_->primary()->setFocus();
 }
 
@@ -216,6 +224,17 @@ void MainWindow::connectParts() {
   connect(imageTool_, &ImageBrushTool::reachChanged, this,
           [this] { slicePanel_->canvas()->setReach(imageTool_->reach()); });
   connect(slicePanel_->tool(), &SliceBrushTool::picked, brush_, &BrushState::setClasses);
+  // The calibrate mode: its tool on the frame, the clicks' table in every view (the
+  // slice shows it, to be painted once accepted), teach qualities by the palette.
+  connect(calibrateTool_, &CalibrateTool::feedbackChanged, imageArea_->primary(),
+          qOverload<>(&QWidget::update));
+  connect(calibration_, &CalibrationFlow::activeChanged, this, [this](bool on) {
+    imageArea_->setTool(on ? static_cast<CanvasTool*>(calibrateTool_) : imageTool_);
+    slicePanel_->canvas()->setEnabled(!on);
+    if (on) samplesDock_->raise();
+  });
+  connect(calibration_, &CalibrationFlow::rebuilt, this,
+          [this] { palette_->setTeachQualities(calibration_->qualities()); });
   connect(overview_, &SliceOverview::levelChosen, this, [this](int level) {
     slicePanel_->setLevel(level);
     sliceDock_->raise();  // open it in the colour-space view
@@ -281,6 +300,8 @@ void MainWindow::createDocks() {
   framesDock_ = dock(strip_, tr("Frames"), "framesDock", Qt::BottomDockWidgetArea);
   problemsDock_ = dock(problems_, tr("Problems"), "problemsDock", Qt::BottomDockWidgetArea);
   tabifyDockWidget(framesDock_, problemsDock_);
+  samplesDock_ = dock(samples_, tr("Clicks"), "samplesDock", Qt::BottomDockWidgetArea);
+  tabifyDockWidget(framesDock_, samplesDock_);
   framesDock_->raise();
 }
 

@@ -21,6 +21,9 @@ namespace studio {
 
 class Autosave;
 class BrushControls;
+class CalibrateTool;
+class CalibrationFlow;
+class SamplesPanel;
 class BrushState;
 class ClassPalette;
 class ComparisonPreview;
@@ -68,6 +71,7 @@ class MainWindow : public QMainWindow {
   DocumentFiles* files() const { return files_; }
   ConversionFlow* conversions() const { return conversions_; }
   TableOperations* tableOperations() const { return tableOperations_; }
+  CalibrationFlow* calibration() const { return calibration_; }
   /// The document's tables, one tab each (hidden for a single unnamed table).
   QTabBar* tableTabs() const;
 
@@ -124,9 +128,12 @@ class MainWindow : public QMainWindow {
   ConversionFlow* conversions_;
   TableOperations* tableOperations_;
   TableSetTabs* tables_;
+  CalibrationFlow* calibration_;
+  CalibrateTool* calibrateTool_;
+  SamplesPanel* samples_;
   QDockWidget *sliceDock_ = nullptr, *overviewDock_ = nullptr, *statisticsDock_ = nullptr,
               *stageTimesDock_ = nullptr, *motionDock_ = nullptr, *framesDock_ = nullptr,
-              *problemsDock_ = nullptr;
+              *problemsDock_ = nullptr, *samplesDock_ = nullptr;
   /// Whether the split view was on when the Motion dock's corrected frame turned it on.
   std::optional<bool> splitBeforeCorrected_;
   bool layoutRestored_ = false, defaultDocksApplied_ = false;

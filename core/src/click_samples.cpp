@@ -102,4 +102,31 @@ Result<std::vector<ColourSample>> samplesFromClicks(const std::vector<ClickSampl
   return samples;
 }
 
+std::vector<ColourSample> samplesOfClicks(const std::vector<CalibrationClick>& clicks) {
+  std::vector<ColourSample> samples;
+  for (const CalibrationClick& c : clicks)
+    for (const Ycbcr& colour : c.colours) samples.push_back({colour, c.classBit});
+  return samples;
+}
+
+std::optional<std::size_t> nearestClick(const std::vector<CalibrationClick>& clicks,
+                                        const std::string& frame, double x, double y,
+                                        double reach) {
+  std::optional<std::size_t> nearest;
+  double best = reach;
+  for (std::size_t i = 0; i < clicks.size(); ++i) {
+    if (clicks[i].frame != frame) continue;
+    const double d = std::hypot(clicks[i].x - x, clicks[i].y - y);
+    if (d <= best) best = d, nearest = i;
+  }
+  return nearest;
+}
+
+ColorTable mergeCalibration(const ColorTable& calibrated, const ColorTable& table) {
+  std::vector<ClassBits> cells(calibrated.data(), calibrated.data() + kTableCells);
+  for (std::size_t i = 0; i < cells.size(); ++i)
+    if (!cells[i]) cells[i] = table.cell(static_cast<std::uint32_t>(i));
+  return ColorTable(std::move(cells));
+}
+
 }  // namespace ctab

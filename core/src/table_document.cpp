@@ -1,5 +1,7 @@
 #include "ctab/table_document.h"
 
+#include <algorithm>
+
 #include <ctime>
 
 namespace ctab {
@@ -25,15 +27,22 @@ std::string TableSet::names() const {
   return out;
 }
 
+bool CalibrationClick::operator==(const CalibrationClick& o) const {
+  return frame == o.frame && x == o.x && y == o.y && radius == o.radius && classBit == o.classBit &&
+         colours.size() == o.colours.size() &&
+         std::equal(colours.begin(), colours.end(), o.colours.begin(),
+                    [](const Ycbcr& a, const Ycbcr& b) { return a.y == b.y && a.cb == b.cb && a.cr == b.cr; });
+}
+
 TableDocument documentOf(const TableSet& set, std::size_t index) {
-  TableDocument doc{set.classes, set.tables.at(index).table, set.metadata};
+  TableDocument doc{set.classes, set.tables.at(index).table, set.metadata, set.tables[index].clicks};
   for (const auto& [key, value] : set.tables[index].metadata)
     doc.metadata[key] = value;
   return doc;
 }
 
 TableSet setOf(const TableDocument& doc, const std::string& name) {
-  return TableSet{doc.classes, doc.metadata, {NamedTable{name, doc.table, {}}}};
+  return TableSet{doc.classes, doc.metadata, {NamedTable{name, doc.table, {}, doc.clicks}}};
 }
 
 std::optional<std::string> invalidTableName(const TableSet& set, const std::string& name) {

@@ -128,9 +128,9 @@ TEST(CliReports, MessagesNameTheRealCause) {
             std::string::npos)
       << map.err;
   // An unknown subcommand, named with the ones there are.
-  const CliRun unknown = test::runCtab(dir, {"autocal", "--samples", "x.json"});
+  const CliRun unknown = test::runCtab(dir, {"autocalibrate", "--samples", "x.json"});
   EXPECT_EQ(unknown.exitCode, 2);
-  EXPECT_NE(unknown.err.find("unknown subcommand 'autocal'"), std::string::npos) << unknown.err;
+  EXPECT_NE(unknown.err.find("unknown subcommand 'autocalibrate'"), std::string::npos) << unknown.err;
   EXPECT_NE(unknown.err.find("info, convert, segment"), std::string::npos) << unknown.err;
 }
 

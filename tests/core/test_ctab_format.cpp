@@ -287,5 +287,44 @@ TEST(CtabFormat, ATableOfASetIsPickedByName) {
       << refused.error().message;
 }
 
+// Issue 22: the calibrate mode's clicks are part of the document, in an SMPL section
+// (minor version 2) that older readers skip; a file without clicks is as before.
+TEST(CtabFormat, ClicksRoundTripInTheirOwnSection) {
+  TableSet set;
+  set.tables.push_back({"top", ColorTable(), {}, {}});
+  set.tables.push_back({"bottom", ColorTable(), {}, {}});
+  const Bytes plain = encodeCtabSet(set);
+  EXPECT_EQ(plain[10], 1);  // named tables, no clicks: 1.1
+  set.tables[1].clicks.push_back({"frames/a.png", 10.5, 20.25, 3, 0, {{100, 120, 140}, {101, 121, 141}}});
+  set.tables[1].clicks.push_back({"frames/b.png", 1, 2, 5, -1, {{30, 128, 128}}});
+  set.tables[0].clicks.push_back({"top.png", 7, 8, 0, 6, {}});
+  const Bytes withClicks = encodeCtabSet(set);
+  EXPECT_EQ(withClicks[10], 2);
+  auto back = decodeCtabSet(withClicks, "t.ctab");
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  ASSERT_EQ(back->tables.size(), 2u);
+  EXPECT_TRUE(back->tables[0].clicks == set.tables[0].clicks);
+  EXPECT_TRUE(back->tables[1].clicks == set.tables[1].clicks);
+  EXPECT_EQ(back->tables[1].clicks[1].classBit, -1);
+  // documentOf carries a table's clicks; the first table is where a 1.0 reader looks.
+  EXPECT_TRUE(documentOf(back.value(), 1).clicks == set.tables[1].clicks);
+  // A click of a class the file does not have is damage, named.
+  TableSet wrong = set;
+  wrong.classes = ClassSet::fromList("orange").value();
+  wrong.tables[0].clicks[0].classBit = 0;
+  Bytes damaged = encodeCtabSet(wrong);
+  const std::string json = "\"class\":\"orange\"";
+  const std::string text(damaged.begin(), damaged.end());
+  const auto at = text.find(json);
+  ASSERT_NE(at, std::string::npos);
+  damaged[at + 9] = 'X';  // "Xrange"
+  restampCrc(damaged);
+  auto refused = decodeCtabSet(damaged, "t.ctab");
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("t.ctab: damaged: click 0 (SMPL): class 'Xrange'"),
+            std::string::npos)
+      << refused.error().message;
+}
+
 }  // namespace
 }  // namespace ctab

@@ -10,6 +10,7 @@
 #include <QProcess>
 #include <QPushButton>
 #include <QRadioButton>
+#include <QSet>
 #include <QStatusBar>
 #include <QUndoStack>
 
@@ -228,13 +229,25 @@ class TestEditorTableOperations : public QObject {
     for (QAction* a : table->actions())
       if (!a->isSeparator()) names << QString(a->text()).remove('&');
     QCOMPARE(names,
-             QStringList({"Classes...", "CDT Mode", "Grow Class", "Shrink Class", "Clear Class",
+             QStringList({"Classes...", "CDT Mode", "Calibrate From Clicks", "Accept Calibration",
+                          "Merge Calibration Into Table", "Learn From Labelled Frames...", "Grow Class", "Shrink Class", "Clear Class",
                           "Clear All", "Copy Classes From...", "Copy Classes From Table",
                           "Compare With...", "Compare With Table", "End Comparison", "Add Table...",
                           "Duplicate Table...", "Rename Table...", "Remove Table", "Next Table",
                           "Previous Table"}));
     for (QAction* a : table->actions())
       if (!a->isSeparator()) QVERIFY(!a->toolTip().isEmpty());
+    // In every menu each mnemonic opens one item: a letter used twice only cycles.
+    for (QAction* m : window_->menuBar()->actions()) {
+      QSet<QChar> mnemonics;
+      for (QAction* a : m->menu()->actions()) {
+        const int amp = a->text().indexOf('&');
+        if (a->isSeparator() || amp < 0) continue;
+        const QChar letter = a->text().at(amp + 1).toLower();
+        QVERIFY2(!mnemonics.contains(letter), qPrintable(m->text() + ": " + a->text()));
+        mnemonics.insert(letter);
+      }
+    }
   }
 };
 

@@ -44,8 +44,8 @@ EditorActions::EditorActions(QWidget* window) : QObject(window), window_(window)
   quit = make(tr("&Quit"), {K::Quit}, {});
   openFrames = make(tr("Open &Frames..."), {K("Ctrl+Shift+O")},
                     tr("Open camera frames: PNG, JPEG, BMP, raw .yuyv / .yuv"));
-  openFolder = make(tr("Open Frame F&older..."), {}, tr("Open every frame of a folder"));
-  nextFrame = make(tr("&Next Frame"), {K(Qt::Key_PageDown)}, {});
+  openFolder = make(tr("Open Frame Fol&der..."), {}, tr("Open every frame of a folder"));
+  nextFrame = make(tr("Ne&xt Frame"), {K(Qt::Key_PageDown)}, {});
   previousFrame = make(tr("&Previous Frame"), {K(Qt::Key_PageUp)}, {});
 
   // The current table's history (each table has its own).
@@ -57,7 +57,7 @@ EditorActions::EditorActions(QWidget* window) : QObject(window), window_(window)
   duplicateTable =
       make(tr("D&uplicate Table..."), {}, tr("A new table with this table's cells, to adapt"));
   renameTable = make(tr("Re&name Table..."), {}, tr("Rename the current table"));
-  removeTable = make(tr("Remo&ve Table"), {}, tr("Remove the current table from the document"));
+  removeTable = make(tr("Rem&ove Table"), {}, tr("Remove the current table from the document"));
   nextTable = make(tr("Ne&xt Table"), {K("Ctrl+Tab"), K(Qt::CTRL | Qt::Key_PageDown)},
                    tr("Show the next table of the document"));
   previousTable = make(tr("Pre&vious Table"), {K("Ctrl+Shift+Tab"), K(Qt::CTRL | Qt::Key_PageUp)},
@@ -71,7 +71,7 @@ EditorActions::EditorActions(QWidget* window) : QObject(window), window_(window)
   clearAll = make(tr("Clear &All"), {}, tr("Make every cell none"));
   copyClasses = make(tr("Copy Classes &From..."), {},
                      tr("Copy classes by name from another table (e.g. another camera's)"));
-  compare = make(tr("Com&pare With..."), {},
+  compare = make(tr("Compare &With..."), {},
                  tr("Show the cells and pixels another table classifies differently"));
   endCompare = make(tr("&End Comparison"), {}, tr("Hide the comparison"));
   endCompare->setEnabled(false);
@@ -81,6 +81,21 @@ EditorActions::EditorActions(QWidget* window) : QObject(window), window_(window)
                  tr("Edit the table as a Colour Detection Table: one rectangle per class and Y "
                     "level"));
   cdtMode->setCheckable(true);
+  calibrateMode = make(tr("Calibrate From Clic&ks"), {K("C")},
+                       tr("Click the objects of each class on the frames: the table follows from "
+                          "the clicks (Shift+click: a colour to stay none; right-click removes one)"));
+  calibrateMode->setCheckable(true);
+  calibrateMode->setIconText(tr("Calibrate"));
+  acceptCalibration = make(tr("Acce&pt Calibration"), {K("Ctrl+Return")},
+                           tr("Make the clicks' table the table (one undo step)"));
+  acceptCalibration->setIconText(tr("Accept"));
+  mergeCalibration =
+      make(tr("&Merge Calibration Into Table"), {},
+           tr("Accept keeps the table's cells where the clicks leave cells empty"));
+  mergeCalibration->setCheckable(true);
+  learnFromFrames = make(tr("Lea&rn From Labelled Frames..."), {},
+                         tr("A table learned from the open frames' ground truth, scored before you "
+                            "take it"));
 
   modes = new QActionGroup(this);
   auto mode = [&](const QString& text, const QString& key, const QString& tip, ctab::PaintOp op) {

@@ -38,6 +38,8 @@ class EditorActions : public QObject {
   QAction *addTable, *duplicateTable, *renameTable, *removeTable, *nextTable, *previousTable;
   QAction *growClass, *shrinkClass, *clearClass, *clearAll, *copyClasses, *compare, *endCompare;
   QAction *editClasses, *cdtMode;
+  // Calibrate: a first table from clicks, and a table learned from labelled frames
+  QAction *calibrateMode, *acceptCalibration, *mergeCalibration, *learnFromFrames;
   // Brush
   QAction *modeAdd, *modeReplace, *modeRemove, *modeErase;
   QAction *imageSmaller, *imageLarger, *colourSmaller, *colourLarger;

@@ -35,6 +35,8 @@ FilledMenus buildMenus(QMainWindow* window, const EditorActions& a,
   table->addAction(a.editClasses);
   table->addAction(a.cdtMode);
   table->addSeparator();
+  table->addActions({a.calibrateMode, a.acceptCalibration, a.mergeCalibration, a.learnFromFrames});
+  table->addSeparator();
   table->addActions({a.growClass, a.shrinkClass, a.clearClass});
   table->addSeparator();
   table->addAction(a.clearAll);
@@ -46,7 +48,7 @@ FilledMenus buildMenus(QMainWindow* window, const EditorActions& a,
   filled.copyFromTable->menuAction()->setToolTip(
       QObject::tr("Copy classes by name from another table of this document"));
   table->addAction(a.compare);
-  filled.compareWithTable = table->addMenu(QObject::tr("Compare With Tab&le"));
+  filled.compareWithTable = table->addMenu(QObject::tr("Compare Wit&h Table"));
   filled.compareWithTable->setObjectName("compareWithTableMenu");
   table->addAction(a.endCompare);
   table->addSeparator();
@@ -65,7 +67,7 @@ FilledMenus buildMenus(QMainWindow* window, const EditorActions& a,
   view->addActions({a.viewBlobs, a.viewSplit});
   view->addSeparator();
   view->addActions({a.fit, a.actualSize, a.zoomIn, a.zoomOut});
-  QMenu* panelMenu = view->addMenu(QObject::tr("&Panels"));
+  QMenu* panelMenu = view->addMenu(QObject::tr("Pa&nels"));
   for (QDockWidget* dock : panels)
     panelMenu->addAction(dock->toggleViewAction());
   bar->addMenu(QObject::tr("&Help"))->addAction(a.help);
@@ -98,6 +100,8 @@ void buildToolBars(QMainWindow* window, const EditorActions& a, BrushControls* b
   QToolBar* brushBar = window->addToolBar(QObject::tr("Brush"));
   brushBar->setObjectName("brushToolBar");
   brushBar->addActions(a.modes->actions());
+  brushBar->addAction(a.calibrateMode);
+  brushBar->addAction(a.acceptCalibration);
   brushBar->addSeparator();
   brushControls->addTo(brushBar);
 

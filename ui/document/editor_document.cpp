@@ -26,6 +26,7 @@ void EditorDocument::resetSet(ctab::TableSet set, const QString& path) {
     ctab::TableDocument doc = ctab::documentOf(set, i);
     t.cells = std::move(doc.table);
     t.metadata = std::move(doc.metadata);
+    t.clicks = std::move(doc.clicks);
     tables.push_back(std::move(t));
   }
   // The old stacks go, and their commands with them; a stack being destroyed still
@@ -37,8 +38,10 @@ void EditorDocument::resetSet(ctab::TableSet set, const QString& path) {
   doc_.classes = std::move(set.classes);
   doc_.table = std::move(tables_[0].cells);
   doc_.metadata = std::move(tables_[0].metadata);
+  doc_.clicks = std::move(tables_[0].clicks);
   setMetadata_ = std::move(set.metadata);
   cdt_.reset();
+  preview_.reset();
   path_ = path;
   structureChanged_ = false;
   modified_ = false;
@@ -49,6 +52,7 @@ void EditorDocument::resetSet(ctab::TableSet set, const QString& path) {
   emit classesChanged();
   emit tableChanged();
   emit metadataChanged();
+  emit clicksChanged();
   emit pathChanged();
   emit modifiedChanged(false);
   emit undoStateChanged();
@@ -459,6 +463,45 @@ void EditorDocument::recover(ctab::TableSet set, const QString& path) {
   // Recovered work is unsaved work: the document stays modified until the next save.
   structureChanged_ = true;
   updateModified();
+}
+
+void EditorDocument::addClick(ctab::CalibrationClick click) {
+  std::vector<ctab::CalibrationClick> after = doc_.clicks;
+  const bool none = click.classBit < 0;
+  const QString what = none ? tr("none") : className(click.classBit);
+  after.push_back(std::move(click));
+  push(new ClicksCommand(this, table_().id, doc_.clicks, std::move(after), tr("Click %1").arg(what)));
+}
+
+void EditorDocument::removeClick(std::size_t index) {
+  if (index >= doc_.clicks.size()) return;
+  std::vector<ctab::CalibrationClick> after = doc_.clicks;
+  after.erase(after.begin() + static_cast<std::ptrdiff_t>(index));
+  push(new ClicksCommand(this, table_().id, doc_.clicks, std::move(after), tr("Remove a click")));
+}
+
+void EditorDocument::setClicksFromCommand(int tableId,
+                                          const std::vector<ctab::CalibrationClick>& clicks) {
+  if (tableId != table_().id) {
+    if (Table* t = tableWithId(tableId)) t->clicks = clicks;
+    return;
+  }
+  doc_.clicks = clicks;
+  emit clicksChanged();
+}
+
+void EditorDocument::setCalibrationPreview(std::optional<ctab::ColorTable> preview) {
+  if (!preview && !preview_) return;
+  preview_ = std::move(preview);
+  emit cellsChanged(0);
+  emit tableChanged();
+}
+
+int EditorDocument::replaceCells(const ctab::ColorTable& cells, const QString& text) {
+  ctab::ChangeList changes = ctab::diff(doc_.table, cells);
+  const int n = static_cast<int>(changes.size());
+  pushEdit(std::move(changes), text, 0);
+  return n;
 }
 
 void EditorDocument::setMetadataFromCommand(int tableId, const ctab::Metadata& metadata) {

@@ -34,9 +34,12 @@ class EditorDocument : public QObject {
   explicit EditorDocument(QObject* parent = nullptr);
   ~EditorDocument() override;
 
-  /// The current table as a document (the classes, its cells, its metadata).
+  /// The current table as a document (the classes, its cells, its metadata, its clicks).
   const ctab::TableDocument& content() const { return doc_; }
-  const ctab::ColorTable& table() const { return doc_.table; }
+  /// The cells the views show: the current table's, or while a calibration is shown
+  /// (setCalibrationPreview) the table it would make; edits and saves go to the
+  /// current table's own cells (content().table).
+  const ctab::ColorTable& table() const { return preview_ ? *preview_ : doc_.table; }
   const ctab::ClassSet& classes() const { return doc_.classes; }
   const ctab::Metadata& metadata() const { return doc_.metadata; }
   /// Empty for a document never saved.
@@ -124,6 +127,18 @@ class EditorDocument : public QObject {
                   ctab::ClassBits classes);
   void setMetadata(const ctab::Metadata& metadata);
 
+  // The calibrate mode's clicks on the current table's frames (part of the document,
+  // saved with it): adding and removing one is an undoable step.
+  const std::vector<ctab::CalibrationClick>& clicks() const { return doc_.clicks; }
+  void addClick(ctab::CalibrationClick click);
+  void removeClick(std::size_t index);
+  /// Shows `preview` instead of the table's cells (nullopt: the cells again); no step.
+  void setCalibrationPreview(std::optional<ctab::ColorTable> preview);
+  bool hasCalibrationPreview() const { return preview_.has_value(); }
+  /// The current table's cells become `cells`, one undoable step named `text` (a
+  /// calibration accepted, a table learned); returns how many cells changed.
+  int replaceCells(const ctab::ColorTable& cells, const QString& text);
+
   // Whole-table operations, each one undoable command; they return how many cells
   // changed (0: nothing to do, no command). In CDT mode clearing removes rectangles;
   // growing, shrinking and copying work on free cells only and do nothing.
@@ -174,6 +189,7 @@ class EditorDocument : public QObject {
   // tableId() gives it).
   void applyFromCommand(int tableId, const DocumentStep& step, bool forward);
   void setMetadataFromCommand(int tableId, const ctab::Metadata& metadata);
+  void setClicksFromCommand(int tableId, const std::vector<ctab::CalibrationClick>& clicks);
 
  signals:
   void tableChanged();
@@ -184,6 +200,8 @@ class EditorDocument : public QObject {
   void classesRemapped(const ctab::ClassMapping& mapping);
   void cdtModeChanged(bool cdtMode);
   void metadataChanged();
+  /// The current table's clicks changed (or another table with its own is current).
+  void clicksChanged();
   /// A new, opened or saved-as document: path, history and everything else new.
   void documentReset();
   /// Tables added, renamed or removed.
@@ -203,6 +221,7 @@ class EditorDocument : public QObject {
     // the others'.
     ctab::ColorTable cells;
     ctab::Metadata metadata;
+    std::vector<ctab::CalibrationClick> clicks;
     std::optional<ctab::ColorDetectionTable> cdt;
     std::unique_ptr<QUndoStack> undo;
   };
@@ -224,6 +243,7 @@ class EditorDocument : public QObject {
   QString className(int bit) const;
   ctab::TableDocument doc_;
   std::optional<ctab::ColorDetectionTable> cdt_;
+  std::optional<ctab::ColorTable> preview_;
   QString path_;
   /// The set's own metadata (what its tables share); each table's overlays it.
   ctab::Metadata setMetadata_;

@@ -70,12 +70,14 @@ void EditorDocument::setCurrentTable(int index) {
   Table& from = table_();
   from.cells = std::move(doc_.table);
   from.metadata = std::move(doc_.metadata);
+  from.clicks = std::move(doc_.clicks);
   from.cdt = std::move(cdt_);
   const bool wasCdt = from.cdt.has_value();
   current_ = index;
   Table& to = table_();
   doc_.table = std::move(to.cells);
   doc_.metadata = std::move(to.metadata);
+  doc_.clicks = std::move(to.clicks);
   cdt_ = std::move(to.cdt);
   to.cdt.reset();
   emit currentTableChanged(index);
@@ -83,13 +85,14 @@ void EditorDocument::setCurrentTable(int index) {
   emit cellsChanged(0);
   emit tableChanged();
   emit metadataChanged();
+  emit clicksChanged();
   emit undoStateChanged();
 }
 
 ctab::TableDocument EditorDocument::tableContent(int index) const {
   if (index == current_) return doc_;
   const Table& t = tables_.at(static_cast<std::size_t>(index));
-  return ctab::TableDocument{doc_.classes, t.cells, t.metadata};
+  return ctab::TableDocument{doc_.classes, t.cells, t.metadata, t.clicks};
 }
 
 ctab::TableSet EditorDocument::contentSet() const {
@@ -106,7 +109,8 @@ ctab::TableSet EditorDocument::contentSet() const {
       if (shared == set.metadata.end() || shared->second != value) own[key] = value;
     }
     set.tables.push_back(ctab::NamedTable{tables_[static_cast<std::size_t>(i)].name,
-                                          std::move(doc.table), std::move(own)});
+                                          std::move(doc.table), std::move(own),
+                                          std::move(doc.clicks)});
   }
   return set;
 }

@@ -68,4 +68,19 @@ void MetadataCommand::undo() {
   document_->setMetadataFromCommand(tableId_, before_);
 }
 
+ClicksCommand::ClicksCommand(EditorDocument* document, int tableId,
+                             std::vector<ctab::CalibrationClick> before,
+                             std::vector<ctab::CalibrationClick> after, const QString& text)
+    : document_(document), tableId_(tableId), before_(std::move(before)), after_(std::move(after)) {
+  setText(text);
+}
+
+void ClicksCommand::redo() {
+  document_->setClicksFromCommand(tableId_, after_);
+}
+
+void ClicksCommand::undo() {
+  document_->setClicksFromCommand(tableId_, before_);
+}
+
 }  // namespace studio

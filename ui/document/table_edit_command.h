@@ -80,6 +80,20 @@ class MetadataCommand : public QUndoCommand {
   ctab::Metadata before_, after_;
 };
 
+/// The calibrate mode's clicks of one table before and after adding or removing one.
+class ClicksCommand : public QUndoCommand {
+ public:
+  ClicksCommand(EditorDocument* document, int tableId, std::vector<ctab::CalibrationClick> before,
+                std::vector<ctab::CalibrationClick> after, const QString& text);
+  void redo() override;
+  void undo() override;
+
+ private:
+  EditorDocument* document_;
+  int tableId_;
+  std::vector<ctab::CalibrationClick> before_, after_;
+};
+
 /// Joins two sorted change lists of successive edits into the one edit they make
 /// together: each cell's first `before` and last `after`; cells back where they
 /// started drop out.

@@ -34,20 +34,47 @@ void ClassPalette::setClasses(const ctab::ClassSet& classes) {
     button->setObjectName(QString("classButton%1").arg(bit + 1));
     button->setCheckable(true);
     button->setIcon(QPixmap::fromImage(classSwatch(ctab::ClassBits(1u << bit), classes, 16)));
-    button->setText(QString("%1 %2").arg(bit + 1).arg(QString::fromStdString(classes.at(bit).name)));
-    button->setToolTip(tr("Paint %1 (%2). Ctrl+click adds it to an ambiguous set, e.g. red|orange.")
-                           .arg(QString::fromStdString(classes.at(bit).name))
-                           .arg(bit + 1));
     connect(button, &QToolButton::clicked, this, [this, bit] {
       choose(bit, QApplication::keyboardModifiers() & Qt::ControlModifier);
     });
     buttonsLayout_->addWidget(button);
     buttons_.push_back(button);
   }
+  labelButtons();
   // Keep the brush's classes within the set (a removed class cannot be painted).
   const ctab::ClassBits valid = static_cast<ctab::ClassBits>(brush_->classes() & classes.validBits());
   brush_->setClasses(valid ? valid : ctab::ClassBits{1});
   sync();
+}
+
+void ClassPalette::setTeachQualities(const std::vector<ctab::TeachQuality>& qualities) {
+  qualities_ = qualities;
+  labelButtons();
+}
+
+void ClassPalette::labelButtons() {
+  for (int bit = 0; bit < static_cast<int>(buttons_.size()) && bit < classes_.size(); ++bit) {
+    const QString name = QString::fromStdString(classes_.at(bit).name);
+    QString text = QString("%1 %2").arg(bit + 1).arg(name);
+    QString tip = tr("Paint %1 (%2). Ctrl+click adds it to an ambiguous set, e.g. red|orange.")
+                      .arg(name)
+                      .arg(bit + 1);
+    for (const ctab::TeachQuality& q : qualities_) {
+      if (q.classBit != bit) continue;
+      // Pixy's teach quality: how much of what was clicked as this class is it alone.
+      text += QString("  %1%").arg(q.quality);
+      tip += "\n" + tr("Teach quality %1: %2 of its %3 clicked pixels are in cells of %4 alone")
+                        .arg(q.quality)
+                        .arg(QString::number(q.quality) + "%")
+                        .arg(q.samples)
+                        .arg(name);
+      if (q.collidesWith >= 0 && q.collidesWith < classes_.size())
+        tip += tr("; the rest share cells with %1: click more of both, or where they differ")
+                   .arg(QString::fromStdString(classes_.at(q.collidesWith).name));
+    }
+    buttons_[static_cast<std::size_t>(bit)]->setText(text);
+    buttons_[static_cast<std::size_t>(bit)]->setToolTip(tip);
+  }
 }
 
 void ClassPalette::choose(int bit, bool addToSet) {

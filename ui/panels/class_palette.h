@@ -6,6 +6,7 @@
 #include <QWidget>
 #include <vector>
 
+#include "ctab/autocalibration.h"
 #include "ctab/class_set.h"
 
 class QLabel;
@@ -25,6 +26,9 @@ class ClassPalette : public QWidget {
   /// Selects class `bit` alone, or toggles it in the set when `addToSet`.
   void choose(int bit, bool addToSet);
   QToolButton* button(int bit) const;
+  /// In the calibrate mode, each class's teach quality beside its name, and in its
+  /// tooltip what it collides with; empty: none shown.
+  void setTeachQualities(const std::vector<ctab::TeachQuality>& qualities);
 
  private:
   void sync();
@@ -32,6 +36,8 @@ class ClassPalette : public QWidget {
   ctab::ClassSet classes_;
   QHBoxLayout* buttonsLayout_;
   std::vector<QToolButton*> buttons_;
+  std::vector<ctab::TeachQuality> qualities_;
+  void labelButtons();
   QLabel* current_;
 };
 

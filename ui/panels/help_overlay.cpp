@@ -19,6 +19,8 @@ const char* const kMouseBindings[][2] = {
     {"Wheel", "Zoom about the cursor (image); change the Y level (slice)"},
     {"Middle drag, Space+Drag", "Pan the image"},
     {"Drop files", "Open frames or a table"},
+    {"C, then click", "Calibrate: the clicked object's colours teach the brush's class"},
+    {"Shift+Click (calibrating)", "A colour to stay none; right-click removes a click"},
 };
 constexpr int kColumnWidth = 430;  // one binding's key and description, at a glance
 constexpr int kMargin = 40;

@@ -24,6 +24,8 @@ class CanvasTool {
   virtual void press(const CanvasEvent& e) = 0;
   virtual void move(const CanvasEvent& e) = 0;
   virtual void release(const CanvasEvent& e) = 0;
+  /// A right-button press (e.g. to remove a marker).
+  virtual void rightPress(const CanvasEvent&) {}
   /// The cursor moved with no button down (e.g. to show what a press would take).
   virtual void hover(const CanvasEvent&) {}
   /// The cursor left the view.

@@ -173,6 +173,9 @@ void ImageCanvas::mousePressEvent(QMouseEvent* event) {
   if (event->button() == Qt::LeftButton && tool_ && !image_.isNull()) {
     toolActive_ = true;
     tool_->press({transform_->toImage(event->localPos()), event->modifiers()});
+  } else if (event->button() == Qt::RightButton && tool_ && !image_.isNull()) {
+    tool_->rightPress({transform_->toImage(event->localPos()), event->modifiers(),
+                       1.0 / std::max(1e-9, transform_->scale())});
   }
 }
 

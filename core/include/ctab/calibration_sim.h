@@ -15,7 +15,9 @@
 
 #include "ctab/autocalibration.h"
 #include "ctab/color_table.h"
+#include "ctab/evaluation.h"
 #include "ctab/image.h"
+#include "ctab/table_learning.h"
 #include "ctab/segmentation.h"
 
 namespace ctab {
@@ -69,6 +71,11 @@ struct Score {
 };
 Score scoreTable(const ColorTable& table, SegmentationMode mode,
                  const std::vector<LabelledView>& frames);
+/// @brief The same with every class's scores (ctab eval's Evaluation).
+Evaluation evaluateTable(const ColorTable& table, SegmentationMode mode,
+                         const std::vector<LabelledView>& frames);
+/// @brief ctab learn's table from the frames' truth (its default options unless given).
+ColorTable learnTable(const std::vector<LabelledView>& frames, const LearnOptions& options = {});
 
 /// @brief Where the simulated user strokes next: the innermost pixel of the largest
 /// 4-connected region of pixels of one true class that the prediction gets wrong (a

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "ctab/brush_sampling.h"
 #include "ctab/class_set.h"
 #include "ctab/image_io.h"
+#include "ctab/table_document.h"
 
 namespace ctab {
 
@@ -40,5 +42,17 @@ Result<std::vector<ColourSample>> samplesFromClicks(const std::vector<ClickSampl
 /// @brief One colour sample of class `classBit` per pixel of the mask.
 std::vector<ColourSample> colourSamplesOf(const ImageView& image, const PixelMask& pixels,
                                           int classBit);
+
+/// @brief Every colour of every click as a sample of the click's class (none included).
+std::vector<ColourSample> samplesOfClicks(const std::vector<CalibrationClick>& clicks);
+
+/// @brief The click on `frame` nearest to (x, y) within `reach` pixels, if any.
+std::optional<std::size_t> nearestClick(const std::vector<CalibrationClick>& clicks,
+                                        const std::string& frame, double x, double y,
+                                        double reach);
+
+/// @brief A calibration merged into a table: the calibrated cells, and the table's own
+/// where the calibration leaves a cell empty.
+ColorTable mergeCalibration(const ColorTable& calibrated, const ColorTable& table);
 
 }  // namespace ctab

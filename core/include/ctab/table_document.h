@@ -15,10 +15,24 @@ namespace ctab {
 /// author, notes, created (ISO 8601 UTC, set on first save).
 using Metadata = std::map<std::string, std::string>;
 
+/// @brief A click of the editor's calibrate mode (a first table from clicks): the frame
+/// it was made on (its path as opened) and where, the dab's radius, the class taught
+/// (-1: none, a colour to stay unclassified), and the colours of the pixels it took,
+/// so that the table can be built again without the frame.
+struct CalibrationClick {
+  std::string frame;
+  double x = 0, y = 0, radius = 3;
+  int classBit = 0;
+  std::vector<Ycbcr> colours;
+  bool operator==(const CalibrationClick& o) const;
+};
+
 struct TableDocument {
   ClassSet classes = ClassSet::defaults();
   ColorTable table;
   Metadata metadata;
+  /// The calibrate mode's clicks on this table's frames (a calibration goes on later).
+  std::vector<CalibrationClick> clicks = {};
 };
 
 /// @brief One table of a set: e.g. a robot's top or bottom camera, or a venue.
@@ -26,6 +40,7 @@ struct NamedTable {
   std::string name;  ///< 1..32 of A-Za-z0-9_- , unique in its set
   ColorTable table;
   Metadata metadata;  ///< its own, beside the set's
+  std::vector<CalibrationClick> clicks = {};
 };
 
 /// @brief What a .ctab holds: tables sharing one class set and the set's metadata.

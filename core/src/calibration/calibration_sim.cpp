@@ -46,8 +46,8 @@ std::optional<CalibrationStrategy> strategyNamed(const std::string& name) {
 namespace {
 
 // The frames' resolved classes under a table and a mode, and their scores.
-Score segmentAll(const ColorTable& table, SegmentationMode mode,
-                 const std::vector<LabelledView>& frames, std::vector<ClassImage>* predicted) {
+Evaluation evaluateAll(const ColorTable& table, SegmentationMode mode,
+                       const std::vector<LabelledView>& frames, std::vector<ClassImage>* predicted) {
   SegmenterOptions options;
   options.mode = mode;
   Segmenter segmenter(options);
@@ -61,7 +61,13 @@ Score segmentAll(const ColorTable& table, SegmentationMode mode,
     evaluation.add(image, frames[i].truth, seg.blobs, -1);
     if (predicted) (*predicted)[i] = image;
   }
-  return {evaluation.meanIou(), evaluation.accuracy()};
+  return evaluation;
+}
+
+Score segmentAll(const ColorTable& table, SegmentationMode mode,
+                 const std::vector<LabelledView>& frames, std::vector<ClassImage>* predicted) {
+  const Evaluation e = evaluateAll(table, mode, frames, predicted);
+  return {e.meanIou(), e.accuracy()};
 }
 
 }  // namespace
@@ -69,6 +75,17 @@ Score segmentAll(const ColorTable& table, SegmentationMode mode,
 Score scoreTable(const ColorTable& table, SegmentationMode mode,
                  const std::vector<LabelledView>& frames) {
   return segmentAll(table, mode, frames, nullptr);
+}
+
+Evaluation evaluateTable(const ColorTable& table, SegmentationMode mode,
+                         const std::vector<LabelledView>& frames) {
+  return evaluateAll(table, mode, frames, nullptr);
+}
+
+ColorTable learnTable(const std::vector<LabelledView>& frames, const LearnOptions& options) {
+  ColourStatistics statistics;
+  for (const LabelledView& f : frames) (void)statistics.add(f.frame, f.truth);
+  return statistics.learn(options);
 }
 
 std::optional<NextStroke> largestWrongRegion(
@@ -189,9 +206,7 @@ SimRun simulateCalibration(CalibrationStrategy strategy, const std::vector<Label
 }
 
 LearnedBest learnedBestMeanIou(const std::vector<LabelledView>& frames) {
-  ColourStatistics statistics;
-  for (const LabelledView& f : frames) (void)statistics.add(f.frame, f.truth);
-  const ColorTable learned = statistics.learn(LearnOptions{});
+  const ColorTable learned = learnTable(frames);
   LearnedBest best;
   for (SegmentationMode mode :
        {SegmentationMode::Ambiguous, SegmentationMode::Plain, SegmentationMode::ModeFilter}) {

@@ -1,5 +1,6 @@
 #include "ctab/formats/ctab_format.h"
 
+#include <algorithm>
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <zlib.h>
@@ -149,15 +150,90 @@ void writeNameAndMetadata(ByteWriter& w, const NamedTable& t) {
 
 }  // namespace
 
+namespace {
+
+// SMPL: a JSON list of the clicks, each with the index of its table, its frame, place,
+// radius, class (by name; "none") and its pixels' colours as [Y, Cb, Cr] triples.
+nlohmann::json clicksToJson(const TableSet& set) {
+  nlohmann::json list = nlohmann::json::array();
+  for (std::size_t t = 0; t < set.tables.size(); ++t)
+    for (const CalibrationClick& c : set.tables[t].clicks) {
+      nlohmann::json colours = nlohmann::json::array();
+      for (const Ycbcr& p : c.colours) colours.push_back({p.y, p.cb, p.cr});
+      list.push_back({{"table", t},
+                      {"frame", c.frame},
+                      {"x", c.x},
+                      {"y", c.y},
+                      {"radius", c.radius},
+                      {"class", c.classBit < 0 ? std::string("none") : set.classes.at(c.classBit).name},
+                      {"colours", colours}});
+    }
+  return list;
+}
+
+// Reads SMPL into the set's tables; every field is checked, as the rest of the file.
+Status readClicks(ByteReader& body, const std::string& path, TableSet& set) {
+  nlohmann::json list;
+  try {
+    list = nlohmann::json::parse(std::string(reinterpret_cast<const char*>(body.here()), body.remaining()));
+  } catch (const nlohmann::json::exception&) {
+    return fileError(path, "damaged: the clicks (SMPL) are not JSON");
+  }
+  auto bad = [&](std::size_t i, const std::string& what) {
+    return fileError(path, "damaged: click " + std::to_string(i) + " (SMPL): " + what);
+  };
+  if (!list.is_array()) return fileError(path, "damaged: the clicks (SMPL) are not a list");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const nlohmann::json& j = list[i];
+    if (!j.is_object() || !j.contains("table") || !j["table"].is_number_unsigned() ||
+        j["table"].get<std::size_t>() >= set.tables.size())
+      return bad(i, "no table of the file");
+    CalibrationClick c;
+    if (!j.contains("frame") || !j["frame"].is_string()) return bad(i, "no frame");
+    c.frame = j["frame"].get<std::string>();
+    for (const char* key : {"x", "y", "radius"})
+      if (!j.contains(key) || !j[key].is_number()) return bad(i, std::string("no ") + key);
+    c.x = j["x"].get<double>();
+    c.y = j["y"].get<double>();
+    c.radius = j["radius"].get<double>();
+    if (!j.contains("class") || !j["class"].is_string()) return bad(i, "no class");
+    const std::string name = j["class"].get<std::string>();
+    if (name == "none") {
+      c.classBit = -1;
+    } else if (auto bit = set.classes.indexOf(name)) {
+      c.classBit = *bit;
+    } else {
+      return bad(i, "class '" + name + "' is not one of the file's");
+    }
+    if (!j.contains("colours") || !j["colours"].is_array()) return bad(i, "no colours");
+    for (const nlohmann::json& p : j["colours"]) {
+      if (!p.is_array() || p.size() != 3) return bad(i, "a colour is not three numbers");
+      std::uint8_t v[3];
+      for (int k = 0; k < 3; ++k) {
+        if (!p[std::size_t(k)].is_number_unsigned() || p[std::size_t(k)].get<unsigned>() > 255)
+          return bad(i, "a colour value is not 0-255");
+        v[k] = std::uint8_t(p[std::size_t(k)].get<unsigned>());
+      }
+      c.colours.push_back({v[0], v[1], v[2]});
+    }
+    set.tables[j["table"].get<std::size_t>()].clicks.push_back(std::move(c));
+  }
+  return {};
+}
+
+}  // namespace
+
 Bytes encodeCtabSet(const TableSet& set) {
   const bool named =
       set.tables.size() > 1 ||
       (!set.tables.empty() && (!set.tables[0].name.empty() || !set.tables[0].metadata.empty()));
+  const bool clicked = std::any_of(set.tables.begin(), set.tables.end(),
+                                   [](const NamedTable& t) { return !t.clicks.empty(); });
   ByteWriter w;
   w.raw(kMagic, sizeof kMagic);
   w.u16(kCtabMajorVersion);
-  // A file of one unnamed table is exactly version 1.0.
-  w.u16(named ? kCtabMinorVersion : 0);
+  // A file of one unnamed table is exactly version 1.0; the minor says what is added.
+  w.u16(clicked ? 2 : named ? 1 : 0);
   const std::size_t fileSizeAt = w.size();
   w.u32(0);
 
@@ -193,6 +269,12 @@ Bytes encodeCtabSet(const TableSet& set) {
       writeCells(w, set.tables[i].table);
       endSection(w, lengthAt);
     }
+  }
+
+  if (clicked) {
+    beginSection(w, "SMPL", lengthAt);
+    w.raw(clicksToJson(set).dump());
+    endSection(w, lengthAt);
   }
 
   beginSection(w, "END ", lengthAt);
@@ -249,6 +331,7 @@ Result<TableSet> decodeCtabSet(const Bytes& bytes, const std::string& path) {
   std::optional<ColorTable> table;
   std::optional<NamedTable> firstName;  // TNAM: the first table's name and metadata
   std::vector<NamedTable> more;         // TABL: the further tables
+  std::optional<ByteReader> clicks;     // SMPL: read once the tables are known
   bool ended = false;
   while (!ended) {
     if (!r.has(8)) return fileError(path, "damaged: section table ends without an END section");
@@ -281,6 +364,8 @@ Result<TableSet> decodeCtabSet(const Bytes& bytes, const std::string& path) {
         named->table = std::move(cells.value());
         more.push_back(std::move(named.value()));
       }
+    } else if (sectionTag == tag("SMPL")) {
+      clicks = body;
     } else if (sectionTag == tag("END ")) {
       ended = true;
     }
@@ -303,6 +388,8 @@ Result<TableSet> decodeCtabSet(const Bytes& bytes, const std::string& path) {
   }
   if (set.tables.size() > 1 && set.tables[0].name.empty())
     return fileError(path, "damaged: the first of several tables has no name");
+  if (clicks)
+    if (Status read = readClicks(*clicks, path, set); !read) return read.error();
   for (const NamedTable& t : set.tables)
     if (const ClassBits unknown = unknownBits({set.classes, t.table, {}}))
       return fileError(path, "cells" + (t.name.empty() ? std::string() : " of table " + t.name) +

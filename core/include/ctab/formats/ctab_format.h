@@ -11,8 +11,9 @@ namespace ctab {
 
 constexpr std::uint16_t kCtabMajorVersion = 1;  ///< readers reject a newer major version
 /// Newer minors only add sections. 1: named tables (TNAM, TABL), written only when a
-/// file holds more than one table or names its table.
-constexpr std::uint16_t kCtabMinorVersion = 1;
+/// file holds more than one table or names its table. 2: the calibrate mode's clicks
+/// (SMPL), written only when a table has some.
+constexpr std::uint16_t kCtabMinorVersion = 2;
 
 /// @brief The bytes of a .ctab file (zlib-compressed cells, CRC-32 at the end).
 Bytes encodeCtab(const TableDocument& doc);

@@ -1,0 +1,218 @@
+// The calibrate mode and learning from labelled frames (issue 22), driven as a user
+// drives them: clicks become samples and markers, the table follows live from the
+// core, a marker is removed, Accept is one undo step that gives the table back
+// exactly, leaving the mode changes nothing, the clicks are saved and reopened.
+#include <QAction>
+#include <QDialogButtonBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QTableWidget>
+#include <QToolButton>
+#include <QUndoStack>
+
+#include "ctab/autocalibration.h"
+#include "ctab/calibration_sim.h"
+#include "ctab/click_samples.h"
+#include "ctab/image_io.h"
+#include "ctab/table_io.h"
+
+#include "document/editor_document.h"
+#include "flows/calibration_flow.h"
+#include "panels/class_palette.h"
+#include "panels/samples_panel.h"
+#include "studio_test_support.h"
+#include "tools/brush_state.h"
+
+using namespace studio;
+using namespace studio::test;
+
+class TestEditorCalibrate : public QObject {
+  Q_OBJECT
+ private:
+  QTemporaryDir dir_;
+  std::unique_ptr<MainWindow> window_;
+  ImageCanvas* canvas() const { return window_->imageArea()->primary(); }
+  EditorDocument* doc() const { return window_->document(); }
+  void key(Qt::Key k, Qt::KeyboardModifiers m = Qt::NoModifier) {
+    QTest::keyClick(window_.get(), k, m);
+  }
+  void clickAt(int x, int y, Qt::KeyboardModifiers m = Qt::NoModifier,
+               Qt::MouseButton b = Qt::LeftButton) {
+    QTest::mouseClick(canvas(), b, m, viewPoint(canvas(), x, y));
+    settle(*window_);
+  }
+  std::vector<ctab::ColourSample> samples() const { return ctab::samplesOfClicks(doc()->clicks()); }
+
+ private slots:
+  void init() {
+    isolateSettings();
+    QSettings().clear();
+    window_ = showMainWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    QVERIFY(window_->openTable(sourcePath("resources/default.ctab")));
+    window_->openFrames({sourcePath("sample_images/scene_001.png")});
+    settle(*window_);
+    canvas()->setFocus();
+  }
+  void cleanup() {
+    doc()->reset();
+    window_.reset();
+  }
+
+  void clicksTeachTheTableLiveAndAcceptIsOneUndo() {
+    const ctab::ColorTable before = doc()->content().table;
+    key(Qt::Key_C);
+    QVERIFY(window_->calibration()->active());
+    key(Qt::Key_1);  // orange: the ball
+    clickAt(66, 139);
+    QCOMPARE(doc()->clicks().size(), std::size_t(1));
+    QCOMPARE(doc()->clicks()[0].classBit, 0);
+    QVERIFY(!doc()->clicks()[0].colours.empty());
+    key(Qt::Key_6);  // green: the field
+    clickAt(100, 200);
+    clickAt(250, 215, Qt::ShiftModifier);  // the field as none, then removed again
+    QCOMPARE(doc()->clicks().back().classBit, ctab::kNoClass);
+    clickAt(250, 215, Qt::NoModifier, Qt::RightButton);
+    QCOMPARE(doc()->clicks().size(), std::size_t(2));
+    // The views show what the core builds from the clicks; the table's own cells wait.
+    const ctab::ColorTable expected = ctab::autocalibrate(samples(), ctab::AutocalOptions{});
+    QVERIFY(doc()->table() == expected);
+    QVERIFY(doc()->content().table == before);
+    const ctab::ClassBits atBall = window_->preview()->resolvedClasses().at(66, 139);
+    QCOMPARE(atBall, ctab::ClassBits(1));
+    // The palette gives each taught class its teach quality.
+    auto* green = window_->findChild<QToolButton*>("classButton6");
+    QVERIFY2(green->text().contains(QRegularExpression("6 green  \\d+%")),
+             qPrintable(green->text()));
+    QVERIFY(green->toolTip().contains("Teach quality"));
+    // Accept: one step; undo gives the table back exactly, redo the calibration.
+    const int steps = doc()->undoStack()->count();
+    key(Qt::Key_Return, Qt::ControlModifier);
+    QVERIFY(!window_->calibration()->active());
+    QVERIFY(doc()->content().table == expected);
+    QCOMPARE(doc()->undoStack()->count(), steps + 1);
+    key(Qt::Key_Z, Qt::ControlModifier);
+    QVERIFY(doc()->content().table == before);
+    QVERIFY(doc()->table() == before);
+    QCOMPARE(doc()->clicks().size(), std::size_t(2));  // the clicks stay for tomorrow
+    key(Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    QVERIFY(doc()->table() == expected);
+  }
+
+  void aMergeKeepsTheTablesCellsWhereTheClicksLeaveNone() {
+    const ctab::ColorTable before = doc()->content().table;
+    QAction* merge = nullptr;
+    for (QAction* a : window_->actions())
+      if (QString(a->text()).remove('&') == "Merge Calibration Into Table") merge = a;
+    QVERIFY(merge);
+    merge->setChecked(true);
+    key(Qt::Key_C);
+    key(Qt::Key_4);  // red over the field: the clicked cells change, the rest stay
+    clickAt(100, 200);
+    const ctab::ColorTable expected =
+        ctab::mergeCalibration(ctab::autocalibrate(samples(), ctab::AutocalOptions{}), before);
+    QVERIFY(doc()->table() == expected);
+    QVERIFY(expected != before);
+    key(Qt::Key_Return, Qt::ControlModifier);
+    QVERIFY(doc()->content().table == expected);
+    const ctab::TableStats kept = ctab::computeStats(expected);
+    QVERIFY(kept.none <
+            ctab::computeStats(ctab::autocalibrate(samples(), ctab::AutocalOptions{})).none);
+    key(Qt::Key_Z, Qt::ControlModifier);
+    QVERIFY(doc()->content().table == before);
+    merge->setChecked(false);
+  }
+
+  void leavingTheModeChangesNothing() {
+    const ctab::ColorTable before = doc()->content().table;
+    key(Qt::Key_C);
+    key(Qt::Key_4);
+    clickAt(100, 200);
+    QVERIFY(doc()->table() != before);  // shown while calibrating
+    key(Qt::Key_C);                     // left without accepting
+    QVERIFY(!window_->calibration()->active());
+    QVERIFY(doc()->table() == before);
+    QVERIFY(doc()->content().table == before);
+    // The brush paints again once the mode is left.
+    auto* orange = window_->findChild<QToolButton*>("classButton1");
+    QVERIFY(!orange->text().contains("  "));
+  }
+
+  void theClicksAreSavedAndReopened() {
+    key(Qt::Key_C);
+    key(Qt::Key_1);
+    clickAt(66, 139);
+    key(Qt::Key_6);
+    clickAt(100, 200);
+    const auto clicks = doc()->clicks();
+    const ctab::ColorTable candidate = doc()->table();
+    key(Qt::Key_C);
+    const QString path = dir_.filePath("calibrated.ctab");
+    QVERIFY(doc()->saveAs(path).ok());
+    QVERIFY(window_->openTable(path));
+    QVERIFY(doc()->clicks() == clicks);
+    // A table loaded by ctab carries them too.
+    auto loaded = ctab::loadTable(path.toStdString());
+    QVERIFY(loaded.ok());
+    QVERIFY(loaded->clicks == clicks);
+    key(Qt::Key_C);  // the calibration goes on where it was
+    QVERIFY(doc()->table() == candidate);
+    // The clicks panel lists them and removes one.
+    auto* list = window_->findChild<QListWidget*>("samplesList");
+    QCOMPARE(list->count(), 2);
+    QVERIFY(list->item(0)->text().startsWith("orange"));
+    list->setCurrentRow(0);
+    window_->findChild<QPushButton*>("removeSample")->click();
+    QCOMPARE(doc()->clicks().size(), std::size_t(1));
+    QCOMPARE(doc()->clicks()[0].classBit, 5);
+    key(Qt::Key_C);
+  }
+
+  void aTableLearnedFromLabelledFramesIsShownScoredThenTaken() {
+    window_->openFrames({sourcePath("sample_images/scene_002.png")});
+    settle(*window_);
+    const ctab::ColorTable before = doc()->content().table;
+    QString report, meanRow;
+    answerNextDialog([&](QWidget* dialog) {
+      QCOMPARE(dialog->objectName(), QString("learnDialog"));
+      dialog->findChild<QLineEdit*>("truthFolder")->setText(sourcePath("sample_images/truth"));
+      dialog->findChild<QPushButton*>("learnButton")->click();
+      report = dialog->findChild<QLabel*>("learnReport")->text();
+      auto* scores = dialog->findChild<QTableWidget*>("learnScores");
+      meanRow = scores->item(scores->rowCount() - 1, 0)->text();
+      dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+    });
+    for (QAction* a : window_->actions())
+      if (QString(a->text()).remove('&') == "Learn From Labelled Frames...") a->trigger();
+    QVERIFY2(report.contains("Learned from 2 frame"), qPrintable(report));
+    // The core's learned table from the same frames, and its score as shown.
+    std::vector<ctab::LoadedImage> images;
+    std::vector<ctab::LabelledView> frames;
+    for (const char* name : {"scene_001", "scene_002"}) {
+      images.push_back(
+          ctab::loadImageFile(sourcePath("sample_images/%1.png").arg(name).toStdString()).value());
+      frames.push_back(
+          {images.back().view,
+           ctab::loadLabelImage(sourcePath("sample_images/truth/%1.pgm").arg(name).toStdString())
+               .value()});
+    }
+    const ctab::ColorTable learned = ctab::learnTable(frames);
+    QVERIFY(doc()->content().table == learned);
+    QCOMPARE(
+        meanRow,
+        QString::number(
+            ctab::scoreTable(learned, ctab::SegmentationMode::Ambiguous, frames).meanIou, 'f', 3));
+    const int index = doc()->undoStack()->index();
+    window_->activateWindow();  // what a window manager does when the dialog closes
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    key(Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(doc()->undoStack()->index(), index - 1);
+    QVERIFY(doc()->content().table == before);
+  }
+};
+
+QTEST_MAIN(TestEditorCalibrate)
+#include "test_editor_calibrate.moc"

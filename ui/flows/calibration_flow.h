@@ -1,0 +1,76 @@
+// The calibrate mode (issue 22): a first table from clicks. Each click (or short drag)
+// on a frame adds the pixels the brush's dab takes there as samples of the brush's
+// class (Shift: of none, colours to stay unclassified); the core builds the table from
+// every click on every frame of the current table, shown live in every view in place
+// of the table's cells. Accept makes it the table, or merges it in (cells the clicks
+// leave empty keep the table's), as one undoable step; leaving the mode without
+// accepting changes no cell. The clicks are part of the document.
+#pragma once
+
+#include <vector>
+
+#include <QObject>
+#include <QPointF>
+
+#include "ctab/autocalibration.h"
+#include "ctab/color_table.h"
+
+namespace studio {
+
+class BrushState;
+class EditorActions;
+class EditorDocument;
+class FrameLibrary;
+class Notifier;
+
+class CalibrationFlow : public QObject {
+  Q_OBJECT
+ public:
+  CalibrationFlow(EditorDocument* document, FrameLibrary* frames, BrushState* brush,
+                  Notifier* notifier, QObject* parent = nullptr);
+
+  /// Links the calibrate actions (the mode, accept, merge).
+  void bindActions(const EditorActions& actions);
+
+  bool active() const { return active_; }
+  /// Enters or leaves the mode; leaving without accepting changes nothing.
+  void setActive(bool on);
+  bool merging() const { return merge_; }
+  void setMerging(bool merge);
+  /// The table the clicks make (merged into the table's cells when merging).
+  const ctab::ColorTable& candidate() const { return candidate_; }
+  const std::vector<ctab::TeachQuality>& qualities() const { return qualities_; }
+  const ctab::AutocalOptions& options() const { return options_; }
+
+  /// A click at image position `pos` of the current frame, of the brush's class or
+  /// of none; a drag from `from` to `to` takes the dabs along it as one click.
+  void addClick(QPointF from, QPointF to, bool none);
+  /// Removes the current frame's click nearest `pos` within `reach` image pixels;
+  /// false when none is that near.
+  bool removeClickNear(QPointF pos, double reach);
+  /// Makes the candidate the table (one undoable step) and leaves the mode.
+  void accept();
+  /// Asks for the open frames' truth and offers the table learned from it, with its
+  /// scores; taking it is one undoable step.
+  void learnFromLabelledFrames();
+
+ signals:
+  void activeChanged(bool active);
+  /// The candidate and the teach qualities were built again.
+  void rebuilt();
+
+ private:
+  void rebuild();
+
+  EditorDocument* document_;
+  FrameLibrary* frames_;
+  BrushState* brush_;
+  Notifier* notifier_;
+  const EditorActions* actions_ = nullptr;
+  ctab::AutocalOptions options_;
+  bool active_ = false, merge_ = false;
+  ctab::ColorTable candidate_;
+  std::vector<ctab::TeachQuality> qualities_;
+};
+
+}  // namespace studio
