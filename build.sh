@@ -19,7 +19,7 @@ PACKAGES=(
   nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev
   qtbase5-dev libqt5test5 fonts-dejavu-core xvfb xauth xdotool
-  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
+  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
   libeigen3-dev
 )
 JOBS=2

@@ -16,6 +16,7 @@ add_library(ctab_cli STATIC
   cli/truth_input.cpp
   cli/frame_input.cpp
   cli/segment_options.cpp
+  cli/segment_video.cpp
 )
 target_include_directories(ctab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ctab_cli PUBLIC ctab_core CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)

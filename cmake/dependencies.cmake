@@ -12,10 +12,11 @@ find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Qt5 5.12 REQUIRED COMPONENTS Widgets)
 
-# OpenCV: only core, imgproc and imgcodecs. Debian's per-module -dev packages carry no
+# OpenCV: core, imgproc, imgcodecs and videoio (video files, streams and cameras
+# through its FFmpeg and V4L2 back-ends). Debian's per-module -dev packages carry no
 # CMake config (that comes with the full libopencv-dev and its hundreds of packages),
 # so look for the headers and libraries directly when find_package fails.
-find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs videoio)
 if(OpenCV_FOUND)
   add_library(ctab_opencv INTERFACE)
   target_include_directories(ctab_opencv INTERFACE ${OpenCV_INCLUDE_DIRS})
@@ -24,7 +25,7 @@ else()
   find_path(CTAB_OPENCV_INCLUDE opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
   add_library(ctab_opencv INTERFACE)
   target_include_directories(ctab_opencv INTERFACE ${CTAB_OPENCV_INCLUDE})
-  foreach(module core imgproc imgcodecs)
+  foreach(module core imgproc imgcodecs videoio)
     find_library(CTAB_OPENCV_${module} opencv_${module} REQUIRED)
     target_link_libraries(ctab_opencv INTERFACE ${CTAB_OPENCV_${module}})
   endforeach()

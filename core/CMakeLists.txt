@@ -62,10 +62,19 @@ add_library(ctab_core STATIC
   src/experiment/rolling_shutter_scene.cpp
   src/experiment/rolling_shutter_experiment.cpp
   src/experiment/rolling_shutter_report.cpp
+  src/live/captured_frame.cpp
+  src/live/source_spec.cpp
+  src/live/network_probe.cpp
+  src/live/video_reader.cpp
+  src/live/frame_ring.cpp
+  src/live/rate_meter.cpp
+  src/live/live_capture.cpp
+  src/live/frame_recorder.cpp
+  src/live/folder_watch.cpp
 )
 target_include_directories(ctab_core PUBLIC include PRIVATE src)
 target_link_libraries(ctab_core
   PUBLIC ctab_warnings Eigen3::Eigen
   PRIVATE ZLIB::ZLIB PNG::PNG JPEG::JPEG BZip2::BZip2 pugixml::pugixml yaml-cpp
-          nlohmann_json::nlohmann_json ctab_opencv)
+          nlohmann_json::nlohmann_json ctab_opencv Threads::Threads)
 set_target_properties(ctab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

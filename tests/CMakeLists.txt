@@ -38,11 +38,13 @@ add_executable(ctab_core_tests
   core/test_decoder_robustness.cpp
   core/test_editor_queries.cpp
   core/test_dab_selection.cpp
+  core/test_live_capture.cpp
+  core/test_live_sources.cpp
 )
 # The row kernels are internal to the core; their tests reach into core/src.
 target_include_directories(ctab_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_SOURCE_DIR}/core/src)
-target_link_libraries(ctab_core_tests PRIVATE ctab_core BZip2::BZip2 GTest::gtest_main)
+target_link_libraries(ctab_core_tests PRIVATE ctab_core ctab_opencv BZip2::BZip2 GTest::gtest_main)
 target_compile_definitions(ctab_core_tests PRIVATE
   CTAB_SHARED_DIR="${CTAB_SHARED_DIR}"
   CTAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -50,9 +52,10 @@ gtest_discover_tests(ctab_core_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(ctab_cli_tests cli/test_cli.cpp cli/test_cli_segment.cpp cli/test_cli_quality.cpp
   cli/test_cli_conversion_reports.cpp cli/test_cli_autocal.cpp
-  cli/test_cli_compensation.cpp)
+  cli/test_cli_compensation.cpp cli/test_cli_video.cpp)
 target_include_directories(ctab_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ctab_cli_tests PRIVATE ctab_core GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(ctab_cli_tests PRIVATE ctab_core ctab_opencv GTest::gtest_main
+                      nlohmann_json::nlohmann_json)
 target_compile_definitions(ctab_cli_tests PRIVATE
   CTAB_SHARED_DIR="${CTAB_SHARED_DIR}"
   CTAB_BINARY="$<TARGET_FILE:ctab>"

@@ -17,6 +17,7 @@
 #include "command.h"
 #include "frame_input.h"
 #include "segment_options.h"
+#include "segment_video.h"
 
 namespace ctab::cli {
 namespace {
@@ -30,6 +31,7 @@ struct SegmentCommandOptions {
   bool timings = false;
   unsigned jobs = 0;
   std::string motion;  ///< --motion FILE.json: adds corrected centroids
+  VideoSegmentOptions video;
 };
 
 // The blob centroids of a frame corrected with its motion (nullopt: no motion known).
@@ -76,10 +78,23 @@ class Progress {
 };
 
 int runSegment(const SegmentCommandOptions& options) {
+  const bool video = !options.video.source.empty();
+  if (video && !options.inputs.empty())
+    return fail("give frames as INPUT... or a --video, not both");
+  if (!video && options.inputs.empty()) return fail("no frames: give INPUT... or --video");
+  if (video && !options.motion.empty()) return fail("--motion is for frames given as INPUT...");
   auto format = parseFrameFormat(options.frames);
   if (!format) return fail(format.error().message);
   auto doc = loadTableSpec(options.table);
   if (!doc) return fail(doc.error().message);
+  if (video) {
+    std::error_code ec;
+    std::filesystem::create_directories(options.out, ec);
+    if (!std::filesystem::is_directory(options.out))
+      return fail(options.out + ": cannot create the output directory" +
+                  (ec ? ": " + ec.message() : std::string()));
+    return runSegmentVideo(options.video, doc.value(), toOptions(options.flags), options.out);
+  }
   // Two inputs with one stem would overwrite each other's outputs.
   std::map<std::string, std::string> stems;
   for (const std::string& input : options.inputs) {
@@ -174,7 +189,8 @@ Command addSegmentCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "segment",
       "Segment frames with a colour table. Writes, per input S, into --out: S.labels.pgm "
-      "(resolved class bitsets), S.raw.pgm (raw classes), S.blobs.json and S.png.");
+      "(resolved class bitsets), S.raw.pgm (raw classes), S.blobs.json and S.png. With "
+      "--video, one JSON line per segmented frame into --out/blobs.jsonl.");
   sub->add_option("--table", options->table,
                   "Colour table (.ctab, .c64, .raw, .cdt, other teams'); FILE:NAME picks a table "
                   "of a .ctab set")
@@ -188,8 +204,16 @@ Command addSegmentCommand(CLI::App& app) {
       "Camera motion per frame (JSON, see docs/COMPENSATION.md): adds the blobs' centroids "
       "corrected for the rolling shutter, ccx and ccy, to S.blobs.json");
   sub->add_option("--jobs", options->jobs, "Threads (default: all cores)");
-  sub->add_option("INPUT", options->inputs, "Frames: PNG, JPEG, BMP, or raw with --raw")
-      ->required();
+  sub->add_option("--video", options->video.source,
+                  "A video file or stream URL (what OpenCV's FFmpeg back-end reads: AVI, MP4, "
+                  "MKV, HTTP MJPEG, RTSP) instead of INPUT frames");
+  sub->add_option("--every", options->video.every, "With --video: segment every Nth frame");
+  sub->add_option("--max-frames", options->video.maxFrames,
+                  "With --video: stop after M segmented frames (a stream's end)");
+  sub->add_flag("--write-frames", options->video.writeFrames,
+                "With --video: also write each segmented frame's four files, named "
+                "frame_NNNNNN (its number in the video)");
+  sub->add_option("INPUT", options->inputs, "Frames: PNG, JPEG, BMP, or raw with --raw");
   return {sub, [options]() { return runSegment(*options); }};
 }
 

@@ -64,6 +64,58 @@ void rgbToYcbcr(std::uint8_t r, std::uint8_t g, std::uint8_t b, std::uint8_t out
   out[2] = round(cr);
 }
 
+namespace {
+
+// rgbToYcbcr's sums split by channel: sum[c][v] is channel c's term at value v, the
+// constant offsets and the rounding half folded into the first. Every sum lies in
+// [0, 256.5e6], so unsigned 32-bit arithmetic holds it and no negative rounding occurs.
+struct ConversionTables {
+  std::uint32_t y[3][256], cb[3][256], cr[3][256];
+  ConversionTables() {
+    const std::int64_t ky[3] = {299000, 587000, 114000};
+    const std::int64_t kcb[3] = {-168736, -331264, 500000};
+    const std::int64_t kcr[3] = {500000, -418688, -81312};
+    for (int c = 0; c < 3; ++c)
+      for (int v = 0; v < 256; ++v) {
+        // The negative terms are shifted up by their largest magnitude and the shift
+        // is taken back from the offset carried by channel 0.
+        y[c][v] = std::uint32_t(ky[c] * v + (c == 0 ? 500000 : 0));
+        cb[c][v] = std::uint32_t(kcb[c] * v + (kcb[c] < 0 ? -kcb[c] * 255 : 0));
+        cr[c][v] = std::uint32_t(kcr[c] * v + (kcr[c] < 0 ? -kcr[c] * 255 : 0));
+      }
+    // Offsets: 128e6 + 0.5e6, less what the shifts added (168736 + 331264 and
+    // 418688 + 81312, each times 255, is 127.5e6 for both).
+    for (int v = 0; v < 256; ++v) {
+      cb[0][v] += 128500000u - 127500000u;
+      cr[0][v] += 128500000u - 127500000u;
+    }
+  }
+};
+
+const ConversionTables& conversionTables() {
+  static const ConversionTables tables;
+  return tables;
+}
+
+inline std::uint8_t roundMillionths(std::uint32_t v) {
+  const std::uint32_t q = v / 1000000u;
+  return static_cast<std::uint8_t>(q > 255u ? 255u : q);
+}
+
+}  // namespace
+
+void colourRowToYcbcr(const std::uint8_t* src, int pixels, int channels, ChannelOrder order,
+                      std::uint8_t* out) {
+  const ConversionTables& t = conversionTables();
+  const int ri = order == ChannelOrder::Rgb ? 0 : 2, bi = 2 - ri;
+  for (int i = 0; i < pixels; ++i, src += channels, out += 3) {
+    const std::uint8_t r = src[ri], g = src[1], b = src[bi];
+    out[0] = roundMillionths(t.y[0][r] + t.y[1][g] + t.y[2][b]);
+    out[1] = roundMillionths(t.cb[0][r] + t.cb[1][g] + t.cb[2][b]);
+    out[2] = roundMillionths(t.cr[0][r] + t.cr[1][g] + t.cr[2][b]);
+  }
+}
+
 void pixelAt(const ImageView& view, int x, int y, std::uint8_t out[3]) {
   const std::uint8_t* row = view.row(y);
   switch (view.format) {

@@ -13,10 +13,14 @@
 namespace ctab {
 namespace {
 
-Status writeBgrPng(const std::string& path, const cv::Mat& bgr) {
+// compression: zlib's level, or -1 for OpenCV's default.
+Status writeBgrPng(const std::string& path, const cv::Mat& bgr, int compression = -1) {
   std::vector<std::uint8_t> png;
+  std::vector<int> params;
+  if (compression >= 0) params = {cv::IMWRITE_PNG_COMPRESSION, compression};
   try {
-    if (!cv::imencode(".png", bgr, png)) return fileError(path, "cannot encode PNG");
+    if (!cv::imencode(".png", bgr, png, params))
+      return fileError(path, "cannot encode PNG");
   } catch (const cv::Exception& e) {
     return fileError(path, "cannot encode PNG: " + e.msg);
   }
@@ -105,10 +109,15 @@ Result<LoadedImage> loadImageFile(const std::string& path) {
   const detail::DecodedImage& d = decoded.value();
   LoadedImage out;
   out.bytes.resize(static_cast<std::size_t>(d.width) * d.height * 3);
-  for (std::size_t i = 0; i < static_cast<std::size_t>(d.width) * d.height; ++i) {
-    const std::uint8_t* p = &d.pixels[i * static_cast<std::size_t>(d.channels)];
-    const bool grey = d.channels < 3;
-    rgbToYcbcr(p[0], grey ? p[0] : p[1], grey ? p[0] : p[2], &out.bytes[i * 3]);
+  const std::size_t pixels = static_cast<std::size_t>(d.width) * d.height;
+  if (d.channels >= 3) {
+    colourRowToYcbcr(d.pixels.data(), static_cast<int>(pixels), d.channels, ChannelOrder::Rgb,
+                     out.bytes.data());
+  } else {
+    for (std::size_t i = 0; i < pixels; ++i) {
+      const std::uint8_t grey = d.pixels[i * static_cast<std::size_t>(d.channels)];
+      rgbToYcbcr(grey, grey, grey, &out.bytes[i * 3]);
+    }
   }
   out.view = {PixelFormat::Ycbcr444, out.bytes.data(), d.width, d.height, d.width * 3};
   return out;
@@ -160,6 +169,21 @@ Status writeImagePng(const std::string& path, const ImageView& image) {
     }
   }
   return writeBgrPng(path, bgr);
+}
+
+Status writeRgbPng(const std::string& path, const std::uint8_t* rgb, int width, int height,
+                   int compression) {
+  cv::Mat bgr(height, width, CV_8UC3);
+  for (int y = 0; y < height; ++y) {
+    std::uint8_t* row = bgr.ptr<std::uint8_t>(y);
+    const std::uint8_t* src = rgb + static_cast<std::size_t>(y) * width * 3;
+    for (int x = 0; x < width; ++x) {
+      row[3 * x] = src[3 * x + 2];
+      row[3 * x + 1] = src[3 * x + 1];
+      row[3 * x + 2] = src[3 * x];
+    }
+  }
+  return writeBgrPng(path, bgr, compression);
 }
 
 Result<ClassImage> loadLabelImage(const std::string& path) {

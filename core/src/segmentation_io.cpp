@@ -6,8 +6,10 @@
 
 namespace ctab {
 
-std::string blobsToJson(const std::vector<Blob>& blobs, const ClassSet& classes,
-                        const std::vector<Point2>* corrected) {
+namespace {
+
+nlohmann::ordered_json blobsJson(const std::vector<Blob>& blobs, const ClassSet& classes,
+                                 const std::vector<Point2>* corrected) {
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < blobs.size(); ++i) {
     const Blob& b = blobs[i];
@@ -26,7 +28,22 @@ std::string blobsToJson(const std::vector<Blob>& blobs, const ClassSet& classes,
       out.back()["ccy"] = (*corrected)[i].y;
     }
   }
-  return out.dump(1) + "\n";
+  return out;
+}
+
+}  // namespace
+
+std::string blobsToJson(const std::vector<Blob>& blobs, const ClassSet& classes,
+                        const std::vector<Point2>* corrected) {
+  return blobsJson(blobs, classes, corrected).dump(1) + "\n";
+}
+
+std::string videoFrameJsonLine(std::uint64_t frame, double timeMs, const std::vector<Blob>& blobs,
+                               const ClassSet& classes) {
+  nlohmann::ordered_json line = {{"frame", frame},
+                                 {"time_ms", timeMs},
+                                 {"blobs", blobsJson(blobs, classes, nullptr)}};
+  return line.dump() + "\n";
 }
 
 Status writeSegmentationFiles(const std::string& dir, const std::string& stem,

@@ -36,6 +36,31 @@ TEST(Image, RgbToYcbcrIsTheSpecsEquationRoundedToNearest) {
   EXPECT_EQ(p[1], 255);
 }
 
+TEST(Image, TheFastRowConversionIsRgbToYcbcrForEveryColour) {
+  // All 2^24 colours, one row per red value, in both channel orders and with an
+  // alpha byte: live video and loaded files convert exactly as the spec's function.
+  std::vector<std::uint8_t> rgb(256 * 256 * 3), bgra(256 * 256 * 4), fast(256 * 256 * 3),
+      fromBgra(256 * 256 * 3);
+  for (int r = 0; r < 256; ++r) {
+    for (int i = 0; i < 256 * 256; ++i) {
+      const std::uint8_t g = std::uint8_t(i >> 8), b = std::uint8_t(i & 255);
+      rgb[3 * i] = std::uint8_t(r), rgb[3 * i + 1] = g, rgb[3 * i + 2] = b;
+      bgra[4 * i] = b, bgra[4 * i + 1] = g, bgra[4 * i + 2] = std::uint8_t(r), bgra[4 * i + 3] = 77;
+    }
+    colourRowToYcbcr(rgb.data(), 256 * 256, 3, ChannelOrder::Rgb, fast.data());
+    colourRowToYcbcr(bgra.data(), 256 * 256, 4, ChannelOrder::Bgr, fromBgra.data());
+    for (int i = 0; i < 256 * 256; ++i) {
+      std::uint8_t want[3];
+      rgbToYcbcr(std::uint8_t(r), rgb[3 * i + 1], rgb[3 * i + 2], want);
+      for (int k = 0; k < 3; ++k) {
+        ASSERT_EQ(fast[3 * i + k], want[k]) << r << " " << int(rgb[3 * i + 1]) << " "
+                                            << int(rgb[3 * i + 2]) << " channel " << k;
+        ASSERT_EQ(fromBgra[3 * i + k], want[k]);
+      }
+    }
+  }
+}
+
 TEST(Image, PixelAtReadsEachFormat) {
   const std::uint8_t yuyv[8] = {10, 20, 30, 40, 50, 60, 70, 80};
   std::uint8_t p[3];

@@ -66,6 +66,15 @@ struct ClassImage {
 /// rounded to nearest (halves up) and clamped, exactly as the segmentation spec says.
 void rgbToYcbcr(std::uint8_t r, std::uint8_t g, std::uint8_t b, std::uint8_t out[3]);
 
+/// @brief The order of a packed colour pixel's channels.
+enum class ChannelOrder { Rgb, Bgr };
+
+/// @brief A row of packed 8-bit colour pixels (`channels` bytes each, 3 or 4, the
+/// first three in `order`) to YCbCr 4:4:4, exactly as rgbToYcbcr per pixel but fast
+/// enough for live video (a table per channel, one division by a constant).
+void colourRowToYcbcr(const std::uint8_t* src, int pixels, int channels, ChannelOrder order,
+                      std::uint8_t* out);
+
 /// @brief Reads one pixel's (Y, Cb, Cr) from a view; slow, for references and tools.
 void pixelAt(const ImageView& view, int x, int y, std::uint8_t out[3]);
 
