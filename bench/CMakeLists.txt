@@ -15,7 +15,8 @@ target_include_directories(ctab_bench_segmentation PRIVATE ${CMAKE_SOURCE_DIR}/c
 
 # The editor's live loop through its real widgets (offscreen platform).
 add_executable(ctab_bench_studio_live bench_studio_live.cpp)
-target_link_libraries(ctab_bench_studio_live PRIVATE ctab_ui ctab_bench_scenes benchmark::benchmark)
+target_link_libraries(ctab_bench_studio_live PRIVATE ctab_ui ctab_bench_scenes ctab_opencv
+                                                     benchmark::benchmark)
 
 # Rolling-shutter compensation: points, and the remap of a whole frame.
 add_executable(ctab_bench_compensation bench_compensation.cpp)

@@ -72,7 +72,7 @@ endif()
 foreach(name test_editor_painting test_editor_window test_editor_motion test_editor_autosave
                 test_editor_table_operations test_editor_classes test_editor_cdt
                 test_editor_tables test_document_histories test_editor_conversions
-                test_editor_shortcuts test_editor_flows test_editor_calibrate)
+                test_editor_shortcuts test_editor_flows test_editor_calibrate test_editor_live)
   add_executable(${name} ui/${name}.cpp ui/studio_test_support.h)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/ui ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ctab_ui Qt5::Test nlohmann_json::nlohmann_json)
@@ -88,6 +88,10 @@ foreach(name test_editor_painting test_editor_window test_editor_motion test_edi
     set_tests_properties(ui.xvfb.${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" TIMEOUT 300)
   endif()
 endforeach()
+
+# The live sources' test serves a stream over HTTP and writes videos with OpenCV.
+find_package(Qt5 5.12 REQUIRED COMPONENTS Network)
+target_link_libraries(test_editor_live PRIVATE Qt5::Network ctab_opencv)
 
 add_executable(ctab_studio_cli_tests ui/test_studio_command_line.cpp)
 target_include_directories(ctab_studio_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -53,6 +53,11 @@ add_library(ctab_ui STATIC
   dialogs/learn_dialog.cpp
   panels/pixel_readout.cpp
   panels/problems_panel.cpp
+  flows/live_source_flow.cpp
+  flows/watched_folder.cpp
+  panels/live_panel.cpp
+  panels/live_status.cpp
+  dialogs/open_source_dialog.cpp
   main_window.cpp
   studio_app.cpp
   # Headers with Q_OBJECT are listed so AUTOMOC finds them beside their sources.
@@ -100,6 +105,11 @@ add_library(ctab_ui STATIC
   dialogs/learn_dialog.h
   panels/pixel_readout.h
   panels/problems_panel.h
+  flows/live_source_flow.h
+  flows/watched_folder.h
+  panels/live_panel.h
+  panels/live_status.h
+  dialogs/open_source_dialog.h
   main_window.h
 )
 target_include_directories(ctab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -23,6 +23,7 @@
 #include "document/editor_document.h"
 #include "flows/calibration_flow.h"
 #include "flows/conversion_flow.h"
+#include "flows/live_source_flow.h"
 #include "flows/notifier.h"
 #include "flows/table_operations.h"
 #include "flows/table_set_tabs.h"
@@ -30,6 +31,8 @@
 #include "panels/class_palette.h"
 #include "panels/frame_strip.h"
 #include "panels/help_overlay.h"
+#include "panels/live_panel.h"
+#include "panels/live_status.h"
 #include "panels/motion_panel.h"
 #include "panels/pixel_readout.h"
 #include "panels/problems_panel.h"
@@ -86,7 +89,10 @@ MainWindow::MainWindow(QWidget* parent)
                                this)),
       calibration_(new CalibrationFlow(document_, frames_, brush_, notifier_, this)),
       calibrateTool_(new CalibrateTool(calibration_, document_, frames_, brush_, this)),
-      samples_(new SamplesPanel(document_, frames_, this)) {
+      samples_(new SamplesPanel(document_, frames_, this)),
+      live_(new LiveSourceFlow(document_, frames_, preview_, notifier_, this)),
+      livePanel_(new LivePanel(live_, *actions_, this)),
+      liveStatus_(new LiveStatus(live_, actions_->reconnectSource, this)) {
   setObjectName("mainWindow");
   setAcceptDrops(true);
   imageArea_->setTool(imageTool_);
@@ -96,6 +102,7 @@ MainWindow::MainWindow(QWidget* parent)
   modeLabel_->setObjectName("cdtModeLabel");
   modeLabel_->setToolTip(tr("Painting grows and cuts one rectangle per class and Y level"));
   modeLabel_->setStyleSheet("QLabel { background: #2c3e50; color: white; border-radius: 3px; }");
+  statusBar()->addPermanentWidget(liveStatus_);
   statusBar()->addPermanentWidget(modeLabel_);
   opacity_->setRange(0, 100);
   opacity_->setValue(85);
@@ -121,7 +128,7 @@ MainWindow::MainWindow(QWidget* parent)
   const FilledMenus menus =
       buildMenus(this, *actions_,
                  {sliceDock_, overviewDock_, statisticsDock_, stageTimesDock_, motionDock_,
-                  framesDock_, problemsDock_, samplesDock_});
+                  framesDock_, problemsDock_, samplesDock_, liveDock_});
   buildToolBars(this, *actions_, brushControls_, opacity_, minBlobArea_, palette_);
   actions_->bindBrush(brush_, palette_);
   actions_->bindViews(imageArea_);
@@ -131,6 +138,7 @@ MainWindow::MainWindow(QWidget* parent)
   tableOperations_->bindActions(*actions_, menus.copyFromTable);
   tables_->bindActions(*actions_, menus.copyFromTable, menus.compareWithTable);
   calibration_->bindActions(*actions_);
+  live_->bindActions(*actions_);
   help_->setActions(actions());
   connectParts();
 
@@ -141,6 +149,7 @@ MainWindow::MainWindow(QWidget* parent)
   imageArea_->setCursorRadius(brush_->imageRadius());
   updateTitle();
   problemsDock_->setVisible(false);  // until there is something in it
+  liveDock_->setVisible(false);      // until a source opens
   framesDock_->raise();               // not the tab that hiding the problems left in front
   imageArea_->primary()->setFocus();
 }
@@ -153,6 +162,10 @@ QLabel* MainWindow::hoverLabel() const {
 
 QTabBar* MainWindow::tableTabs() const {
   return tables_->tabBar();
+}
+
+void MainWindow::openSource(const QString& source) {
+  live_->open(source);
 }
 
 bool MainWindow::setViewByName(const QString& name) {
@@ -194,10 +207,27 @@ void MainWindow::connectParts() {
   // The frame: preview, slice marks, motion file beside it; the problems' dock.
   connect(frames_, &FrameLibrary::currentChanged, this, [this] {
     const Frame* frame = frames_->current();
-    if (frame) motion_->lookBeside(frame->path);  // a motion.json beside the frames
+    if (frame && !frame->live()) motion_->lookBeside(frame->path);  // a motion.json beside them
     preview_->setFrame(frame);
     slicePanel_->setFrame(frame);
     imageArea_->refresh();
+  });
+  // The live frame changes in place: segmented anew, the views follow once it is.
+  connect(frames_, &FrameLibrary::liveFrameChanged, this, [this] {
+    if (!frames_->liveIsCurrent()) return;
+    preview_->setFrame(frames_->current());
+    slicePanel_->setFrame(frames_->current());
+  });
+  connect(imageArea_, &ImageViewArea::spaceTapped, actions_->freezeLive, [this] {
+    if (actions_->freezeLive->isEnabled()) actions_->freezeLive->trigger();
+  });
+  connect(live_, &LiveSourceFlow::stateChanged, this, [this] {
+    const auto state = live_->state();
+    const bool opened = state == LiveSourceFlow::State::Opening ||
+                        (state == LiveSourceFlow::State::Playing && live_->watchingFolder());
+    if (!opened) return;
+    liveDock_->setVisible(true);  // shown with the first source, then the user's to close
+    liveDock_->raise();
   });
   connect(problems_, &ProblemsPanel::problemsShown, this, [this](int count) {
     // Shown only with something to say: an empty tab in front hid the frame strip.
@@ -283,19 +313,24 @@ void MainWindow::createDocks() {
   setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
   sliceDock_ = dock(slicePanel_, tr("Colour space"), "sliceDock", Qt::RightDockWidgetArea);
   statisticsDock_ = dock(statistics_, tr("Statistics"), "statisticsDock", Qt::RightDockWidgetArea);
-  // The motion form is tall and seldom used; scrolled, it does not take the height
-  // the colour space needs (the two dock groups share the right column).
-  auto* motionScroll = new QScrollArea(this);
-  motionScroll->setWidget(motionPanel_);
-  motionScroll->setWidgetResizable(true);
-  motionScroll->setFrameShape(QFrame::NoFrame);
-  motionDock_ = dock(motionScroll, tr("Motion"), "motionDock", Qt::RightDockWidgetArea);
+  // The motion and live forms are tall; scrolled, they do not take the height the
+  // colour space needs (the two dock groups share the right column).
+  auto scrolled = [this](QWidget* content) {
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(content);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    return scroll;
+  };
+  motionDock_ = dock(scrolled(motionPanel_), tr("Motion"), "motionDock", Qt::RightDockWidgetArea);
   overviewDock_ = dock(overview_, tr("All levels"), "overviewDock", Qt::RightDockWidgetArea);
   tabifyDockWidget(sliceDock_, overviewDock_);
   sliceDock_->raise();
   stageTimesDock_ = dock(stageTimes_, tr("Stage times"), "stageTimesDock", Qt::RightDockWidgetArea);
   tabifyDockWidget(statisticsDock_, stageTimesDock_);
   tabifyDockWidget(statisticsDock_, motionDock_);
+  liveDock_ = dock(scrolled(livePanel_), tr("Live"), "liveDock", Qt::RightDockWidgetArea);
+  tabifyDockWidget(statisticsDock_, liveDock_);
   statisticsDock_->raise();
   framesDock_ = dock(strip_, tr("Frames"), "framesDock", Qt::BottomDockWidgetArea);
   problemsDock_ = dock(problems_, tr("Problems"), "problemsDock", Qt::BottomDockWidgetArea);

@@ -34,6 +34,9 @@ class FrameStrip;
 class HelpOverlay;
 class ImageBrushTool;
 class ImageViewArea;
+class LivePanel;
+class LiveSourceFlow;
+class LiveStatus;
 class MotionPanel;
 class MotionPreview;
 class Notifier;
@@ -72,6 +75,7 @@ class MainWindow : public QMainWindow {
   ConversionFlow* conversions() const { return conversions_; }
   TableOperations* tableOperations() const { return tableOperations_; }
   CalibrationFlow* calibration() const { return calibration_; }
+  LiveSourceFlow* live() const { return live_; }
   /// The document's tables, one tab each (hidden for a single unnamed table).
   QTabBar* tableTabs() const;
 
@@ -81,6 +85,8 @@ class MainWindow : public QMainWindow {
   void setFixedRawFormat(std::optional<RawFrameFormat> f) { files_->setFixedRawFormat(f); }
   bool save() { return files_->save(); }
   void offerRecovery() { files_->offerRecovery(); }
+  /// Plays a URL, video file or camera, or watches a folder (ctab-studio --source).
+  void openSource(const QString& source);
   /// The view a screenshot shows: original, raw, resolved, blobs or split.
   bool setViewByName(const QString& name);
 
@@ -131,9 +137,12 @@ class MainWindow : public QMainWindow {
   CalibrationFlow* calibration_;
   CalibrateTool* calibrateTool_;
   SamplesPanel* samples_;
+  LiveSourceFlow* live_;
+  LivePanel* livePanel_;
+  LiveStatus* liveStatus_;
   QDockWidget *sliceDock_ = nullptr, *overviewDock_ = nullptr, *statisticsDock_ = nullptr,
               *stageTimesDock_ = nullptr, *motionDock_ = nullptr, *framesDock_ = nullptr,
-              *problemsDock_ = nullptr, *samplesDock_ = nullptr;
+              *problemsDock_ = nullptr, *samplesDock_ = nullptr, *liveDock_ = nullptr;
   /// Whether the split view was on when the Motion dock's corrected frame turned it on.
   std::optional<bool> splitBeforeCorrected_;
   bool layoutRestored_ = false, defaultDocksApplied_ = false;

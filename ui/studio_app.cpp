@@ -7,13 +7,18 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QSaveFile>
+#include <QThread>
 #include <QTimer>
 
+#include "ctab/live/video_reader.h"
 #include "ctab/table_io.h"
 
 #include "document/editor_document.h"
+#include "flows/live_source_flow.h"
+#include "flows/watched_folder.h"
 #include "main_window.h"
 #include "preview/segmentation_preview.h"
 
@@ -54,6 +59,10 @@ struct Options {
   QCommandLineOption raw{"raw", "Raw frames' format: yuv444, yuyv or yuyv-macro.", "FORMAT"};
   QCommandLineOption frameSize{"size", "Raw frames' size.", "WxH"};
   QCommandLineOption window{"window", "The screenshot's window size.", "WxH", "1280x800"};
+  QCommandLineOption source{"source",
+                            "A live source to play: a URL (HTTP MJPEG, RTSP), a video file, a "
+                            "camera /dev/videoN, or a folder to watch as frames arrive.",
+                            "SOURCE"};
 
   void addTo(QCommandLineParser& parser) const {
     parser.setApplicationDescription(
@@ -61,7 +70,7 @@ struct Options {
         "PATHS (.ctab, .cdt, .c64, ...) opens as the table, as --table does.");
     parser.addHelpOption();
     parser.addVersionOption();
-    parser.addOptions({table, shot, view, raw, frameSize, window});
+    parser.addOptions({table, shot, view, raw, frameSize, window, source});
     parser.addPositionalArgument("PATHS", "Frames or folders of frames to open, and a table.",
                                  "[PATHS...]");
   }
@@ -124,6 +133,30 @@ ctab::Status showTable(MainWindow& window, const std::string& file, const std::s
 }
 
 // Loads, lays out, renders once, writes the PNG: nothing is written on any error.
+// A screenshot of a live source shows its first frame segmented; a source that cannot
+// be opened is its one line. A folder's frames are those complete within two polls.
+QString waitForLiveFrame(MainWindow& window, const QString& source) {
+  LiveSourceFlow* live = window.live();
+  window.openSource(source);
+  QElapsedTimer clock;
+  clock.start();
+  const qint64 limit = ctab::kStreamOpenTimeoutMs + ctab::kStreamReadTimeoutMs + 2000;
+  while (clock.elapsed() < limit) {
+    QApplication::processEvents(QEventLoop::AllEvents, 20);
+    if (live->state() == LiveSourceFlow::State::Stopped && !live->shownFrame())
+      return live->stoppedWhy();
+    if (live->watchingFolder() ? clock.elapsed() > 3 * WatchedFolder::kPollMs
+                               : live->shownFrame() != nullptr)
+      break;
+    QThread::msleep(5);
+  }
+  if (!live->watchingFolder() && !live->shownFrame())
+    return QString("%1: no frame within %2 s").arg(source).arg(limit / 1000);
+  live->setFrozen(true);  // the frame the screenshot shows, not a newer one
+  window.preview()->flush();
+  return {};
+}
+
 int screenshot(MainWindow& window, const QString& out, const QSize& size) {
   window.resize(size);
   window.show();
@@ -171,7 +204,8 @@ int runStudio(int argc, char** argv) {
   parser.process(app);  // unknown options end here
   const QCommandLineOption &table = options.table, &shotOption = options.shot,
                            &view = options.view, &raw = options.raw,
-                           &frameSize = options.frameSize, &window = options.window;
+                           &frameSize = options.frameSize, &window = options.window,
+                           &source = options.source;
   const SplitPaths paths = splitPaths(parser.positionalArguments(), parser.isSet(table));
   if (!paths.error.isEmpty()) return fail(paths.error);
   // The table: --table's, or the table file among the paths.
@@ -215,6 +249,10 @@ int runStudio(int argc, char** argv) {
                       ? p.path + ": a raw frame needs --raw FORMAT --size WxH"
                       : p.reason);
     }
+    if (parser.isSet(source)) {
+      const QString why = waitForLiveFrame(mainWindow, parser.value(source));
+      if (!why.isEmpty()) return fail(why);
+    }
     mainWindow.setViewByName(parser.value(view));
     return screenshot(mainWindow, parser.value(shotOption), *windowSize);
   }
@@ -233,6 +271,7 @@ int runStudio(int argc, char** argv) {
     mainWindow.frames()->clear();  // the frames given, not the table's of last time
     mainWindow.openFrames(paths.frames);
   }
+  if (parser.isSet(source)) mainWindow.openSource(parser.value(source));
   // Last, so that recovered work is what the window shows.
   QTimer::singleShot(0, &mainWindow, &MainWindow::offerRecovery);
   return app.exec();

@@ -40,6 +40,9 @@ class EditorActions : public QObject {
   QAction *editClasses, *cdtMode;
   // Calibrate: a first table from clicks, and a table learned from labelled frames
   QAction *calibrateMode, *acceptCalibration, *mergeCalibration, *learnFromFrames;
+  // Live: a video, stream, camera or watched folder
+  QAction *openSource, *reconnectSource, *stopSource, *loopVideo;
+  QAction *freezeLive, *stepBack, *stepForward, *keepFrame, *recordLive, *chooseKeepFolder;
   // Brush
   QAction *modeAdd, *modeReplace, *modeRemove, *modeErase;
   QAction *imageSmaller, *imageLarger, *colourSmaller, *colourLarger;

@@ -25,7 +25,7 @@ FilledMenus buildMenus(QMainWindow* window, const EditorActions& a,
   file->addSeparator();
   file->addActions({a.importTable, a.exportTable, a.metadata});
   file->addSeparator();
-  file->addActions({a.openFrames, a.openFolder, a.nextFrame, a.previousFrame});
+  file->addActions({a.openFrames, a.openFolder, a.openSource, a.nextFrame, a.previousFrame});
   file->addSeparator();
   file->addAction(a.quit);
   QMenu* edit = bar->addMenu(QObject::tr("&Edit"));
@@ -54,6 +54,13 @@ FilledMenus buildMenus(QMainWindow* window, const EditorActions& a,
   table->addSeparator();
   table->addActions({a.addTable, a.duplicateTable, a.renameTable, a.removeTable});
   table->addActions({a.nextTable, a.previousTable});
+  QMenu* live = bar->addMenu(QObject::tr("&Live"));
+  live->setToolTipsVisible(true);
+  live->addActions({a.openSource, a.reconnectSource, a.stopSource, a.loopVideo});
+  live->addSeparator();
+  live->addActions({a.freezeLive, a.stepBack, a.stepForward});
+  live->addSeparator();
+  live->addActions({a.keepFrame, a.recordLive, a.chooseKeepFolder});
   QMenu* brush = bar->addMenu(QObject::tr("&Brush"));
   brush->addActions(a.modes->actions());
   brush->addSeparator();

@@ -120,6 +120,7 @@ void LearnDialog::learn() {
   QStringList skipped;
   for (int i = 0; i < frames_->count(); ++i) {
     const Frame& frame = frames_->at(i);
+    if (frame.live()) continue;  // no truth for a stream; keep the frame (K) to label it
     const QString stem = QFileInfo(frame.path).completeBaseName();
     auto truth = ctab::loadTruth(truth_->text().toStdString(), stem.toStdString(), mapping);
     if (!truth || truth->width != frame.view().width || truth->height != frame.view().height) {

@@ -91,36 +91,105 @@ std::optional<RawFrameFormat> FrameLibrary::rawFormatFor(const QString& path) {
   return layout;
 }
 
+std::unique_ptr<Frame> FrameLibrary::detachLive() {
+  if (!hasLive_) return nullptr;
+  std::unique_ptr<Frame> live = std::move(frames_.front());
+  frames_.erase(frames_.begin());
+  hasLive_ = false;
+  return live;
+}
+
+void FrameLibrary::attachLive(std::unique_ptr<Frame> live) {
+  if (!live) return;
+  frames_.insert(frames_.begin(), std::move(live));
+  hasLive_ = true;
+}
+
 void FrameLibrary::clear() {
+  std::unique_ptr<Frame> live = detachLive();  // the window's, not the document's
   frames_.clear();
   problems_.clear();
   folderFormats_.clear();
   opened_.clear();
-  current_ = -1;
+  attachLive(std::move(live));
+  current_ = hasLive_ ? 0 : -1;
   emit framesChanged();
   emit problemsChanged();
-  emit currentChanged(-1);
+  emit currentChanged(current_);
 }
 
 FrameLibrary::Contents FrameLibrary::take() {
-  Contents out{std::move(frames_), std::move(problems_), current_, std::move(opened_)};
+  const bool liveShown = liveIsCurrent();
+  std::unique_ptr<Frame> live = detachLive();
+  Contents out{std::move(frames_), std::move(problems_), liveShown ? -1 : current_ - (live ? 1 : 0),
+               std::move(opened_)};
+  if (out.current < 0 && !out.frames.empty()) out.current = 0;
   frames_.clear();
   problems_.clear();
   opened_.clear();
-  current_ = -1;
+  attachLive(std::move(live));
+  current_ = hasLive_ ? 0 : -1;
   emit framesChanged();
   emit problemsChanged();
-  emit currentChanged(-1);
+  emit currentChanged(current_);
   return out;
 }
 
 void FrameLibrary::restore(Contents contents) {
+  const bool liveShown = liveIsCurrent();
+  std::unique_ptr<Frame> live = detachLive();
   frames_ = std::move(contents.frames);
   problems_ = std::move(contents.problems);
   current_ = frames_.empty() ? -1 : std::clamp(contents.current, 0, count() - 1);
   opened_ = std::move(contents.opened);
+  attachLive(std::move(live));
+  if (hasLive_) current_ = liveShown || current_ < 0 ? 0 : current_ + 1;
   emit framesChanged();
   emit problemsChanged();
+  emit currentChanged(current_);
+}
+
+void FrameLibrary::addProblem(const QString& source, const QString& reason) {
+  problems_.push_back({source, reason});
+  emit problemsChanged();
+}
+
+void FrameLibrary::setLiveFrame(ctab::FramePtr captured, const QString& source) {
+  if (!captured) return;
+  const bool added = !hasLive_;
+  if (added) attachLive(std::make_unique<Frame>());
+  Frame& live = *frames_.front();
+  const bool resized = !live.captured || live.captured->width != captured->width ||
+                       live.captured->height != captured->height;
+  live.path = source;
+  live.captured = std::move(captured);
+  live.image.bytes.clear();
+  live.image.view = live.captured->view();
+  // The display reads the captured bytes in place: no copy per frame.
+  live.rgb = QImage(live.captured->rgb.data(), live.captured->width, live.captured->height,
+                    live.captured->width * 3, QImage::Format_RGB888);
+  const auto now = std::chrono::steady_clock::now();
+  const bool renewThumbnail = added || resized || now - thumbnailAt_ > std::chrono::milliseconds(500);
+  if (renewThumbnail) {
+    thumbnailAt_ = now;
+    live.thumbnail = live.rgb.scaled(120, 90, Qt::KeepAspectRatio, Qt::FastTransformation);
+  }
+  if (added) {
+    if (current_ >= 0) ++current_;  // the same frame stays current, one place on
+    emit framesChanged();
+    setCurrentIndex(0);             // a source just opened is what the user wants to see
+    return;
+  }
+  emit liveFrameChanged();
+  if (renewThumbnail) emit liveThumbnailChanged();
+}
+
+void FrameLibrary::removeLiveFrame() {
+  if (!hasLive_) return;
+  const bool wasCurrent = liveIsCurrent();
+  const std::unique_ptr<Frame> gone = detachLive();  // alive until its viewers have moved on
+  current_ = frames_.empty() ? -1 : wasCurrent ? 0 : current_ - 1;
+  emit framesChanged();
   emit currentChanged(current_);
 }
 

@@ -4,6 +4,7 @@
 // its RGB conversion.
 #pragma once
 
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -15,6 +16,7 @@
 #include <QStringList>
 
 #include "ctab/image_io.h"
+#include "ctab/live/captured_frame.h"
 
 namespace studio {
 
@@ -25,10 +27,14 @@ struct RawFrameFormat {
 };
 
 struct Frame {
-  QString path;
+  QString path;             ///< a file's path; for the live frame, its source
   ctab::LoadedImage image;  ///< the bytes and the view the segmenter reads
   QImage rgb;               ///< for display
   QImage thumbnail;
+  /// The live source's newest frame: its pixels are the captured frame's (shared,
+  /// never copied) and change as the source goes on.
+  ctab::FramePtr captured;
+  bool live() const { return captured != nullptr; }
   const ctab::ImageView& view() const { return image.view; }
 };
 
@@ -69,6 +75,8 @@ class FrameLibrary : public QObject {
   const QStringList& opened() const { return opened_; }
 
   int count() const { return static_cast<int>(frames_.size()); }
+  /// The frames read from files: all but the live one.
+  int fileCount() const { return count() - (hasLive_ ? 1 : 0); }
   const Frame& at(int index) const { return *frames_.at(static_cast<std::size_t>(index)); }
   /// -1 when there are no frames.
   int currentIndex() const { return current_; }
@@ -78,6 +86,18 @@ class FrameLibrary : public QObject {
   void previous() { setCurrentIndex(current_ - 1); }
 
   const std::vector<FrameProblem>& problems() const { return problems_; }
+  /// A problem that is not a file's: a live source that failed, say.
+  void addProblem(const QString& source, const QString& reason);
+
+  /// The live frame: first in the set while a source plays, its content replaced in
+  /// place by each new frame (liveFrameChanged, not framesChanged). take() and
+  /// restore() leave it where it is: it belongs to the window, not to a table.
+  void setLiveFrame(ctab::FramePtr frame, const QString& source);
+  void removeLiveFrame();
+  /// 0 while there is a live frame, else -1.
+  int liveIndex() const { return hasLive_ ? 0 : -1; }
+  const Frame* liveFrame() const { return hasLive_ ? frames_.front().get() : nullptr; }
+  bool liveIsCurrent() const { return hasLive_ && current_ == 0; }
 
   /// Extensions opened as images and as raw frames, for dialogs and drops.
   static QStringList imageSuffixes();
@@ -88,10 +108,16 @@ class FrameLibrary : public QObject {
   void framesChanged();
   void currentChanged(int index);
   void problemsChanged();
+  /// The live frame's pixels changed (the frame is the same object).
+  void liveFrameChanged();
+  /// Its thumbnail was renewed (a few times a second, not every frame).
+  void liveThumbnailChanged();
 
  private:
   void openFile(const QString& path, std::vector<QString>& added);
   std::optional<RawFrameFormat> rawFormatFor(const QString& path);
+  std::unique_ptr<Frame> detachLive();
+  void attachLive(std::unique_ptr<Frame> live);
 
   std::vector<std::unique_ptr<Frame>> frames_;
   std::vector<FrameProblem> problems_;
@@ -99,6 +125,8 @@ class FrameLibrary : public QObject {
   RawFormatProvider rawFormat_;
   std::vector<std::pair<QString, std::optional<RawFrameFormat>>> folderFormats_;
   QStringList opened_;
+  bool hasLive_ = false;
+  std::chrono::steady_clock::time_point thumbnailAt_;
 };
 
 /// A raw frame layout as the command line and settings spell it: a format name

@@ -183,7 +183,7 @@ QString TableSetTabs::framesKey() const {
 
 void TableSetTabs::openRememberedFrames() {
   // Only into an empty library: frames the user has open are never replaced.
-  if (frames_->count() > 0 || !frames_->problems().empty()) return;
+  if (frames_->fileCount() > 0 || !frames_->problems().empty()) return;
   const QString key = framesKey();
   if (key.isEmpty()) return;
   const QStringList remembered = QSettings().value(key).toStringList();

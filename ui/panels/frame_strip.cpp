@@ -23,6 +23,10 @@ FrameStrip::FrameStrip(FrameLibrary* frames, QWidget* parent) : QListWidget(pare
     setCurrentRow(index);
     if (index >= 0) scrollToItem(item(index));
   });
+  connect(frames_, &FrameLibrary::liveThumbnailChanged, this, [this] {
+    if (const Frame* live = frames_->liveFrame())
+      if (QListWidgetItem* first = item(0)) first->setIcon(QIcon(QPixmap::fromImage(live->thumbnail)));
+  });
   connect(this, &QListWidget::currentRowChanged, frames_, &FrameLibrary::setCurrentIndex);
 }
 
@@ -31,8 +35,9 @@ void FrameStrip::rebuild() {
   clear();
   for (int i = 0; i < frames_->count(); ++i) {
     const Frame& f = frames_->at(i);
-    auto* item = new QListWidgetItem(QIcon(QPixmap::fromImage(f.thumbnail)), QFileInfo(f.path).fileName());
-    item->setToolTip(f.path);
+    const QString name = f.live() ? tr("\u25cf Live") : QFileInfo(f.path).fileName();
+    auto* item = new QListWidgetItem(QIcon(QPixmap::fromImage(f.thumbnail)), name);
+    item->setToolTip(f.live() ? tr("The live source: %1").arg(f.path) : f.path);
     addItem(item);
   }
   setCurrentRow(frames_->currentIndex());

@@ -166,6 +166,7 @@ void ImageCanvas::mousePressEvent(QMouseEvent* event) {
   setFocus(Qt::MouseFocusReason);
   if (event->button() == Qt::MiddleButton || (event->button() == Qt::LeftButton && spaceHeld_)) {
     panning_ = true;
+    pannedWithSpace_ = spaceHeld_;
     panFrom_ = event->localPos();
     setCursor(Qt::ClosedHandCursor);
     return;
@@ -212,9 +213,23 @@ void ImageCanvas::wheelEvent(QWheelEvent* event) {
   event->accept();
 }
 
+bool ImageCanvas::event(QEvent* event) {
+  // Space is the canvas's own while it has the focus (pan, or tap to freeze): a
+  // window shortcut on it would take the key before keyPressEvent saw it.
+  if (event->type() == QEvent::ShortcutOverride) {
+    auto* key = static_cast<QKeyEvent*>(event);
+    if (key->key() == Qt::Key_Space && key->modifiers() == Qt::NoModifier) {
+      event->accept();
+      return true;
+    }
+  }
+  return QWidget::event(event);
+}
+
 void ImageCanvas::keyPressEvent(QKeyEvent* event) {
   if (event->key() == Qt::Key_Space && !event->isAutoRepeat()) {
     spaceHeld_ = true;
+    pannedWithSpace_ = false;
     setCursor(Qt::OpenHandCursor);
     return;
   }
@@ -225,6 +240,7 @@ void ImageCanvas::keyReleaseEvent(QKeyEvent* event) {
   if (event->key() == Qt::Key_Space && !event->isAutoRepeat()) {
     spaceHeld_ = false;
     setCursor(Qt::CrossCursor);
+    if (!pannedWithSpace_) emit spaceTapped();
     return;
   }
   QWidget::keyReleaseEvent(event);

@@ -50,6 +50,9 @@ class ImageCanvas : public QWidget {
 
  signals:
   void hovered(QPoint pixel);  ///< (-1, -1) when the cursor left the image
+  /// Space pressed and released without panning: the live view's freeze key (held and
+  /// dragged, Space pans, as in image editors).
+  void spaceTapped();
   void zoomChanged();
 
  protected:
@@ -58,6 +61,7 @@ class ImageCanvas : public QWidget {
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
+  bool event(QEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
   void keyReleaseEvent(QKeyEvent* event) override;
   void leaveEvent(QEvent* event) override;
@@ -80,7 +84,7 @@ class ImageCanvas : public QWidget {
   CanvasTool* tool_ = nullptr;
   int cursorRadius_ = -1;
   std::optional<QPointF> mouse_;
-  bool spaceHeld_ = false, panning_ = false, toolActive_ = false;
+  bool spaceHeld_ = false, panning_ = false, toolActive_ = false, pannedWithSpace_ = false;
   QPointF panFrom_;
   QString emptyText_;
 };

@@ -19,6 +19,8 @@ ImageViewArea::ImageViewArea(SegmentationPreview* preview, QWidget* parent)
   primary_->setObjectName("imageCanvas");
   secondary_->setObjectName("resolvedCanvas");
   secondary_->hide();
+  connect(primary_, &ImageCanvas::spaceTapped, this, &ImageViewArea::spaceTapped);
+  connect(secondary_, &ImageCanvas::spaceTapped, this, &ImageViewArea::spaceTapped);
   splitter_->setChildrenCollapsible(false);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);

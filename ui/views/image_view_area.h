@@ -50,6 +50,8 @@ class ImageViewArea : public QWidget {
 
  signals:
   void hovered(QPoint pixel);
+  /// Space tapped on either canvas (see ImageCanvas::spaceTapped).
+  void spaceTapped();
 
  public slots:
   /// Takes the preview's frame and pictures into the canvases.

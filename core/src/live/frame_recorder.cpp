@@ -13,20 +13,34 @@ Status writeCapturedFrame(const std::string& path, const CapturedFrame& frame) {
   return writeRgbPng(path, frame.rgb.data(), frame.width, frame.height, 1);
 }
 
+std::string numberedFramePath(const std::string& folder, const std::string& stem,
+                              std::size_t number) {
+  char tail[32];
+  std::snprintf(tail, sizeof tail, "_%06zu.png", number);
+  return (std::filesystem::path(folder) / (stem + tail)).string();
+}
+
+std::size_t nextFrameNumber(const std::string& folder, const std::string& stem) {
+  // A second recording with the same stem goes on after the first, never over it.
+  std::size_t next = 1;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
+    const std::string name = entry.path().filename().string();
+    std::size_t number = 0;
+    char tail[8] = {};
+    if (name.compare(0, stem.size() + 1, stem + "_") == 0 &&
+        std::sscanf(name.c_str() + stem.size() + 1, "%zu.%4s", &number, tail) == 2 &&
+        std::string(tail) == "png")
+      next = std::max(next, number + 1);
+  }
+  return next;
+}
+
 FrameRecorder::FrameRecorder(std::string folder, std::string stem, std::size_t budgetBytes)
     : folder_(std::move(folder)), stem_(std::move(stem)), budget_(budgetBytes) {
   std::error_code ec;
   std::filesystem::create_directories(folder_, ec);
-  // A second recording with the same stem goes on after the first, never over it.
-  for (const auto& entry : std::filesystem::directory_iterator(folder_, ec)) {
-    const std::string name = entry.path().filename().string();
-    std::size_t number = 0;
-    char tail[8] = {};
-    if (name.compare(0, stem_.size() + 1, stem_ + "_") == 0 &&
-        std::sscanf(name.c_str() + stem_.size() + 1, "%zu.%4s", &number, tail) == 2 &&
-        std::string(tail) == "png")
-      next_ = std::max(next_, number + 1);
-  }
+  next_ = nextFrameNumber(folder_, stem_);
   thread_ = std::thread([this] { run(); });
 }
 
@@ -57,9 +71,7 @@ void FrameRecorder::run() {
       frame = std::move(queue_.front());
       queue_.pop_front();
       queuedBytes_ -= frame->bytes();
-      char name[32];
-      std::snprintf(name, sizeof name, "_%06zu.png", next_++);
-      path = (std::filesystem::path(folder_) / (stem_ + name)).string();
+      path = numberedFramePath(folder_, stem_, next_++);
     }
     const Status written = writeCapturedFrame(path, *frame);
     std::lock_guard<std::mutex> lock(mutex_);

@@ -18,6 +18,13 @@ namespace ctab {
 /// @brief A frame as a PNG of exactly its decoded colours, written atomically.
 Status writeCapturedFrame(const std::string& path, const CapturedFrame& frame);
 
+/// @brief FOLDER/STEM_000042.png for number 42.
+std::string numberedFramePath(const std::string& folder, const std::string& stem,
+                              std::size_t number);
+/// @brief One more than the highest STEM_N.png in the folder (1 when there is none), so
+/// that new frames go on after earlier ones, never over them.
+std::size_t nextFrameNumber(const std::string& folder, const std::string& stem);
+
 class FrameRecorder {
  public:
   struct Report {

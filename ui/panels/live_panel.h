@@ -1,0 +1,31 @@
+// The Live dock: what plays and how it goes (frames captured and dropped by the
+// display, the recorder's history and the memory it takes), the history's length (a
+// setting), the keep folder, and a button for each live action.
+#pragma once
+
+#include <QWidget>
+
+class QLabel;
+class QSpinBox;
+
+namespace studio {
+
+class EditorActions;
+class LiveSourceFlow;
+
+class LivePanel : public QWidget {
+  Q_OBJECT
+ public:
+  LivePanel(LiveSourceFlow* live, const EditorActions& actions, QWidget* parent = nullptr);
+
+  QSpinBox* historyFrames() const { return history_; }
+
+ private:
+  void refresh();
+
+  LiveSourceFlow* live_;
+  QLabel *source_, *state_, *counts_, *memory_, *keepFolder_;
+  QSpinBox* history_;
+};
+
+}  // namespace studio
