@@ -226,8 +226,11 @@ void MainWindow::connectParts() {
     const bool opened = state == LiveSourceFlow::State::Opening ||
                         (state == LiveSourceFlow::State::Playing && live_->watchingFolder());
     if (!opened) return;
-    liveDock_->setVisible(true);  // shown with the first source, then the user's to close
+    liveDock_->setVisible(true);  // shown with the source, then the user's to close
     liveDock_->raise();
+    QTimer::singleShot(0, this, [this] {
+      resizeDocks({liveDock_}, {livePanel_->sizeHint().height() + 30}, Qt::Vertical);
+    });
   });
   connect(problems_, &ProblemsPanel::problemsShown, this, [this](int count) {
     // Shown only with something to say: an empty tab in front hid the frame strip.

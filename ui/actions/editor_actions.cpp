@@ -100,24 +100,34 @@ EditorActions::EditorActions(QWidget* window) : QObject(window), window_(window)
   openSource = make(tr("Open Sour&ce..."), {K("Ctrl+L")},
                     tr("Play a video file, a network stream (HTTP MJPEG, RTSP), a camera "
                        "(/dev/videoN) or watch a folder as frames arrive in it"));
+  openSource->setIconText(tr("Open"));
   reconnectSource = make(tr("Reco&nnect"), {K("Ctrl+Shift+R")},
                          tr("Open the last source again (after its stream or camera went away)"));
+  reconnectSource->setIconText(tr("Reconnect"));
   stopSource = make(tr("&Stop Source"), {}, tr("Close the live source; its kept frames stay"));
+  stopSource->setIconText(tr("Stop"));
   loopVideo = make(tr("&Loop Video"), {}, tr("A video file starts again at its end"));
+  loopVideo->setIconText(tr("Loop"));
   loopVideo->setCheckable(true);
   freezeLive = make(tr("&Freeze"), {K(Qt::Key_Space)},
                     tr("Hold the live frame to paint on it and step through the last frames "
                        "(Space again resumes; held and dragged on the frame, Space pans)"));
+  freezeLive->setIconText(tr("Freeze"));
   freezeLive->setCheckable(true);
   stepBack = make(tr("Step &Back"), {K(Qt::Key_Left)}, tr("The frame before, while frozen"));
+  stepBack->setIconText(tr("Back"));
   stepForward = make(tr("Step For&ward"), {K(Qt::Key_Right)}, tr("The frame after, while frozen"));
+  stepForward->setIconText(tr("Forward"));
   keepFrame = make(tr("&Keep Frame"), {K("K")},
                    tr("Add the live frame to the frame set as a lossless PNG in the keep folder"));
+  keepFrame->setIconText(tr("Keep"));
   recordLive = make(tr("&Record"), {K("Ctrl+R")},
                     tr("Write every incoming frame as a PNG to the keep folder until stopped"));
+  recordLive->setIconText(tr("Record"));
   recordLive->setCheckable(true);
   chooseKeepFolder = make(tr("Keep F&older..."), {},
                           tr("Where kept and recorded frames go (remembered per document)"));
+  chooseKeepFolder->setIconText(tr("Folder"));
 
   modes = new QActionGroup(this);
   auto mode = [&](const QString& text, const QString& key, const QString& tip, ctab::PaintOp op) {

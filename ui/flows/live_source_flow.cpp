@@ -91,6 +91,7 @@ void LiveSourceFlow::open(const QString& text) {
   closeSource();
   text_ = text.trimmed();
   why_.clear();
+  failed_ = false;
   ctab::SourceSpec spec = ctab::classifySource(text_.toStdString());
   spec.loop = loop_;
   kind_ = spec.kind;
@@ -169,6 +170,7 @@ void LiveSourceFlow::onStopped(const QString& why, bool failed) {
   capture_->stop();  // the thread has ended; the history stays for stepping
   if (recorder_) setRecording(false);
   why_ = why;
+  failed_ = failed;
   statsTimer_.stop();
   if (failed) frames_->addProblem(text_, why);
   notifier_->say(failed ? why + tr(" \u2014 Reconnect (Ctrl+Shift+R) opens it again") : why, 15000);
@@ -180,6 +182,7 @@ void LiveSourceFlow::fail(const QString& why) {
   if (capture_) capture_->stop();
   folder_.reset();
   why_ = why;
+  failed_ = true;
   statsTimer_.stop();
   frames_->addProblem(text_, why);
   notifier_->say(why + tr(" \u2014 Reconnect (Ctrl+Shift+R) tries again"), 15000);

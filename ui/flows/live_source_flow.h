@@ -82,6 +82,8 @@ class LiveSourceFlow : public QObject {
   QString description() const;
   /// Why it stopped or could not open, one line; empty while it plays.
   const QString& stoppedWhy() const { return why_; }
+  /// Whether it stopped by failing (a stream that dropped), not by ending (a video).
+  bool failed() const { return failed_; }
   const ctab::SourceInfo* info() const;
   bool lossy() const;
   double captureRate() const;
@@ -126,7 +128,7 @@ class LiveSourceFlow : public QObject {
 
   State state_ = State::Idle;
   QString text_, why_;
-  bool loop_ = false, frozen_ = false;
+  bool loop_ = false, frozen_ = false, failed_ = false;
   int historyFrames_ = kDefaultHistoryFrames;
   std::unique_ptr<ctab::LiveCapture> capture_;
   std::unique_ptr<WatchedFolder> folder_;

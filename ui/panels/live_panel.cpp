@@ -22,7 +22,7 @@ LivePanel::LivePanel(LiveSourceFlow* live, const EditorActions& a, QWidget* pare
       keepFolder_(new QLabel(this)),
       history_(new QSpinBox(this)) {
   setObjectName("livePanel");
-  for (QLabel* label : {source_, state_, keepFolder_}) {
+  for (QLabel* label : {source_, state_, counts_, memory_, keepFolder_}) {
     label->setWordWrap(true);
     label->setTextInteractionFlags(Qt::TextSelectableByMouse);
   }

@@ -62,7 +62,7 @@ void LiveStatus::refresh() {
                    .arg(live_->displayRate(), 0, 'f', 1);
       break;
     case State::Stopped:
-      text = tr("Stopped");
+      text = live_->failed() ? tr("Stopped") : tr("Ended");
       break;
   }
   if (live_->recording()) text += tr("  \u25cf REC");
