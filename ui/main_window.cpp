@@ -409,21 +409,10 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
 }
 
 void MainWindow::dropEvent(QDropEvent* event) {
-  // A .ctab opens as the document, another table format is imported, the rest are
-  // frames and folders.
-  QStringList frames;
-  for (const QUrl& url : event->mimeData()->urls()) {
-    const QString path = url.toLocalFile();
-    const auto format = ctab::formatFromPath(path.toStdString());
-    if (format == ctab::TableFormat::Ctab) {
-      if (files_->maybeSave()) files_->openTable(path);
-    } else if (!QFileInfo(path).isDir() && format) {
-      conversions_->importFile(path, "");
-    } else {
-      frames << path;
-    }
-  }
-  if (!frames.isEmpty()) files_->openFrames(frames);
+  QStringList paths;
+  for (const QUrl& url : event->mimeData()->urls())
+    paths << url.toLocalFile();
+  files_->openDropped(paths, [this](const QString& path) { conversions_->importFile(path, ""); });
   event->acceptProposedAction();
 }
 

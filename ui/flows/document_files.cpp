@@ -65,6 +65,22 @@ bool DocumentFiles::openTable(const QString& path) {
   return true;
 }
 
+void DocumentFiles::openDropped(const QStringList& paths,
+                                const std::function<void(const QString&)>& importTable) {
+  QStringList frames;
+  for (const QString& path : paths) {
+    const auto format = ctab::formatFromPath(path.toStdString());
+    if (format == ctab::TableFormat::Ctab) {
+      if (maybeSave()) openTable(path);
+    } else if (!QFileInfo(path).isDir() && format) {
+      importTable(path);
+    } else {
+      frames << path;
+    }
+  }
+  if (!frames.isEmpty()) openFrames(frames);
+}
+
 void DocumentFiles::openFrames(const QStringList& paths) {
   const int before = frames_->count();
   const int added = frames_->open(paths);

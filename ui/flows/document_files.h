@@ -4,6 +4,8 @@
 // and remembered), and the recovery of an editor that crashed.
 #pragma once
 
+#include <functional>
+
 #include <optional>
 
 #include <QObject>
@@ -34,6 +36,9 @@ class DocumentFiles : public QObject {
   /// Opens frames and folders and shows the first new one; unreadable files go to the
   /// problems panel.
   void openFrames(const QStringList& paths);
+  /// What a drop brings: a .ctab opens as the document (after asking about unsaved
+  /// work), another table format goes to `importTable`, the rest are frames and folders.
+  void openDropped(const QStringList& paths, const std::function<void(const QString&)>& importTable);
   bool save();
   bool saveAs();
   /// Asks to save, discard or cancel when there is unsaved work; true to go on.
