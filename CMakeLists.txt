@@ -12,6 +12,12 @@ endif()
 option(CTAB_BUILD_TESTS "Build the tests (needs GoogleTest)" ON)
 option(CTAB_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
 option(CTAB_WERROR "Treat warnings as errors" OFF)
+# The readers' libFuzzer targets alone (clang; the core without the editor and tools).
+option(CTAB_FUZZ "Build only the core and its libFuzzer targets (tests/fuzz)" OFF)
+if(CTAB_FUZZ)
+  set(CTAB_BUILD_TESTS OFF)
+  set(CTAB_BUILD_BENCH OFF)
+endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
@@ -26,6 +32,10 @@ target_compile_options(ctab_warnings INTERFACE -Wall -Wextra $<$<BOOL:${CTAB_WER
 include(cmake/dependencies.cmake)
 
 add_subdirectory(core)
+if(CTAB_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(ui)
 add_subdirectory(app)
 

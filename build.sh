@@ -22,6 +22,8 @@ PACKAGES=(
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
   libeigen3-dev
 )
+# Only for `bash build.sh fuzz`: clang with its libFuzzer and sanitizer runtimes.
+FUZZ_PACKAGES=(clang libclang-rt-14-dev)
 JOBS=2
 BUILD_DIR=build
 
@@ -29,7 +31,8 @@ log() { echo "[build.sh] $*" >&2; }
 
 install_missing() {
   local missing=()
-  for p in "${PACKAGES[@]}"; do
+  local wanted=("${PACKAGES[@]}" "$@")
+  for p in "${wanted[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
@@ -61,6 +64,44 @@ run_sanitized_tests() {
   # Qt's and fontconfig's process-long caches are suppressed (.ci/lsan.supp), nothing else.
   (cd build-asan && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/../.ci/lsan.supp" \
     ctest --output-on-failure -j"$JOBS" --timeout 900)
+}
+
+# libFuzzer on every reader (tests/fuzz): each target runs SECONDS on its corpus in
+# build-fuzz/corpus/TARGET (kept between runs, seeded from tests/fuzz/seeds.txt and
+# fuzz_write_seeds). Inputs that crash, hang (over 10 s) or allocate over 1 GiB are
+# kept in build-fuzz/findings/ and fail the command.
+run_fuzz() {
+  local seconds="${1:-30}" out=build-fuzz
+  CC=clang CXX=clang++ cmake -S . -B "$out" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCTAB_FUZZ=ON \
+    -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+  cmake --build "$out" -j"$JOBS"
+  mkdir -p "$out/seeds" "$out/findings"
+  "$out/bin/fuzz_write_seeds" "$out/seeds" .
+  local failed=() target
+  for exe in "$out"/bin/fuzz_*; do
+    target="${exe##*/fuzz_}"
+    [ "$target" = write_seeds ] && continue
+    local corpus="$out/corpus/$target" seeds="$out/seeds/$target"
+    mkdir -p "$corpus" "$seeds"
+    local globs
+    globs=$(awk -v t="$target" '$1 == t { $1 = ""; print }' tests/fuzz/seeds.txt)
+    for g in $globs; do
+      for f in $g; do [ -f "$f" ] && cp -n "$f" "$seeds/" ; done
+    done
+    log "fuzz_$target: $seconds s"
+    if ! "$exe" -max_total_time="$seconds" -timeout=10 -malloc_limit_mb=1024 -rss_limit_mb=2048 \
+        -dict=tests/fuzz/ctab.dict -artifact_prefix="$out/findings/$target-" -print_final_stats=1 \
+        "$corpus" "$seeds" > "$out/fuzz_$target.log" 2>&1; then
+      failed+=("$target")
+      tail -30 "$out/fuzz_$target.log" >&2
+    fi
+    grep -E "^stat::number_of_executed_units|^#[0-9]+ *DONE" "$out/fuzz_$target.log" | tail -2 >&2 || true
+  done
+  if [ ${#failed[@]} -gt 0 ]; then
+    log "findings in: ${failed[*]} (inputs in $out/findings/)"
+    return 1
+  fi
+  log "every reader survived $seconds s of fuzzing"
 }
 
 run_demo() {
@@ -107,7 +148,8 @@ main() {
     test) install_missing; build; run_tests ;;
     build) install_missing; build ;;
     sanitize) install_missing; run_sanitized_tests ;;
-    *) echo "usage: bash build.sh [run|test|build|sanitize]" >&2; exit 2 ;;
+    fuzz) install_missing "${FUZZ_PACKAGES[@]}"; run_fuzz "${2:-30}" ;;
+    *) echo "usage: bash build.sh [run|test|build|sanitize|fuzz [SECONDS]]" >&2; exit 2 ;;
   esac
 }
 

@@ -10,7 +10,9 @@ find_package(nlohmann_json 3.2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(Qt5 5.12 REQUIRED COMPONENTS Widgets)
+if(NOT CTAB_FUZZ)
+  find_package(Qt5 5.12 REQUIRED COMPONENTS Widgets)
+endif()
 
 # OpenCV: core, imgproc, imgcodecs and videoio (video files, streams and cameras
 # through its FFmpeg and V4L2 back-ends). Debian's per-module -dev packages carry no

@@ -56,6 +56,7 @@ add_library(ctab_core STATIC
   src/circle_fit.cpp
   src/ball_measurement.cpp
   src/motion_file.cpp
+  src/json_input.cpp
   src/class_copy.cpp
   src/class_edit.cpp
   src/table_comparison.cpp

@@ -40,6 +40,9 @@ add_executable(ctab_core_tests
   core/test_dab_selection.cpp
   core/test_live_capture.cpp
   core/test_live_sources.cpp
+  core/test_input_limits.cpp
+  core/test_fuzz_regressions.cpp
+  fuzz/fuzz_targets.cpp
 )
 # The row kernels are internal to the core; their tests reach into core/src.
 target_include_directories(ctab_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}

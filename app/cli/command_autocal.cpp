@@ -34,7 +34,7 @@ int runAutocal(const AutocalCommandOptions& options) {
     if (!given) return fail("--classes: " + given.error().message);
     classes = given.value();
   }
-  auto text = readFileBytes(options.samples);
+  auto text = readFileBytes(options.samples, kMaxTextFileBytes);
   if (!text) return fail(text.error().message);
   auto clicks = parseClickSamples(std::string(text->begin(), text->end()), options.samples);
   if (!clicks) return fail(clicks.error().message);

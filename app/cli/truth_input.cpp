@@ -16,7 +16,7 @@ void addTruthOptions(CLI::App& command, TruthOptions& options) {
 Result<std::optional<TruthMapping>> loadTruthMapping(const TruthOptions& options,
                                                      const ClassSet& classes) {
   if (options.mapFile.empty()) return std::optional<TruthMapping>{};
-  auto bytes = readFileBytes(options.mapFile);
+  auto bytes = readFileBytes(options.mapFile, kMaxTextFileBytes);
   if (!bytes) return bytes.error();
   auto mapping =
       TruthMapping::parse(std::string(bytes->begin(), bytes->end()), options.mapFile, classes);

@@ -1,5 +1,7 @@
 #include "ctab/click_samples.h"
 
+#include "json_input.h"
+
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -16,12 +18,9 @@ std::string number(double v) {
 }  // namespace
 
 Result<std::vector<ClickSample>> parseClickSamples(const std::string& text, const std::string& path) {
-  nlohmann::json list;
-  try {
-    list = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    return fileError(path, std::string("not JSON: ") + e.what());
-  }
+  auto parsed = detail::parseJsonText(text, path);
+  if (!parsed) return parsed.error();
+  const nlohmann::json list = std::move(parsed.value());
   if (!list.is_array()) return fileError(path, "not a JSON list of samples");
   std::vector<ClickSample> clicks;
   for (std::size_t i = 0; i < list.size(); ++i) {

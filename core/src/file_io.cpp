@@ -29,7 +29,7 @@ std::string cannotCreateBeside(const std::string& path, int err) {
 
 }  // namespace
 
-Result<Bytes> readFileBytes(const std::string& path) {
+Result<Bytes> readFileBytes(const std::string& path, std::uint64_t maxBytes) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) {
     if (errno == ENOENT) return fileError(path, "no such file");
@@ -38,6 +38,11 @@ Result<Bytes> readFileBytes(const std::string& path) {
   if (S_ISDIR(st.st_mode)) return fileError(path, "is a directory, not a file");
   // Pipes and devices could block or never end: tables are regular files.
   if (!S_ISREG(st.st_mode)) return fileError(path, "is not a regular file");
+  if (static_cast<std::uint64_t>(st.st_size) > maxBytes) {
+    auto mib = [](std::uint64_t bytes) { return std::to_string((bytes + (1 << 20) - 1) >> 20); };
+    return fileError(path, "is " + mib(static_cast<std::uint64_t>(st.st_size)) +
+                               " MiB, over the " + mib(maxBytes) + " MiB this kind of file may have");
+  }
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return fileError(path, "cannot open: " + reason(errno));
   Bytes bytes;
@@ -52,6 +57,10 @@ Result<Bytes> readFileBytes(const std::string& path) {
       return fileError(path, "cannot read: " + reason(err));
     }
     if (n == 0) break;
+    if (bytes.size() + static_cast<std::size_t>(n) > maxBytes) {  // it grew while read
+      ::close(fd);
+      return fileError(path, "grew past the size this kind of file may have while being read");
+    }
     bytes.insert(bytes.end(), buffer, buffer + n);
   }
   ::close(fd);

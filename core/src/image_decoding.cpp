@@ -1,5 +1,7 @@
 #include "image_decoding.h"
 
+#include "ctab/image_io.h"
+
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
@@ -91,9 +93,6 @@ bool jpegReadRows(jpeg_decompress_struct* jpeg, JpegErrors* errors, std::uint8_t
   return true;
 }
 
-bool tooLarge(std::uint64_t w, std::uint64_t h) {
-  return w == 0 || h == 0 || w > 65535 || h > 65535;
-}
 
 }  // namespace
 
@@ -115,8 +114,8 @@ Result<DecodedImage> decodePng(const Bytes& bytes, const std::string& path) {
   DecodedImage out;
   png_uint_32 w = 0, h = 0;
   bool ok = pngReadHeader(png, info, &src, &w, &h, &out.channels);
-  if (ok && tooLarge(w, h)) {
-    std::snprintf(src.error, sizeof src.error, "size %ux%u is outside 1..65535", w, h);
+  if (const std::string problem = ok ? imageSizeProblem(w, h) : ""; !problem.empty()) {
+    std::snprintf(src.error, sizeof src.error, "%s", problem.c_str());
     ok = false;
   }
   if (ok) {
@@ -141,9 +140,10 @@ Result<DecodedImage> decodeJpeg(const Bytes& bytes, const std::string& path) {
   errors.manager.output_message = jpegMessage;
   DecodedImage out;
   bool ok = jpegReadHeader(&jpeg, &errors, &bytes);
-  if (ok && tooLarge(jpeg.output_width, jpeg.output_height)) {
-    std::snprintf(errors.error, sizeof errors.error, "size %ux%u is outside 1..65535",
-                  jpeg.output_width, jpeg.output_height);
+  if (const std::string problem =
+          ok ? imageSizeProblem(jpeg.output_width, jpeg.output_height) : "";
+      !problem.empty()) {
+    std::snprintf(errors.error, sizeof errors.error, "%s", problem.c_str());
     ok = false;
   }
   if (ok) {

@@ -37,13 +37,43 @@ Bytes encodePgm(const ClassImage& image) {
 
 }  // namespace
 
+std::string imageSizeProblem(std::uint64_t width, std::uint64_t height) {
+  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  if (width == 0 || height == 0) return "image of " + size + " has no pixels";
+  if (width > 65535 || height > 65535) return "image of " + size + " is larger than 65535 pixels a side";
+  if (width * height > kMaxImagePixels)
+    return "image of " + size + " is over the limit of " + std::to_string(kMaxImagePixels / 1000000) +
+           " megapixels";
+  return {};
+}
+
 namespace {
+
+// A BMP's size from its header (BITMAPINFOHEADER and later: signed 32-bit width and
+// height, the height negative for top-down rows), so that OpenCV is not asked to
+// allocate what the header claims.
+std::string bmpSizeProblem(const Bytes& b) {
+  if (b.size() < 26 || b[0] != 'B' || b[1] != 'M') return {};
+  auto le32 = [&](std::size_t at) {
+    return static_cast<std::int32_t>(std::uint32_t(b[at]) | std::uint32_t(b[at + 1]) << 8 |
+                                     std::uint32_t(b[at + 2]) << 16 | std::uint32_t(b[at + 3]) << 24);
+  };
+  const std::int64_t w = le32(18), h = le32(22);
+  return imageSizeProblem(static_cast<std::uint64_t>(w < 0 ? -w : w),
+                          static_cast<std::uint64_t>(h < 0 ? -h : h));
+}
 
 // PNG and JPEG through their libraries directly (their messages become the error);
 // anything else (BMP, ...) through OpenCV, with OpenCV's own logging silenced.
 Result<detail::DecodedImage> decodeImage(const Bytes& bytes, const std::string& path) {
   if (detail::isPng(bytes)) return detail::decodePng(bytes, path);
   if (detail::isJpeg(bytes)) return detail::decodeJpeg(bytes, path);
+  // Only BMP goes on to OpenCV, its size checked first: any other format OpenCV knows
+  // (TIFF, WebP, ...) would be decoded at whatever size its header claims.
+  if (bytes.size() < 2 || bytes[0] != 'B' || bytes[1] != 'M')
+    return fileError(path, "cannot decode image (not a PNG, JPEG or BMP file)");
+  if (const std::string problem = bmpSizeProblem(bytes); !problem.empty())
+    return fileError(path, problem);
   static const bool silenced = [] {
     cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
     return true;
@@ -77,9 +107,8 @@ Result<detail::DecodedImage> decodeImage(const Bytes& bytes, const std::string& 
                                         : "cannot decode image: " + gist);
   }
   if (mat.depth() != CV_8U) return fileError(path, "image must have 8-bit channels");
-  if (mat.cols > 65535 || mat.rows > 65535)
-    return fileError(path, "image of " + std::to_string(mat.cols) + "x" + std::to_string(mat.rows) +
-                               " is larger than 65535 pixels a side");
+  if (const std::string problem = imageSizeProblem(mat.cols, mat.rows); !problem.empty())
+    return fileError(path, problem);
   detail::DecodedImage out;
   out.width = mat.cols;
   out.height = mat.rows;
@@ -211,7 +240,8 @@ Result<ClassImage> loadLabelImage(const std::string& path) {
     }
     ++pos;  // the single whitespace byte before the pixels
     const int w = fields[0], h = fields[1];
-    if (w < 1 || h < 1 || w > 65535 || h > 65535) return fileError(path, "PGM size out of range");
+    if (const std::string problem = imageSizeProblem(w, h); !problem.empty())
+      return fileError(path, "PGM " + problem);
     if (fields[2] != 255) return fileError(path, "PGM maxval must be 255 (one byte per pixel)");
     const std::size_t need = static_cast<std::size_t>(w) * h;
     if (b.size() < pos + need)

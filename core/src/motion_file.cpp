@@ -1,5 +1,7 @@
 #include "ctab/motion_file.h"
 
+#include "json_input.h"
+
 #include <nlohmann/json.hpp>
 
 #include "ctab/file_io.h"
@@ -59,10 +61,11 @@ const RollingShutterMotion* MotionFile::find(const std::string& path) const {
 }
 
 Result<MotionFile> loadMotionFile(const std::string& path) {
-  auto bytes = readFileBytes(path);
+  auto bytes = readFileBytes(path, kMaxTextFileBytes);
   if (!bytes) return bytes.error();
-  Json doc = Json::parse(bytes->begin(), bytes->end(), nullptr, false);
-  if (doc.is_discarded()) return fileError(path, "is not valid JSON");
+  auto parsed = detail::parseJsonText(std::string(bytes->begin(), bytes->end()), path);
+  if (!parsed) return parsed.error();
+  Json doc = std::move(parsed.value());
   if (!doc.is_object()) return fileError(path, "must hold a JSON object");
   if (!doc.contains("camera")) return fileError(path, "has no \"camera\"");
   MotionFile file;

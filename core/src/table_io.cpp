@@ -224,7 +224,7 @@ Result<TableDocument> decodeByFormat(const FileFormat& format, const std::string
 Result<TableDocument> loadTable(const std::string& path, const LoadOptions& options) {
   if (!formatFromPath(path) && options.format.empty())
     return fileError(path, std::string("unknown table format (") + kKnownExtensions + ")");
-  auto bytes = readFileBytes(path);
+  auto bytes = readFileBytes(path, kMaxTableFileBytes);
   if (!bytes) return bytes.error();
   auto format = resolveFormat(path, options.format);
   if (!format) return format.error();
@@ -309,7 +309,7 @@ Result<TableSet> loadTableSet(const std::string& path, const LoadOptions& option
   const auto format = resolveFormat(path, options.format);
   if (format && format->kind == TableFormat::Ctab) {
     // Read once, as the set it is (loadTable() would decode it to pick one table).
-    auto bytes = readFileBytes(path);
+    auto bytes = readFileBytes(path, kMaxTableFileBytes);
     if (!bytes) return bytes.error();
     if (options.formatRead) *options.formatRead = format.value();
     auto set = decodeCtabSet(bytes.value(), path);
@@ -389,7 +389,7 @@ std::pair<std::string, std::string> splitTableSpec(const std::string& spec) {
 }
 
 Result<CdtDocument> loadCdt(const std::string& path) {
-  auto bytes = readFileBytes(path);
+  auto bytes = readFileBytes(path, kMaxTableFileBytes);
   if (!bytes) return bytes.error();
   return parseCdt(std::string(bytes->begin(), bytes->end()), path);
 }

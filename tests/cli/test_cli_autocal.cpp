@@ -61,7 +61,7 @@ TEST(CliAutocal, BadSamplesNameTheirIndexAndExitTwo) {
       {R"([{"image": "f.png", "x": 5, "y": 5, "class": "pnk"}])", "sample 0: unknown class 'pnk'"},
       {R"([{"image": "f.png", "y": 5, "class": "orange"}])", "sample 0: 'x' must be a number"},
       {R"({"image": "f.png"})", "not a JSON list of samples"},
-      {R"([{"image": )", "not JSON"},
+      {R"([{"image": )", "is not valid JSON"},
   };
   for (const auto& [json, expected] : cases) {
     writeText(dir.file("bad.json"), json);

@@ -109,7 +109,7 @@ void LearnDialog::learn() {
   const ctab::ClassSet& classes = document_->classes();
   std::optional<ctab::TruthMapping> mapping;
   if (!map_->text().isEmpty()) {
-    auto bytes = ctab::readFileBytes(map_->text().toStdString());
+    auto bytes = ctab::readFileBytes(map_->text().toStdString(), ctab::kMaxTextFileBytes);
     if (!bytes) return report_->setText(QString::fromStdString(bytes.error().message));
     auto parsed = ctab::TruthMapping::parse(std::string(bytes->begin(), bytes->end()),
                                             map_->text().toStdString(), classes);

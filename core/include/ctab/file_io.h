@@ -11,8 +11,17 @@ namespace ctab {
 
 using Bytes = std::vector<std::uint8_t>;
 
-/// @brief Reads a whole file. Errors name the path: missing, a directory, unreadable.
-Result<Bytes> readFileBytes(const std::string& path);
+/// The largest files the readers take, checked before a byte is read: a frame (a
+/// 100-megapixel raw 4:4:4 frame is 300 MB), a table file (the largest real one, a
+/// 128^3 NUbots YAML, is under 20 MB; a .ctab set of 64 tables under 17 MB) and the
+/// JSON and text files the tools read (motion files, samples, mappings).
+constexpr std::uint64_t kMaxFrameFileBytes = std::uint64_t{512} << 20;
+constexpr std::uint64_t kMaxTableFileBytes = std::uint64_t{64} << 20;
+constexpr std::uint64_t kMaxTextFileBytes = std::uint64_t{64} << 20;
+
+/// @brief Reads a whole file. Errors name the path: missing, a directory, unreadable,
+/// larger than `maxBytes`.
+Result<Bytes> readFileBytes(const std::string& path, std::uint64_t maxBytes = kMaxFrameFileBytes);
 
 /// @brief Writes bytes to a temporary file beside path, flushes it to disk and renames
 /// it over path. On any failure the temporary file is removed and an existing file at

@@ -10,6 +10,15 @@
 namespace ctab {
 
 /// @brief A frame read from a file: its bytes and a view onto them.
+/// Images larger than this are refused from their header, before any pixel is
+/// decoded (a 100-megapixel frame is 300 MB as YCbCr): a corrupt or hostile header
+/// costs no memory. No camera frame a team uses comes near it.
+constexpr std::uint64_t kMaxImagePixels = 100'000'000;
+
+/// @brief Why a header's size cannot be read ("" when it can): no pixels, or over
+/// kMaxImagePixels, or over 65535 a side.
+std::string imageSizeProblem(std::uint64_t width, std::uint64_t height);
+
 struct LoadedImage {
   Bytes bytes;
   ImageView view;

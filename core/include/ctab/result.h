@@ -52,8 +52,25 @@ class [[nodiscard]] Status {
 };
 
 /// @brief "path: what" — the one shape every file error message has.
+/// @brief An error about a file: "PATH: WHAT", always one line. Control characters
+/// (a library's message quoting the byte it choked on, a newline in a file name) are
+/// written as \xNN, so that a script's line-per-error parsing never breaks.
 inline Error fileError(const std::string& path, const std::string& what) {
-  return Error{path + ": " + what};
+  std::string line = path + ": " + what;
+  std::string out;
+  out.reserve(line.size());
+  for (const char c : line) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte == 0x7f) {
+      static const char digits[] = "0123456789abcdef";
+      out += "\\x";
+      out += digits[byte >> 4];
+      out += digits[byte & 15];
+    } else {
+      out += c;
+    }
+  }
+  return Error{out};
 }
 
 }  // namespace ctab

@@ -121,7 +121,7 @@ std::uint32_t ForeignSpec::index(int y, int cb, int cr) const {
 }
 
 Result<ForeignClassMap> loadClassMap(const std::string& path) {
-  auto text = readFileBytes(path);
+  auto text = readFileBytes(path, kMaxTextFileBytes);
   if (!text) return text.error();
   return parseClassMap(std::string(text->begin(), text->end()), path);
 }
@@ -189,10 +189,12 @@ Result<TableDocument> importForeign(const ForeignSpec& formatSpec, const Foreign
                                  " does not define");
     occurring |= *m;
   }
-  for (const auto& [theirs, ours] : options.mapping.pairs)
+  for (const auto& pair : options.mapping.pairs) {
+    const std::string& theirs = pair.first;  // (a structured binding: no lambda capture in C++17)
     if (std::none_of(spec.classes.begin(), spec.classes.end(),
                      [&](const ForeignClass& c) { return namesForeignClass(c, theirs); }))
       return Error{"class map: " + spec.title + " has no class '" + theirs + "'"};
+  }
   // Our name for each of the format's classes that occurs and is kept.
   std::vector<std::string> names;  // our classes, in the format's order
   std::vector<int> bitOf(spec.classes.size(), -1);

@@ -1,5 +1,7 @@
 #include "ctab/live/video_reader.h"
 
+#include "ctab/image_io.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <sys/stat.h>
@@ -65,6 +67,15 @@ class OpenCvReader : public FrameReader {
       }
       if (!ok || frame.empty()) return stopped();
     }
+    // Every consumer (the segmenter's buffers, the recorder, the editor's views) was
+    // sized by the first frame: a source whose size changes is a different source.
+    if (frame.cols != info_.width || frame.rows != info_.height)
+      return {ReadOutcome::Failed, info_.spec.location + ": the frame size changed from " +
+                                       std::to_string(info_.width) + "x" +
+                                       std::to_string(info_.height) + " to " +
+                                       std::to_string(frame.cols) + "x" +
+                                       std::to_string(frame.rows) + " after " +
+                                       std::to_string(frames_) + " frames"};
     ++frames_;
     if (frame.channels() == 1) cv::cvtColor(frame, frame, cv::COLOR_GRAY2BGR);
     if (frame.depth() != CV_8U || (frame.channels() != 3 && frame.channels() != 4))
@@ -179,6 +190,8 @@ Result<std::unique_ptr<FrameReader>> openVideoSource(const SourceSpec& spec) {
   if (!read || first.empty())
     return fileError(where, spec.kind == SourceKind::File ? "holds no frame that can be decoded"
                                                           : "opened, but sent no frame");
+  if (const std::string problem = imageSizeProblem(first.cols, first.rows); !problem.empty())
+    return fileError(where, "frame " + problem);
   info.width = first.cols;
   info.height = first.rows;
   info.fps = capture.get(cv::CAP_PROP_FPS);
