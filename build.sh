@@ -66,6 +66,20 @@ run_sanitized_tests() {
     ctest --output-on-failure -j"$JOBS" --timeout 900)
 }
 
+# ThreadSanitizer on what runs threads: the core's live capture, recorder and folder
+# watch, `ctab segment` on all cores and with --video, and the editor's live sources
+# (its segmentation runs on the window's thread). Qt's own libraries are not
+# instrumented; .ci/tsan.supp names the reports that come from inside them alone.
+run_tsan() {
+  local out=build-tsan
+  cmake -S . -B "$out" -DCMAKE_BUILD_TYPE=Debug -DCTAB_BUILD_BENCH=OFF \
+    -DCMAKE_CXX_FLAGS="-fsanitize=thread -fno-omit-frame-pointer -O1"
+  cmake --build "$out" -j"$JOBS" --target ctab ctab_core_tests ctab_cli_tests test_editor_live
+  (cd "$out" && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/../.ci/tsan.supp" \
+    ctest --output-on-failure -j"$JOBS" --timeout 900 \
+    -R '^(LatestSlot|FrameRing|RateMeter|LiveCapture|VideoSource|FrameRecorder|FolderWatch|CliVideo|CliSegment|ui\.test_editor_live)')
+}
+
 # libFuzzer on every reader (tests/fuzz): each target runs SECONDS on its corpus in
 # build-fuzz/corpus/TARGET (kept between runs, seeded from tests/fuzz/seeds.txt and
 # fuzz_write_seeds). Inputs that crash, hang (over 10 s) or allocate over 1 GiB are
@@ -148,8 +162,9 @@ main() {
     test) install_missing; build; run_tests ;;
     build) install_missing; build ;;
     sanitize) install_missing; run_sanitized_tests ;;
+    tsan) install_missing; run_tsan ;;
     fuzz) install_missing "${FUZZ_PACKAGES[@]}"; run_fuzz "${2:-30}" ;;
-    *) echo "usage: bash build.sh [run|test|build|sanitize|fuzz [SECONDS]]" >&2; exit 2 ;;
+    *) echo "usage: bash build.sh [run|test|build|sanitize|tsan|fuzz [SECONDS]]" >&2; exit 2 ;;
   esac
 }
 

@@ -55,6 +55,7 @@ add_library(ctab_ui STATIC
   panels/problems_panel.cpp
   flows/live_source_flow.cpp
   flows/watched_folder.cpp
+  flows/thread_wake.cpp
   panels/live_panel.cpp
   panels/live_status.cpp
   dialogs/open_source_dialog.cpp
@@ -107,6 +108,7 @@ add_library(ctab_ui STATIC
   panels/problems_panel.h
   flows/live_source_flow.h
   flows/watched_folder.h
+  flows/thread_wake.h
   panels/live_panel.h
   panels/live_status.h
   dialogs/open_source_dialog.h

@@ -23,7 +23,13 @@ bool table(const ctab::TableDocument& doc, const fs::path& dir, const std::strin
   fs::create_directories(dir);
   ctab::SaveOptions options;
   options.format = format;
-  const auto saved = ctab::saveTable((dir / name).string(), doc, options);
+  auto saved = ctab::saveTable((dir / name).string(), doc, options);
+  if (!saved) {
+    // Formats without sky-blue and blue goals (B-Human's .c64, NUbots' YAML) leave
+    // them out, as a user's --drop would.
+    options.exportOptions.mapping.drop = {"skyblue", "blue"};
+    saved = ctab::saveTable((dir / name).string(), doc, options);
+  }
   if (!saved) std::fprintf(stderr, "write_seeds: %s\n", saved.error().message.c_str());
   return saved.ok();
 }

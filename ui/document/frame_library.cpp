@@ -165,9 +165,14 @@ void FrameLibrary::setLiveFrame(ctab::FramePtr captured, const QString& source) 
   live.captured = std::move(captured);
   live.image.bytes.clear();
   live.image.view = live.captured->view();
-  // The display reads the captured bytes in place: no copy per frame.
-  live.rgb = QImage(live.captured->rgb.data(), live.captured->width, live.captured->height,
-                    live.captured->width * 3, QImage::Format_RGB888);
+  // The display reads the captured bytes in place, no copy per frame; each copy of the
+  // image (a canvas keeps one until it is given the next) keeps the captured frame
+  // alive, so a frame the history has dropped is never painted from freed memory.
+  auto* keeper = new ctab::FramePtr(live.captured);
+  live.rgb = QImage(
+      static_cast<const uchar*>(live.captured->rgb.data()), live.captured->width, live.captured->height,
+      live.captured->width * 3, QImage::Format_RGB888,
+      [](void* info) { delete static_cast<ctab::FramePtr*>(info); }, keeper);
   const auto now = std::chrono::steady_clock::now();
   const bool renewThumbnail = added || resized || now - thumbnailAt_ > std::chrono::milliseconds(500);
   if (renewThumbnail) {

@@ -20,6 +20,7 @@
 #include "document/editor_document.h"
 #include "document/frame_library.h"
 #include "flows/notifier.h"
+#include "flows/thread_wake.h"
 #include "flows/watched_folder.h"
 #include "preview/segmentation_preview.h"
 
@@ -54,6 +55,18 @@ LiveSourceFlow::LiveSourceFlow(EditorDocument* document, FrameLibrary* frames,
     emit statsChanged();
   });
   connect(preview_, &SegmentationPreview::updated, this, &LiveSourceFlow::onPreviewUpdated);
+  connect(&wake_, &ThreadWake::woken, this, &LiveSourceFlow::onWoken);
+}
+
+void LiveSourceFlow::onWoken() {
+  std::optional<Mailbox::Stopped> stopped;
+  {
+    std::lock_guard<std::mutex> lock(mailbox_->mutex);
+    stopped.swap(mailbox_->stopped);
+  }
+  pump();
+  if (stopped && stopped->generation == generation_)
+    onStopped(QString::fromStdString(stopped->why), stopped->failed);
 }
 
 LiveSourceFlow::~LiveSourceFlow() {
@@ -134,24 +147,20 @@ void LiveSourceFlow::finishOpen() {
   openPoll_.stop();
   if (!result) return fail(q(result.error().message));
 
-  // Each capture's calls are tagged with it: one queued from a source closed since is
+  // The capture thread only wakes the window (ThreadWake); what it says travels under
+  // a mutex, tagged with its capture, so that a call from a source closed since is
   // dropped, not taken for the new one's.
   ctab::LiveCapture::Listener listener;
   const std::uint64_t generation = ++generation_;
-  auto* self = this;
-  listener.frameWaiting = [self, generation] {
-    QMetaObject::invokeMethod(
-        self, [self, generation] { if (generation == self->generation_) self->pump(); },
-        Qt::QueuedConnection);
-  };
-  listener.stopped = [self, generation](const std::string& why, bool failed) {
-    const QString line = q(why);
-    QMetaObject::invokeMethod(
-        self,
-        [self, generation, line, failed] {
-          if (generation == self->generation_) self->onStopped(line, failed);
-        },
-        Qt::QueuedConnection);
+  const ThreadWake* wake = &wake_;
+  const std::shared_ptr<Mailbox> mailbox = mailbox_;
+  listener.frameWaiting = [wake] { wake->wake(); };
+  listener.stopped = [wake, mailbox, generation](const std::string& why, bool failed) {
+    {
+      std::lock_guard<std::mutex> lock(mailbox->mutex);
+      mailbox->stopped = Mailbox::Stopped{generation, why, failed};
+    }
+    wake->wake();
   };
   capture_ = std::make_unique<ctab::LiveCapture>(std::move(result.value()), std::move(listener),
                                                  static_cast<std::size_t>(historyFrames_));

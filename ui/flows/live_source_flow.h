@@ -8,6 +8,9 @@
 #pragma once
 
 #include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include <QObject>
@@ -18,6 +21,7 @@
 #include "ctab/live/rate_meter.h"
 #include "ctab/live/source_spec.h"
 #include "ctab/live/video_reader.h"
+#include "flows/thread_wake.h"
 
 namespace ctab {
 class FrameRecorder;
@@ -108,6 +112,17 @@ class LiveSourceFlow : public QObject {
 
  private:
   struct OpenJob;
+  /// What the capture thread says, for the window to read when woken.
+  struct Mailbox {
+    struct Stopped {
+      std::uint64_t generation;
+      std::string why;
+      bool failed;
+    };
+    std::mutex mutex;
+    std::optional<Stopped> stopped;
+  };
+  void onWoken();
   void beginOpen(const ctab::SourceSpec& spec);
   void finishOpen();
   void onStopped(const QString& why, bool failed);
@@ -141,7 +156,9 @@ class LiveSourceFlow : public QObject {
   std::vector<ctab::FramePtr> history_;  ///< while frozen: the history as it was
   int position_ = -1;
   ctab::SourceKind kind_ = ctab::SourceKind::File;
-  std::uint64_t generation_ = 0;  ///< which capture a queued call came from
+  std::uint64_t generation_ = 0;  ///< which capture a message came from
+  ThreadWake wake_;
+  std::shared_ptr<Mailbox> mailbox_ = std::make_shared<Mailbox>();
 };
 
 }  // namespace studio
