@@ -49,8 +49,9 @@ void checkImage(const LoadedImage& image) {
   const std::uint64_t pixels = std::uint64_t(image.view.width) * std::uint64_t(image.view.height);
   if (pixels == 0 || pixels > kMaxImagePixels) finding("an image of impossible size");
   // Decoded images are YCbCr 4:4:4; raw frames keep their camera layout.
-  const std::uint64_t bytesPerPixel = image.view.format == PixelFormat::Ycbcr444 ? 3 : 2;
-  if (image.bytes.size() != pixels * bytesPerPixel)
+  const std::uint64_t expected =
+      std::uint64_t(rowBytes(image.view.format, image.view.width)) * std::uint64_t(image.view.height);
+  if (image.bytes.size() != expected)
     finding("an image whose bytes are not its pixels");
 }
 
