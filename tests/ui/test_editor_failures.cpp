@@ -1,0 +1,115 @@
+// The editor under bad input (issue 24), as a user meets it at a venue: a folder of
+// frames copied off a robot with corrupt, truncated, empty and non-image files among
+// the good ones; a damaged table opened over the work in progress.
+#include <QListWidget>
+#include <QMessageBox>
+
+#include "document/editor_document.h"
+#include "studio_test_support.h"
+
+using namespace studio;
+using namespace studio::test;
+
+class TestEditorFailures : public QObject {
+  Q_OBJECT
+ private:
+  QTemporaryDir dir_;
+  std::unique_ptr<MainWindow> window_;
+
+  QByteArray sample(int n) const {
+    QFile file(sourcePath(QString("sample_images/scene_00%1.png").arg(n)));
+    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+  }
+
+ private slots:
+  void init() {
+    isolateSettings();
+    QSettings().clear();
+    window_ = showMainWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+  }
+  void cleanup() {
+    window_->document()->reset();
+    window_.reset();
+  }
+
+  void aFolderWithBadFilesOpensTheGoodOnesAndListsEachBadOne() {
+    const QString folder = dir_.filePath("robot_log");
+    QDir().mkpath(folder);
+    const QByteArray good = sample(1);
+    QVERIFY(!good.isEmpty());
+    writeBytes(QDir(folder).filePath("a_good.png"), good);
+    writeBytes(QDir(folder).filePath("b_truncated.png"), good.left(good.size() / 2));
+    QByteArray corrupt = sample(2);
+    for (int i = 100; i < corrupt.size(); i += 97) corrupt[i] = char(corrupt[i] ^ 0x5a);
+    writeBytes(QDir(folder).filePath("c_corrupt.png"), corrupt);
+    writeBytes(QDir(folder).filePath("d_empty.jpg"), QByteArray());
+    writeBytes(QDir(folder).filePath("e_notes.bmp"), "these are the lighting notes, not a frame\n");
+    writeBytes(QDir(folder).filePath("f_good.png"), sample(3));
+    window_->openFrames({folder});
+    settle(*window_);
+
+    FrameLibrary* frames = window_->frames();
+    QCOMPARE(frames->count(), 2);
+    QVERIFY(frames->at(0).path.endsWith("a_good.png"));
+    QVERIFY(frames->at(1).path.endsWith("f_good.png"));
+    // Each bad file once, with the core's one-line reason naming it.
+    const std::vector<FrameProblem>& problems = frames->problems();
+    QCOMPARE(int(problems.size()), 4);
+    const QStringList bad = {"b_truncated.png", "c_corrupt.png", "d_empty.jpg", "e_notes.bmp"};
+    for (int i = 0; i < bad.size(); ++i) {
+      QVERIFY2(problems[std::size_t(i)].path.endsWith(bad[i]), qPrintable(problems[std::size_t(i)].path));
+      QVERIFY2(problems[std::size_t(i)].reason.contains(bad[i]), qPrintable(problems[std::size_t(i)].reason));
+      QVERIFY(!problems[std::size_t(i)].reason.contains('\n'));
+    }
+    QVERIFY(problems[2].reason.contains("file is empty"));
+    // The Problems panel shows them, in front of the frames.
+    auto* list = window_->findChild<QListWidget*>("problemsList");
+    QCOMPARE(list->count(), 4);
+    QVERIFY(list->isVisibleTo(window_.get()));
+  }
+
+  void aDamagedTableKeepsTheDocument() {
+    QVERIFY(window_->openTable(sourcePath("resources/default.ctab")));
+    window_->openFrames({sourcePath("sample_images/scene_001.png")});
+    settle(*window_);
+    // Work in progress: a stroke not yet saved.
+    ImageCanvas* canvas = window_->imageArea()->primary();
+    QTest::keyClick(window_.get(), Qt::Key_1);
+    drag(canvas, {viewPoint(canvas, 100, 200), viewPoint(canvas, 140, 205)});
+    settle(*window_);
+    EditorDocument* doc = window_->document();
+    QVERIFY(doc->isModified());
+    const ctab::ColorTable work = doc->content().table;
+    const QString path = doc->path();
+    const int steps = doc->undoStack()->count();
+
+    // A copy cut off by a USB stick pulled too early, and one with a flipped byte.
+    QFile original(sourcePath("resources/default.ctab"));
+    QVERIFY(original.open(QIODevice::ReadOnly));
+    const QByteArray bytes = original.readAll();
+    QByteArray flipped = bytes;
+    flipped[bytes.size() / 2] = char(flipped[bytes.size() / 2] ^ 0x01);
+    for (const auto& [name, content] : {std::pair{QString("cut.ctab"), bytes.left(bytes.size() / 3)},
+                                        std::pair{QString("flipped.ctab"), flipped}}) {
+      const QString damaged = dir_.filePath(name);
+      writeBytes(damaged, content);
+      QString said;
+      answerNextDialog([&said](QWidget* box) {
+        said = static_cast<QMessageBox*>(box)->text();
+        static_cast<QMessageBox*>(box)->accept();
+      });
+      QVERIFY(!window_->openTable(damaged));
+      QVERIFY2(said.startsWith(damaged + ": "), qPrintable(said));
+      QVERIFY(!said.contains('\n'));
+      // Nothing of the work is lost: the same cells, file, history and unsaved state.
+      QVERIFY(doc->content().table == work);
+      QCOMPARE(doc->path(), path);
+      QCOMPARE(doc->undoStack()->count(), steps);
+      QVERIFY(doc->isModified());
+    }
+  }
+};
+
+QTEST_MAIN(TestEditorFailures)
+#include "test_editor_failures.moc"
