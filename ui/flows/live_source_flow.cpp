@@ -189,7 +189,9 @@ void LiveSourceFlow::onStopped(const QString& why, bool failed) {
 void LiveSourceFlow::fail(const QString& why) {
   // The last frame stays on screen; the reason in the status bar and the problems.
   if (capture_) capture_->stop();
-  folder_.reset();
+  // fail() is also the watched folder's own failed() slot: it goes once its signal
+  // has returned, not from inside it.
+  if (folder_) folder_.release()->deleteLater();
   why_ = why;
   failed_ = true;
   statsTimer_.stop();
