@@ -23,6 +23,7 @@ add_library(ctab_core STATIC
   src/formats/raw_format.cpp
   src/formats/base64.cpp
   src/formats/foreign_table.cpp
+  src/formats/foreign_export.cpp
   src/formats/foreign_formats.cpp
   src/formats/ssl_vision_format.cpp
   src/formats/nubots_lut_format.cpp

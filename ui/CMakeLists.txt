@@ -5,6 +5,7 @@ set(CMAKE_AUTOMOC ON)
 add_library(ctab_ui STATIC
   document/editor_document.cpp
   document/editor_document_tables.cpp
+  document/editor_document_classes.cpp
   document/table_edit_command.cpp
   document/frame_library.cpp
   document/autosave.cpp
