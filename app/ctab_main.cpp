@@ -1,10 +1,14 @@
 // ctab: the command-line tool. Parses the command line and runs one subcommand.
+#include <csignal>
 #include <string>
 #include <vector>
 
 #include "cli/command.h"
 
 int main(int argc, char** argv) {
+  // A write past a file size limit (ulimit -f) fails with a one-line error naming the
+  // file instead of killing the tool with SIGXFSZ mid-batch.
+  std::signal(SIGXFSZ, SIG_IGN);
   using namespace ctab::cli;
   CLI::App app{"ctab: colour tables for robot-soccer vision (Colortable Studio)", "ctab"};
   app.require_subcommand(1);

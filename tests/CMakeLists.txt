@@ -109,6 +109,7 @@ gtest_discover_tests(ctab_studio_cli_tests DISCOVERY_TIMEOUT 60)
 
 # Crash recovery across processes: the editor as a child, killed and restarted.
 add_executable(studio_recovery_helper ui/studio_recovery_helper.cpp)
+target_include_directories(studio_recovery_helper PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(studio_recovery_helper PRIVATE ctab_ui)
 add_executable(ctab_studio_recovery_tests ui/test_studio_recovery.cpp)
 target_include_directories(ctab_studio_recovery_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -119,3 +120,17 @@ target_compile_definitions(ctab_studio_recovery_tests PRIVATE
   CTAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(ctab_studio_recovery_tests studio_recovery_helper)
 gtest_discover_tests(ctab_studio_recovery_tests DISCOVERY_TIMEOUT 60)
+
+# Saves that fail (a full disk, a read-only folder) and saves killed mid-write.
+add_executable(studio_save_helper ui/studio_save_helper.cpp)
+target_include_directories(studio_save_helper PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(studio_save_helper PRIVATE ctab_ui)
+add_executable(ctab_studio_save_tests ui/test_studio_saves.cpp)
+target_include_directories(ctab_studio_save_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ctab_studio_save_tests PRIVATE ctab_core GTest::gtest_main)
+target_compile_definitions(ctab_studio_save_tests PRIVATE
+  CTAB_SAVE_HELPER="$<TARGET_FILE:studio_save_helper>"
+  CTAB_SHARED_DIR="${CTAB_SHARED_DIR}"
+  CTAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(ctab_studio_save_tests studio_save_helper)
+gtest_discover_tests(ctab_studio_save_tests DISCOVERY_TIMEOUT 60)

@@ -1,5 +1,6 @@
 #include "studio_app.h"
 
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 
@@ -176,6 +177,9 @@ int screenshot(MainWindow& window, const QString& out, const QSize& size) {
 }  // namespace
 
 int runStudio(int argc, char** argv) {
+  // Under a file size limit (ulimit -f) a write past it would kill the editor with
+  // SIGXFSZ, unsaved work and all; ignored, the write fails and the save says why.
+  std::signal(SIGXFSZ, SIG_IGN);
   if (wantsTextOnly(argc, argv)) {
     QCoreApplication app(argc, argv);
     nameApplication();

@@ -6,6 +6,7 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <zlib.h>
 
 namespace ctab {
 namespace {
@@ -14,12 +15,15 @@ std::string reason(int err) {
   return std::strerror(err);
 }
 
+std::string folderOf(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+}
+
 // Why the temporary file beside `path` could not be created, in words about the
 // folder: the system's ENOENT for a folder that exists (/proc) read as "no such file".
 std::string cannotCreateBeside(const std::string& path, int err) {
-  const std::size_t slash = path.find_last_of('/');
-  const std::string folder =
-      slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  const std::string folder = folderOf(path);
   struct stat st {};
   if (::stat(folder.c_str(), &st) != 0) return "cannot save: the folder " + folder + " does not exist";
   if (!S_ISDIR(st.st_mode)) return "cannot save: " + folder + " is not a folder";
@@ -104,7 +108,26 @@ Status writeFileAtomically(const std::string& path, const Bytes& bytes) {
     ::unlink(tmp.c_str());
     return fileError(path, "cannot save: " + reason(err));
   }
+  // The rename itself lasts through a power cut only once the folder is on disk too.
+  // The save has happened either way: a folder that cannot be synced is no error.
+  const int folder = ::open(folderOf(path).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (folder >= 0) {
+    ::fsync(folder);
+    ::close(folder);
+  }
   return {};
+}
+
+FileStamp stampFile(const std::string& path) {
+  const auto bytes = readFileBytes(path, kMaxTableFileBytes);
+  if (!bytes) return {};
+  FileStamp stamp;
+  stamp.exists = true;
+  stamp.size = bytes->size();
+  // zlib's crc32 takes at most 4 GiB a call; tables are far smaller (the limit above).
+  stamp.crc = static_cast<std::uint32_t>(
+      ::crc32(::crc32(0L, Z_NULL, 0), bytes->data(), static_cast<uInt>(bytes->size())));
+  return stamp;
 }
 
 }  // namespace ctab

@@ -7,58 +7,21 @@
 //                               to OUT and print "recovered modified=1|0"
 //   damaged                     start and print "damaged-reported" when a damaged
 //                               recovery file is reported
-#include <cstdio>
-
 #include <QApplication>
 #include <QMessageBox>
-#include <QMouseEvent>
 #include <QPushButton>
-#include <QTimer>
 
 #include "ctab/table_io.h"
 
 #include "document/autosave.h"
 #include "document/editor_document.h"
 #include "main_window.h"
+#include "ui/child_window_support.h"
 #include "views/image_canvas.h"
 #include "views/image_view_area.h"
-#include "views/view_transform.h"
 
 using namespace studio;
-
-namespace {
-
-void say(const char* line) {
-  std::printf("%s\n", line);
-  std::fflush(stdout);
-}
-
-void stroke(ImageCanvas* canvas, QPoint from, QPoint to) {
-  auto view = [canvas](QPoint p) {
-    return canvas->transform()->toView(QPointF(p) + QPointF(0.5, 0.5)).toPoint();
-  };
-  auto send = [canvas](QEvent::Type type, QPoint at, Qt::MouseButton button,
-                       Qt::MouseButtons buttons) {
-    QMouseEvent e(type, at, canvas->mapToGlobal(at), button, buttons, Qt::NoModifier);
-    QApplication::sendEvent(canvas, &e);
-  };
-  send(QEvent::MouseButtonPress, view(from), Qt::LeftButton, Qt::LeftButton);
-  for (int i = 1; i <= 8; ++i)
-    send(QEvent::MouseMove, view(from + (to - from) * i / 8), Qt::NoButton, Qt::LeftButton);
-  send(QEvent::MouseButtonRelease, view(to), Qt::LeftButton, Qt::NoButton);
-}
-
-// Answers every modal box as it appears.
-void answerBoxes(std::function<void(QMessageBox*)> answer) {
-  auto* timer = new QTimer(qApp);
-  timer->setInterval(20);
-  QObject::connect(timer, &QTimer::timeout, [answer] {
-    if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) answer(box);
-  });
-  timer->start();
-}
-
-}  // namespace
+using namespace studio::child;
 
 int main(int argc, char** argv) {
   if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");

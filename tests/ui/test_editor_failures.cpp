@@ -1,9 +1,15 @@
 // The editor under bad input (issue 24), as a user meets it at a venue: a folder of
 // frames copied off a robot with corrupt, truncated, empty and non-image files among
-// the good ones; a damaged table opened over the work in progress.
+// the good ones; a damaged table opened over the work in progress; two editors on one
+// table file (two laptops on one share), where the second must not overwrite the
+// first's work unasked.
+#include <QAction>
 #include <QListWidget>
+#include <QPushButton>
 #include <QMessageBox>
 
+#include "actions/editor_actions.h"
+#include "ctab/table_io.h"
 #include "document/editor_document.h"
 #include "studio_test_support.h"
 
@@ -19,6 +25,41 @@ class TestEditorFailures : public QObject {
   QByteArray sample(int n) const {
     QFile file(sourcePath(QString("sample_images/scene_00%1.png").arg(n)));
     return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+  }
+
+  // A stroke of class `key` (1..8) across the image's row y.
+  static void paintRow(MainWindow& window, Qt::Key key, int y) {
+    QTest::keyClick(&window, key);
+    ImageCanvas* canvas = window.imageArea()->primary();
+    drag(canvas, {viewPoint(canvas, 20, y), viewPoint(canvas, 300, y + 4)});
+    settle(window);
+  }
+
+  static ctab::ColorTable cellsOnDisk(const QString& path) {
+    auto loaded = ctab::loadTable(path.toStdString());
+    return loaded ? loaded->table : ctab::ColorTable{};
+  }
+
+  // Saves as Ctrl+S does and answers the changed-on-disk question with `button`
+  // (empty: expect no question). Returns the question's text.
+  static QString saveAnswering(MainWindow& window, const QString& button) {
+    QString asked;
+    QPointer<QTimer> watcher = answerNextDialog([&asked, button](QWidget* modal) {
+      auto* box = qobject_cast<QMessageBox*>(modal);
+      QVERIFY(box);
+      QCOMPARE(box->objectName(), QString("changedOnDiskBox"));
+      asked = box->text();
+      if (button.isEmpty()) {
+        box->close();
+        return;
+      }
+      auto* answer = box->findChild<QPushButton*>(button);
+      if (!answer) answer = static_cast<QPushButton*>(box->button(QMessageBox::Cancel));
+      answer->click();
+    });
+    window.editorActions()->save->trigger();
+    delete watcher;  // nothing asked: stop watching
+    return asked;
   }
 
  private slots:
@@ -108,6 +149,58 @@ class TestEditorFailures : public QObject {
       QCOMPARE(doc->undoStack()->count(), steps);
       QVERIFY(doc->isModified());
     }
+  }
+
+  void theSecondEditorOnAFileIsToldItChangedBeforeOverwritingTheFirstsWork() {
+    const QString shared = dir_.filePath("shared.ctab");
+    QFile::remove(shared);
+    QVERIFY(QFile::copy(sourcePath("resources/default.ctab"), shared));
+    const QString frame = sourcePath("sample_images/scene_001.png");
+    MainWindow& first = *window_;
+    auto secondWindow = showMainWindow();
+    MainWindow& second = *secondWindow;
+    for (MainWindow* w : {&first, &second}) {
+      QVERIFY(w->openTable(shared));
+      w->openFrames({frame});
+      settle(*w);
+    }
+    // The first editor paints and saves: nobody else wrote the file, no question.
+    paintRow(first, Qt::Key_1, 60);
+    QCOMPARE(saveAnswering(first, QString()), QString());
+    QVERIFY(!first.document()->isModified());
+    const ctab::ColorTable firstWork = first.document()->content().table;
+    QVERIFY(cellsOnDisk(shared) == firstWork);
+
+    // The second paints elsewhere and saves: asked, it cancels; the first's work stays.
+    paintRow(second, Qt::Key_2, 200);
+    const ctab::ColorTable secondWork = second.document()->content().table;
+    QVERIFY(!(secondWork == firstWork));
+    const QString asked = saveAnswering(second, "cancelButton");
+    QVERIFY2(asked.contains(shared) && asked.contains("changed on disk"), qPrintable(asked));
+    QVERIFY(cellsOnDisk(shared) == firstWork);
+    QVERIFY(second.document()->isModified());
+    QVERIFY(second.windowTitle().contains("*"));
+
+    // Asked again, it overwrites on purpose.
+    QVERIFY(!saveAnswering(second, "overwriteButton").isEmpty());
+    QVERIFY(cellsOnDisk(shared) == secondWork);
+    QVERIFY(!second.document()->isModified());
+
+    // Now the first is behind: it is asked too, and saves its new work elsewhere.
+    paintRow(first, Qt::Key_3, 120);
+    const QString copy = dir_.filePath("first_copy.ctab");
+    QFile::remove(copy);
+    answerNextDialog([copy](QWidget* modal) {
+      auto* box = qobject_cast<QMessageBox*>(modal);
+      QVERIFY(box && box->objectName() == "changedOnDiskBox");
+      answerFileDialog(copy);
+      box->findChild<QPushButton*>("saveElsewhereButton")->click();
+    });
+    first.editorActions()->save->trigger();
+    QCOMPARE(first.document()->path(), QFileInfo(copy).absoluteFilePath());
+    QVERIFY(cellsOnDisk(copy) == first.document()->content().table);
+    QVERIFY(cellsOnDisk(shared) == secondWork);
+    second.document()->reset();
   }
 };
 

@@ -1,85 +1,18 @@
 // Crash recovery as a user meets it: the editor paints, autosaves, is killed with
 // SIGKILL; started again it offers the work back, and recovering gives the table as
 // of the last autosave, cell for cell. A damaged recovery file is reported and kept.
-#include <csignal>
 #include <filesystem>
 #include <gtest/gtest.h>
-#include <poll.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "ctab/table_io.h"
 
 #include "cli/cli_runner.h"
-
-extern char** environ;
+#include "ui/child_process.h"
 
 namespace ctab::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The helper started in the background, its stdout read line by line.
-class Child {
- public:
-  Child(const std::vector<std::string>& args, const std::vector<std::string>& env) {
-    int fds[2];
-    if (::pipe(fds) != 0) return;
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
-    posix_spawn_file_actions_addclose(&actions, fds[0]);
-    std::vector<char*> argv, envp;
-    for (const auto& a : args)
-      argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    for (char** e = environ; *e; ++e)
-      envp.push_back(*e);
-    for (const auto& e : env)
-      envp.push_back(const_cast<char*>(e.c_str()));
-    envp.push_back(nullptr);
-    if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), envp.data()) != 0) pid_ = -1;
-    posix_spawn_file_actions_destroy(&actions);
-    ::close(fds[1]);
-    out_ = fds[0];
-  }
-  ~Child() {
-    if (pid_ > 0) kill();
-    if (out_ >= 0) ::close(out_);
-  }
-  /// Waits (up to timeoutMs) for a line of stdout that starts with `prefix`.
-  bool waitFor(const std::string& prefix, int timeoutMs) {
-    std::string buffer;
-    for (int waited = 0; waited < timeoutMs;) {
-      pollfd p{out_, POLLIN, 0};
-      if (::poll(&p, 1, 100) <= 0) {
-        waited += 100;
-        continue;
-      }
-      char c;
-      if (::read(out_, &c, 1) != 1) return false;
-      if (c != '\n') {
-        buffer += c;
-        continue;
-      }
-      if (buffer.rfind(prefix, 0) == 0) return true;
-      buffer.clear();
-    }
-    return false;
-  }
-  void kill() {
-    ::kill(pid_, SIGKILL);
-    int status;
-    ::waitpid(pid_, &status, 0);
-    pid_ = -1;
-  }
-  bool started() const { return pid_ > 0; }
-
- private:
-  pid_t pid_ = -1;
-  int out_ = -1;
-};
 
 std::vector<fs::path> recoveryFiles(const fs::path& dataHome) {
   std::vector<fs::path> files;

@@ -46,6 +46,7 @@ void EditorDocument::resetSet(ctab::TableSet set, const QString& path) {
   cdt_.reset();
   preview_.reset();
   path_ = path;
+  diskStamp_ = path.isEmpty() ? ctab::FileStamp{} : ctab::stampFile(path.toStdString());
   structureChanged_ = false;
   modified_ = false;
   emit documentReset();
@@ -114,6 +115,7 @@ ctab::Result<ctab::SaveWarnings> EditorDocument::saveAs(const QString& path) {
     doc_.metadata = metadata;
   }
   const QString absolute = QFileInfo(path).absoluteFilePath();
+  diskStamp_ = ctab::stampFile(absolute.toStdString());
   if (absolute != path_) {
     path_ = absolute;
     emit pathChanged();
@@ -123,6 +125,12 @@ ctab::Result<ctab::SaveWarnings> EditorDocument::saveAs(const QString& path) {
     t.undo->setClean();
   updateModified();
   return saved;
+}
+
+bool EditorDocument::changedOnDisk() const {
+  if (path_.isEmpty()) return false;
+  const ctab::FileStamp now = ctab::stampFile(path_.toStdString());
+  return now.exists && now != diskStamp_;
 }
 
 ctab::Result<ctab::SaveWarnings> EditorDocument::exportTo(const QString& path) const {

@@ -21,6 +21,7 @@
 #include "ctab/class_copy.h"
 #include "ctab/class_edit.h"
 #include "ctab/color_detection_table.h"
+#include "ctab/file_io.h"
 #include "ctab/table_document.h"
 #include "ctab/table_io.h"
 
@@ -78,6 +79,10 @@ class EditorDocument : public QObject {
   /// keeps the rectangles of a single table and needs CDT mode (a free table would
   /// lose cells: export it instead).
   ctab::Result<ctab::SaveWarnings> saveAs(const QString& path);
+  /// Whether another program (another editor) wrote the document's file since this
+  /// document last opened or saved it. A file deleted since is not "changed": saving
+  /// over it loses nobody's work.
+  bool changedOnDisk() const;
   /// Writes a copy of the current table in another format; the document's file and
   /// state stay.
   ctab::Result<ctab::SaveWarnings> exportTo(const QString& path) const;
@@ -245,6 +250,8 @@ class EditorDocument : public QObject {
   std::optional<ctab::ColorDetectionTable> cdt_;
   std::optional<ctab::ColorTable> preview_;
   QString path_;
+  /// The file as this document last read or wrote it (changedOnDisk).
+  ctab::FileStamp diskStamp_;
   /// The set's own metadata (what its tables share); each table's overlays it.
   ctab::Metadata setMetadata_;
   std::vector<Table> tables_;

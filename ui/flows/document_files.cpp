@@ -126,6 +126,17 @@ bool DocumentFiles::save() {
   // A .cdt document back in free painting has cells no .cdt can hold: ask where.
   if (document_->path().isEmpty() || (isCdtPath(document_->path()) && !document_->isCdtMode()))
     return saveAs();
+  if (document_->changedOnDisk()) {
+    switch (askChangedOnDisk()) {
+      case ChangedOnDiskAnswer::Overwrite:
+        break;
+      case ChangedOnDiskAnswer::SaveElsewhere:
+        return saveAs();
+      case ChangedOnDiskAnswer::Cancel:
+        notifier_->say(tr("Not saved: %1 changed on disk").arg(document_->displayName()));
+        return false;
+    }
+  }
   const auto saved = document_->saveAs(document_->path());
   if (!saved) {
     notifier_->error(QString::fromStdString(saved.error().message));
@@ -155,6 +166,26 @@ bool DocumentFiles::saveAs() {
   }
   addRecentFile(path);
   return true;
+}
+
+DocumentFiles::ChangedOnDiskAnswer DocumentFiles::askChangedOnDisk() {
+  QMessageBox box(QMessageBox::Warning, tr("File changed on disk"),
+                  tr("%1 was changed on disk since you opened or saved it, by another editor "
+                     "or program.\nSaving now replaces those changes with yours.")
+                      .arg(document_->path()),
+                  QMessageBox::NoButton, notifier_->window());
+  box.setObjectName("changedOnDiskBox");
+  QPushButton* overwrite = box.addButton(tr("Overwrite"), QMessageBox::DestructiveRole);
+  overwrite->setObjectName("overwriteButton");
+  QPushButton* elsewhere = box.addButton(tr("Save As..."), QMessageBox::AcceptRole);
+  elsewhere->setObjectName("saveElsewhereButton");
+  QPushButton* cancel = box.addButton(QMessageBox::Cancel);
+  cancel->setObjectName("cancelButton");
+  box.setDefaultButton(cancel);  // a hurried Enter keeps the other's work
+  box.exec();
+  if (box.clickedButton() == overwrite) return ChangedOnDiskAnswer::Overwrite;
+  if (box.clickedButton() == elsewhere) return ChangedOnDiskAnswer::SaveElsewhere;
+  return ChangedOnDiskAnswer::Cancel;
 }
 
 bool DocumentFiles::maybeSave() {

@@ -39,6 +39,9 @@ class DocumentFiles : public QObject {
   /// What a drop brings: a .ctab opens as the document (after asking about unsaved
   /// work), another table format goes to `importTable`, the rest are frames and folders.
   void openDropped(const QStringList& paths, const std::function<void(const QString&)>& importTable);
+  /// Saves to the document's file; if another editor wrote it since it was opened or
+  /// saved, asks first (overwrite, save elsewhere, cancel). A failed save is reported
+  /// and the document stays unsaved.
   bool save();
   bool saveAs();
   /// Asks to save, discard or cancel when there is unsaved work; true to go on.
@@ -56,6 +59,8 @@ class DocumentFiles : public QObject {
   void framesOpened();
 
  private:
+  enum class ChangedOnDiskAnswer { Overwrite, SaveElsewhere, Cancel };
+  ChangedOnDiskAnswer askChangedOnDisk();
   void newTable();
   void openTableDialog();
   void openFramesDialog();

@@ -28,4 +28,22 @@ Result<Bytes> readFileBytes(const std::string& path, std::uint64_t maxBytes = kM
 /// path is left as it was.
 Status writeFileAtomically(const std::string& path, const Bytes& bytes);
 
+/// @brief What a file held when it was last read or written: whether it exists, its
+/// size and a CRC-32 of its bytes. Two stamps differ when another program wrote the
+/// file in between (an editor on another laptop, on the same USB stick): modification
+/// times cannot tell two saves within the file system's time resolution apart.
+struct FileStamp {
+  bool exists = false;
+  std::uint64_t size = 0;
+  std::uint32_t crc = 0;
+  bool operator==(const FileStamp& o) const {
+    return exists == o.exists && size == o.size && crc == o.crc;
+  }
+  bool operator!=(const FileStamp& o) const { return !(*this == o); }
+};
+
+/// @brief The file's stamp now; a missing or unreadable file (or one over
+/// kMaxTableFileBytes) has exists == false.
+FileStamp stampFile(const std::string& path);
+
 }  // namespace ctab
