@@ -93,6 +93,18 @@ foreach(name test_editor_painting test_editor_window test_editor_motion test_edi
   endif()
 endforeach()
 
+# The long session: 10,000 edits on the Nao frames of ../shared/data (offscreen only:
+# it checks the document's history and memory, not the window system).
+add_executable(test_editor_long_session ui/test_editor_long_session.cpp ui/studio_test_support.h)
+target_include_directories(test_editor_long_session PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/ui
+                           ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_editor_long_session PRIVATE ctab_ui Qt5::Test)
+target_compile_definitions(test_editor_long_session PRIVATE CTAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                            CTAB_SHARED_DIR="${CTAB_SHARED_DIR}")
+add_test(NAME ui.test_editor_long_session COMMAND test_editor_long_session)
+set_tests_properties(ui.test_editor_long_session PROPERTIES
+                     ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 900)
+
 # The live sources' test serves a stream over HTTP and writes videos with OpenCV.
 find_package(Qt5 5.12 REQUIRED COMPONENTS Network)
 target_link_libraries(test_editor_live PRIVATE Qt5::Network ctab_opencv)

@@ -309,6 +309,7 @@ void EditorDocument::pushEdit(ctab::ChangeList changes, const QString& text, int
   if (changes.empty()) return;  // nothing changed: no empty step in the history
   DocumentStep step;
   step.changes = std::move(changes);
+  step.changes.shrink_to_fit();  // kept for the session: no room for more
   push(new TableEditCommand(this, table_().id, std::move(step), text, stroke));
 }
 
@@ -365,7 +366,7 @@ void EditorDocument::applyFromCommand(int tableId, const DocumentStep& step, boo
     // Another table's part of a linked step: its cells change, no view shows them.
     Table* t = tableWithId(tableId);
     if (!t) return;
-    if (step.cdtChanges) t->cdt = forward ? step.cdtAfter : step.cdtBefore;
+    if (step.cdt) t->cdt = forward ? step.cdt->after : step.cdt->before;
     if (forward)
       t->cells.apply(step.changes);
     else
@@ -375,7 +376,7 @@ void EditorDocument::applyFromCommand(int tableId, const DocumentStep& step, boo
   // The whole state first, the signals after: no view sees cells of one class set
   // with the names of another.
   const bool wasCdt = cdt_.has_value();
-  if (step.cdtChanges) cdt_ = forward ? step.cdtAfter : step.cdtBefore;
+  if (step.cdt) cdt_ = forward ? step.cdt->after : step.cdt->before;
   if (forward)
     doc_.table.apply(step.changes);
   else

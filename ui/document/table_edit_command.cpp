@@ -26,11 +26,12 @@ int linkOf(const QUndoCommand* command) {
 bool TableEditCommand::mergeWith(const QUndoCommand* other) {
   const auto* next = dynamic_cast<const TableEditCommand*>(other);
   if (!next || next->stroke_ != stroke_ || stroke_ == 0) return false;
-  if (step_.classes || next->step_.classes || step_.cdtChanges != next->step_.cdtChanges)
+  if (step_.classes || next->step_.classes || bool(step_.cdt) != bool(next->step_.cdt))
     return false;
   step_.changes = composeChanges(step_.changes, next->step_.changes);
-  if (step_.cdtChanges) step_.cdtAfter = next->step_.cdtAfter;
-  const bool cdtUnchanged = !step_.cdtChanges || step_.cdtBefore == step_.cdtAfter;
+  step_.changes.shrink_to_fit();  // the history keeps it: no room for more
+  if (step_.cdt) step_.cdt->after = next->step_.cdt->after;
+  const bool cdtUnchanged = !step_.cdt || step_.cdt->before == step_.cdt->after;
   setObsolete(step_.changes.empty() && cdtUnchanged);
   return true;
 }

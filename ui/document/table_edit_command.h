@@ -6,6 +6,7 @@
 // changes every table, is one command per table sharing a link number.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <utility>
 
@@ -20,22 +21,25 @@ namespace studio {
 
 class EditorDocument;
 
+/// How a step changes the Colour Detection Table (or the mode): the CDT before and
+/// after; nullopt on a side means free painting (no CDT).
+struct CdtChange {
+  std::optional<ctab::ColorDetectionTable> before, after;
+};
+
 struct DocumentStep {
   using OptionalCdt = std::optional<ctab::ColorDetectionTable>;
   ctab::ChangeList changes;
   /// The class set before and after (imports and class edits).
   std::optional<std::pair<ctab::ClassSet, ctab::ClassSet>> classes;
-  /// For a class edit: where each new class comes from, so the brush can follow.
+  /// For a class edit: where each new class comes from, so that the brush can follow.
   std::optional<ctab::ClassMapping> mapping;
-  /// Whether the step changes the CDT (or the mode), and the CDT before and after;
-  /// nullopt on a side means free painting (no CDT).
-  bool cdtChanges = false;
-  OptionalCdt cdtBefore, cdtAfter;
+  /// Null for a step that leaves the CDT alone, as most do: a CDT takes 1.3 KB, and
+  /// the history holds thousands of steps of a few changed cells each.
+  std::unique_ptr<CdtChange> cdt;
 
   void setCdtChange(OptionalCdt before, OptionalCdt after) {
-    cdtChanges = true;
-    cdtBefore = std::move(before);
-    cdtAfter = std::move(after);
+    cdt = std::make_unique<CdtChange>(CdtChange{std::move(before), std::move(after)});
   }
 };
 
