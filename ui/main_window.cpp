@@ -221,17 +221,6 @@ void MainWindow::connectParts() {
   connect(imageArea_, &ImageViewArea::spaceTapped, actions_->freezeLive, [this] {
     if (actions_->freezeLive->isEnabled()) actions_->freezeLive->trigger();
   });
-  connect(live_, &LiveSourceFlow::stateChanged, this, [this] {
-    const auto state = live_->state();
-    const bool opened = state == LiveSourceFlow::State::Opening ||
-                        (state == LiveSourceFlow::State::Playing && live_->watchingFolder());
-    if (!opened) return;
-    liveDock_->setVisible(true);  // shown with the source, then the user's to close
-    liveDock_->raise();
-    QTimer::singleShot(0, this, [this] {
-      resizeDocks({liveDock_}, {livePanel_->sizeHint().height() + 30}, Qt::Vertical);
-    });
-  });
   connect(problems_, &ProblemsPanel::problemsShown, this, [this](int count) {
     // Shown only with something to say: an empty tab in front hid the frame strip.
     problemsDock_->setWindowTitle(count ? tr("Problems (%1)").arg(count) : tr("Problems"));

@@ -58,6 +58,14 @@ inline std::unique_ptr<MainWindow> showMainWindow() {
   return window;
 }
 
+/// A window as a first start sees it: the tests' own settings, cleared (no frames,
+/// docks or recent files of another test), shown and asked to activate.
+inline std::unique_ptr<MainWindow> freshMainWindow() {
+  isolateSettings();
+  QSettings().clear();
+  return showMainWindow();
+}
+
 /// The view position of the centre of image pixel (x, y).
 inline QPoint viewPoint(const ImageCanvas* canvas, double x, double y) {
   return canvas->transform()->toView(QPointF(x + 0.5, y + 0.5)).toPoint();

@@ -48,9 +48,7 @@ class TestEditorCalibrate : public QObject {
 
  private slots:
   void init() {
-    isolateSettings();
-    QSettings().clear();
-    window_ = showMainWindow();
+    window_ = freshMainWindow();
     QVERIFY(QTest::qWaitForWindowActive(window_.get()));
     QVERIFY(window_->openTable(sourcePath("resources/default.ctab")));
     window_->openFrames({sourcePath("sample_images/scene_001.png")});

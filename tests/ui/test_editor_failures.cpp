@@ -64,9 +64,7 @@ class TestEditorFailures : public QObject {
 
  private slots:
   void init() {
-    isolateSettings();
-    QSettings().clear();
-    window_ = showMainWindow();
+    window_ = freshMainWindow();
     QVERIFY(QTest::qWaitForWindowActive(window_.get()));
   }
   void cleanup() {

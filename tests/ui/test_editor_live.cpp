@@ -9,6 +9,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDialog>
+#include <QDockWidget>
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QListWidget>
@@ -140,9 +141,7 @@ class TestEditorLive : public QObject {
     QVERIFY(dir_.isValid());
   }
   void init() {
-    isolateSettings();
-    QSettings().clear();
-    window_ = showMainWindow();
+    window_ = freshMainWindow();
     QVERIFY(QTest::qWaitForWindowActive(window_.get()));
     QVERIFY(window_->openTable(sourcePath("resources/default.ctab")));
     settle(*window_);
@@ -172,6 +171,8 @@ class TestEditorLive : public QObject {
     QVERIFY2(rates->text().contains(" fps | Display: "), qPrintable(rates->text()));
     // MJPEG: the status bar says its colours are not the robot's.
     QVERIFY(window_->findChild<QLabel*>("lossyWarning")->isVisibleTo(window_.get()));
+    // The Live dock came up with the source, hidden before it.
+    QVERIFY(window_->findChild<QDockWidget*>("liveDock")->isVisibleTo(window_.get()));
 
     // A stroke while it plays is one undo step, whatever frames come meanwhile.
     canvas()->setFocus();

@@ -1,9 +1,12 @@
 #include "panels/live_panel.h"
 
+#include <QDockWidget>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QLabel>
+#include <QMainWindow>
 #include <QSpinBox>
+#include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -66,6 +69,7 @@ LivePanel::LivePanel(LiveSourceFlow* live, const EditorActions& a, QWidget* pare
   layout->addLayout(extras);
   layout->addStretch(1);
   connect(live_, &LiveSourceFlow::stateChanged, this, &LivePanel::refresh);
+  connect(live_, &LiveSourceFlow::stateChanged, this, &LivePanel::revealOnOpen);
   connect(live_, &LiveSourceFlow::statsChanged, this, &LivePanel::refresh);
   refresh();
 }
@@ -100,6 +104,25 @@ void LivePanel::refresh() {
                        .arg(live_->historyBytes() / double(1 << 20), 0, 'f', 1));
   const QString folder = live_->keepFolder();
   keepFolder_->setText(folder.isEmpty() ? tr("not chosen yet (asked on the first Keep)") : folder);
+}
+
+void LivePanel::revealOnOpen() {
+  const auto state = live_->state();
+  const bool opened = state == LiveSourceFlow::State::Opening ||
+                      (state == LiveSourceFlow::State::Playing && live_->watchingFolder());
+  if (!opened) return;
+  // The dock is shown with the source, then the user's to close; tall enough for the
+  // whole panel once the layout has settled.
+  QDockWidget* dock = nullptr;
+  for (QWidget* w = parentWidget(); w && !dock; w = w->parentWidget())
+    dock = qobject_cast<QDockWidget*>(w);
+  if (!dock) return;
+  dock->setVisible(true);
+  dock->raise();
+  QTimer::singleShot(0, this, [this, dock] {
+    if (auto* window = qobject_cast<QMainWindow*>(dock->parentWidget()))
+      window->resizeDocks({dock}, {sizeHint().height() + 30}, Qt::Vertical);
+  });
 }
 
 }  // namespace studio

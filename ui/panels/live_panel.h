@@ -1,6 +1,7 @@
 // The Live dock: what plays and how it goes (frames captured and dropped by the
 // display, the recorder's history and the memory it takes), the history's length (a
-// setting), the keep folder, and a button for each live action.
+// setting), the keep folder, and a button for each live action. Its dock shows itself
+// when a source opens.
 #pragma once
 
 #include <QWidget>
@@ -22,6 +23,7 @@ class LivePanel : public QWidget {
 
  private:
   void refresh();
+  void revealOnOpen();
 
   LiveSourceFlow* live_;
   QLabel *source_, *state_, *counts_, *memory_, *keepFolder_;
