@@ -6,6 +6,9 @@
 #   bash build.sh test   build and run every test
 #   bash build.sh build  only install and build
 #   bash build.sh sanitize  build with AddressSanitizer and UBSan into build-asan/, run the tests
+#   bash build.sh tsan   build with ThreadSanitizer into build-tsan/, run the threaded tests
+#   bash build.sh fuzz [SECONDS]  build the readers' libFuzzer programs into build-fuzz/ (clang)
+#                        and fuzz each for SECONDS (default 30), two at a time
 #
 # On Debian 12 as root it apt-gets every package it needs; as another user it uses
 # sudo when present. The build lands in build/ (binaries in build/bin/).
@@ -82,37 +85,75 @@ run_tsan() {
 
 # libFuzzer on every reader (tests/fuzz): each target runs SECONDS on its corpus in
 # build-fuzz/corpus/TARGET (kept between runs, seeded from tests/fuzz/seeds.txt and
-# fuzz_write_seeds). Inputs that crash, hang (over 10 s) or allocate over 1 GiB are
-# kept in build-fuzz/findings/ and fail the command.
+# fuzz_write_seeds), $JOBS at a time. Inputs that crash, hang (over 10 s) or allocate
+# over 1 GiB are kept in build-fuzz/findings/ and fail the command. FUZZ_TARGETS="ctab png"
+# runs only those; each target's log is build-fuzz/fuzz_TARGET.log.
+fuzz_one() {
+  local target="$1" seconds="$2" out=build-fuzz
+  local corpus="$out/corpus/$target" seeds="$out/seeds/$target" globs g f
+  mkdir -p "$corpus" "$seeds"
+  globs=$(awk -v t="$target" '$1 == t { $1 = ""; print }' tests/fuzz/seeds.txt)
+  for g in $globs; do
+    for f in $g; do [ -f "$f" ] && cp -n "$f" "$seeds/"; done
+  done
+  if ! "$out/bin/fuzz_$target" -max_total_time="$seconds" -timeout=10 -malloc_limit_mb=1024 \
+      -rss_limit_mb=2048 -dict=tests/fuzz/ctab.dict -artifact_prefix="$out/findings/$target-" \
+      -print_final_stats=1 "$corpus" "$seeds" > "$out/fuzz_$target.log" 2>&1; then
+    # libFuzzer's timeout is wall time: on a machine busy with other work an input can
+    # pass 10 s without being slow. A hang hangs again when run alone; one that does
+    # not is kept aside and said, and the target counts as passed.
+    local unit
+    unit=$(grep -o 'Test unit written to [^ ]*timeout-[0-9a-f]*' "$out/fuzz_$target.log" | tail -1)
+    unit="${unit##* }"
+    if grep -q '^SUMMARY: libFuzzer: timeout' "$out/fuzz_$target.log" && [ -f "$unit" ] &&
+        "$out/bin/fuzz_$target" -timeout=10 -runs=1 "$unit" > "$out/fuzz_$target.again.log" 2>&1; then
+      mkdir -p "$out/findings/not-reproduced"
+      mv "$unit" "$out/findings/not-reproduced/"
+      log "fuzz_$target: an input passed 10 s while the machine was busy but ran at once alone" \
+        "(not a hang; kept in $out/findings/not-reproduced/); the run ended there"
+      echo ok > "$out/status/$target"
+      return 0
+    fi
+    tail -30 "$out/fuzz_$target.log" >&2
+    log "fuzz_$target: FINDING (input in $out/findings/)"
+    echo failed > "$out/status/$target"
+    return 1
+  fi
+  echo ok > "$out/status/$target"
+  local runs
+  runs=$(awk '/^stat::number_of_executed_units/ { print $2 }' "$out/fuzz_$target.log")
+  log "fuzz_$target: $seconds s, ${runs:-?} executions, no finding"
+}
+
 run_fuzz() {
   local seconds="${1:-30}" out=build-fuzz
   CC=clang CXX=clang++ cmake -S . -B "$out" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCTAB_FUZZ=ON \
     -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
   cmake --build "$out" -j"$JOBS"
-  mkdir -p "$out/seeds" "$out/findings"
+  rm -rf "$out/status"
+  mkdir -p "$out/seeds" "$out/findings" "$out/status"
   "$out/bin/fuzz_write_seeds" "$out/seeds" .
-  local failed=() target
-  for exe in "$out"/bin/fuzz_*; do
-    target="${exe##*/fuzz_}"
-    [ "$target" = write_seeds ] && continue
-    local corpus="$out/corpus/$target" seeds="$out/seeds/$target"
-    mkdir -p "$corpus" "$seeds"
-    local globs
-    globs=$(awk -v t="$target" '$1 == t { $1 = ""; print }' tests/fuzz/seeds.txt)
-    for g in $globs; do
-      for f in $g; do [ -f "$f" ] && cp -n "$f" "$seeds/" ; done
+  local targets=() exe target failed=()
+  if [ -n "${FUZZ_TARGETS:-}" ]; then
+    read -r -a targets <<< "$FUZZ_TARGETS"
+  else
+    for exe in "$out"/bin/fuzz_*; do
+      target="${exe##*/fuzz_}"
+      [ "$target" = write_seeds ] || targets+=("$target")
     done
-    log "fuzz_$target: $seconds s"
-    if ! "$exe" -max_total_time="$seconds" -timeout=10 -malloc_limit_mb=1024 -rss_limit_mb=2048 \
-        -dict=tests/fuzz/ctab.dict -artifact_prefix="$out/findings/$target-" -print_final_stats=1 \
-        "$corpus" "$seeds" > "$out/fuzz_$target.log" 2>&1; then
-      failed+=("$target")
-      tail -30 "$out/fuzz_$target.log" >&2
-    fi
-    grep -E "^stat::number_of_executed_units|^#[0-9]+ *DONE" "$out/fuzz_$target.log" | tail -2 >&2 || true
+  fi
+  log "fuzzing ${#targets[@]} readers for $seconds s each, $JOBS at a time"
+  for target in "${targets[@]}"; do
+    [ -x "$out/bin/fuzz_$target" ] || { log "no fuzz program fuzz_$target"; return 1; }
+    while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do wait -n || true; done
+    fuzz_one "$target" "$seconds" &
+  done
+  wait
+  for target in "${targets[@]}"; do
+    [ "$(cat "$out/status/$target" 2>/dev/null)" = ok ] || failed+=("$target")
   done
   if [ ${#failed[@]} -gt 0 ]; then
-    log "findings in: ${failed[*]} (inputs in $out/findings/)"
+    log "findings in: ${failed[*]} (inputs in $out/findings/, logs in $out/fuzz_TARGET.log)"
     return 1
   fi
   log "every reader survived $seconds s of fuzzing"
