@@ -41,6 +41,7 @@ add_executable(ctab_core_tests
   core/test_live_capture.cpp
   core/test_live_sources.cpp
   core/test_input_limits.cpp
+  core/test_file_stamps.cpp
   core/test_fuzz_regressions.cpp
   fuzz/fuzz_targets.cpp
 )

@@ -10,6 +10,7 @@
 //       after printing "saving": for a parent that kills it at random moments.
 #include <csignal>
 #include <string>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -62,8 +63,11 @@ int failedSave(int argc, char** argv) {
       const rlimit limit{bytes, bytes};
       if (::setrlimit(RLIMIT_FSIZE, &limit) != 0) return 5;
     } else if (args[i] == "--drop-root") {
-      // Root writes into read-only folders; the user nobody does not.
+      // Root writes into read-only folders; the user nobody does not. Changing user
+      // makes the process undumpable, which LeakSanitizer's exit check needs it not
+      // to be (the tests run under ASan too).
       if (::geteuid() == 0 && (::setgid(65534) != 0 || ::setuid(65534) != 0)) return 6;
+      ::prctl(PR_SET_DUMPABLE, 1);
     } else {
       return 2;
     }

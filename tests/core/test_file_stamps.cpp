@@ -1,0 +1,73 @@
+// Saves and the stamps that tell another program's write (issue 24): a save replaces
+// the file whole and leaves nothing beside it; a failed one leaves the old file; a
+// stamp changes with any byte and with the size, and not with a rewrite of the same
+// bytes.
+#include <filesystem>
+#include <gtest/gtest.h>
+#include <random>
+
+#include "ctab/file_io.h"
+
+#include "test_support.h"
+
+namespace ctab::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+Bytes randomBytes(std::size_t n, unsigned seed) {
+  std::mt19937 rng(seed);
+  Bytes b(n);
+  for (auto& v : b)
+    v = std::uint8_t(rng());
+  return b;
+}
+
+TEST(FileStamps, ChangeWithEveryByteAndTheSizeButNotWithTheSameBytesAgain) {
+  ScratchDir dir;
+  const std::string path = dir.file("table.ctab");
+  EXPECT_FALSE(stampFile(path).exists) << "a missing file has no stamp";
+  const Bytes original = randomBytes(5000, 1);
+  ASSERT_TRUE(writeFileAtomically(path, original).ok());
+  const FileStamp first = stampFile(path);
+  EXPECT_TRUE(first.exists);
+  EXPECT_EQ(first.size, original.size());
+  ASSERT_TRUE(writeFileAtomically(path, original).ok());
+  EXPECT_EQ(stampFile(path), first) << "the same bytes written again are the same file";
+  // Every single flipped byte, at 200 random places, and one byte more or less.
+  std::mt19937 rng(2);
+  for (int i = 0; i < 200; ++i) {
+    Bytes changed = original;
+    changed[rng() % changed.size()] ^= std::uint8_t(1u << (rng() % 8));
+    ASSERT_TRUE(writeFileAtomically(path, changed).ok());
+    EXPECT_NE(stampFile(path), first) << "flip " << i;
+  }
+  for (const std::size_t n : {original.size() - 1, original.size() + 1}) {
+    Bytes resized = original;
+    resized.resize(n, 0);
+    ASSERT_TRUE(writeFileAtomically(path, resized).ok());
+    EXPECT_NE(stampFile(path), first);
+  }
+}
+
+TEST(FileStamps, ASaveLeavesOnlyTheFileAndAFailedOneTheOldFile) {
+  ScratchDir dir;
+  const std::string path = dir.file("table.ctab");
+  const Bytes old = randomBytes(3000, 3);
+  ASSERT_TRUE(writeFileAtomically(path, old).ok());
+  ASSERT_TRUE(writeFileAtomically(path, randomBytes(4000, 4)).ok());
+  EXPECT_EQ(readFileBytes(path).value(), randomBytes(4000, 4));
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir.path()))
+    names.push_back(e.path().filename().string());
+  EXPECT_EQ(names, std::vector<std::string>{"table.ctab"}) << "a temporary file was left";
+  // A save onto a folder fails, naming it, and changes nothing.
+  fs::create_directories(dir.file("folder.ctab"));
+  auto failed = writeFileAtomically(dir.file("folder.ctab"), old);
+  ASSERT_FALSE(failed.ok());
+  EXPECT_NE(failed.error().message.find(dir.file("folder.ctab")), std::string::npos);
+  EXPECT_TRUE(fs::is_directory(dir.file("folder.ctab")));
+}
+
+}  // namespace
+}  // namespace ctab::test
