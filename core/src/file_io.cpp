@@ -6,7 +6,6 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
-#include <zlib.h>
 
 namespace ctab {
 namespace {
@@ -124,9 +123,10 @@ FileStamp stampFile(const std::string& path) {
   FileStamp stamp;
   stamp.exists = true;
   stamp.size = bytes->size();
-  // zlib's crc32 takes at most 4 GiB a call; tables are far smaller (the limit above).
-  stamp.crc = static_cast<std::uint32_t>(
-      ::crc32(::crc32(0L, Z_NULL, 0), bytes->data(), static_cast<uInt>(bytes->size())));
+  std::uint64_t hash = 14695981039346656037ull;  // FNV-1a, 64 bits
+  for (const std::uint8_t b : bytes.value())
+    hash = (hash ^ b) * 1099511628211ull;
+  stamp.hash = hash;
   return stamp;
 }
 

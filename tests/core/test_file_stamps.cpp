@@ -7,6 +7,7 @@
 #include <random>
 
 #include "ctab/file_io.h"
+#include "ctab/table_io.h"
 
 #include "test_support.h"
 
@@ -48,6 +49,26 @@ TEST(FileStamps, ChangeWithEveryByteAndTheSizeButNotWithTheSameBytesAgain) {
     ASSERT_TRUE(writeFileAtomically(path, resized).ok());
     EXPECT_NE(stampFile(path), first);
   }
+}
+
+// A .ctab ends with the CRC-32 of what precedes it, so every .ctab has the same
+// whole-file CRC-32: a stamp made of one told no two tables of one size apart (found
+// by renaming a class to a name of the same length in another editor).
+TEST(FileStamps, TellTwoTablesOfTheSameSizeApart) {
+  ScratchDir dir;
+  auto doc = loadTable(std::string(CTAB_SOURCE_DIR) + "/resources/default.ctab").value();
+  const std::string mine = dir.file("mine.ctab"), theirs = dir.file("theirs.ctab");
+  ASSERT_TRUE(saveTable(mine, doc).ok());
+  const int white = doc.classes.indexOf("white").value();
+  std::vector<std::string> names;
+  for (const BaseClass& c : doc.classes.all())
+    names.push_back(c.name == "white" ? "lines" : c.name);
+  doc.classes = ClassSet::fromNames(names).value();
+  ASSERT_EQ(doc.classes.at(white).name, "lines");
+  ASSERT_TRUE(saveTable(theirs, doc).ok());
+  ASSERT_EQ(fs::file_size(mine), fs::file_size(theirs)) << "the case needs two files of one size";
+  ASSERT_NE(readFileBytes(mine).value(), readFileBytes(theirs).value());
+  EXPECT_NE(stampFile(mine), stampFile(theirs));
 }
 
 TEST(FileStamps, ASaveLeavesOnlyTheFileAndAFailedOneTheOldFile) {

@@ -29,15 +29,17 @@ Result<Bytes> readFileBytes(const std::string& path, std::uint64_t maxBytes = kM
 Status writeFileAtomically(const std::string& path, const Bytes& bytes);
 
 /// @brief What a file held when it was last read or written: whether it exists, its
-/// size and a CRC-32 of its bytes. Two stamps differ when another program wrote the
-/// file in between (an editor on another laptop, on the same USB stick): modification
-/// times cannot tell two saves within the file system's time resolution apart.
+/// size and a 64-bit FNV-1a hash of its bytes. Two stamps differ when another program
+/// wrote the file in between (an editor on another laptop, on the same USB stick):
+/// modification times cannot tell two saves within the file system's time resolution
+/// apart. Not a CRC-32: a file that ends with the CRC-32 of what precedes it, as a
+/// .ctab does, has the same whole-file CRC-32 as every other such file.
 struct FileStamp {
   bool exists = false;
   std::uint64_t size = 0;
-  std::uint32_t crc = 0;
+  std::uint64_t hash = 0;
   bool operator==(const FileStamp& o) const {
-    return exists == o.exists && size == o.size && crc == o.crc;
+    return exists == o.exists && size == o.size && hash == o.hash;
   }
   bool operator!=(const FileStamp& o) const { return !(*this == o); }
 };
