@@ -120,30 +120,25 @@ target_compile_definitions(ctab_studio_cli_tests PRIVATE
 add_dependencies(ctab_studio_cli_tests ctab-studio)
 gtest_discover_tests(ctab_studio_cli_tests DISCOVERY_TIMEOUT 60)
 
+# The editor as a child process (HELPER, on ctab_ui) and the GoogleTest program that
+# starts it (TEST, on the core only), told the helper's path in the macro DEFINE.
+function(add_editor_child_test TEST HELPER DEFINE)
+  add_executable(${HELPER} ui/${HELPER}.cpp)
+  target_include_directories(${HELPER} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${HELPER} PRIVATE ctab_ui)
+  add_executable(${TEST} ${ARGN})
+  target_include_directories(${TEST} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${TEST} PRIVATE ctab_core GTest::gtest_main)
+  target_compile_definitions(${TEST} PRIVATE
+    ${DEFINE}="$<TARGET_FILE:${HELPER}>"
+    CTAB_SHARED_DIR="${CTAB_SHARED_DIR}"
+    CTAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_dependencies(${TEST} ${HELPER})
+  gtest_discover_tests(${TEST} DISCOVERY_TIMEOUT 60)
+endfunction()
 # Crash recovery across processes: the editor as a child, killed and restarted.
-add_executable(studio_recovery_helper ui/studio_recovery_helper.cpp)
-target_include_directories(studio_recovery_helper PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(studio_recovery_helper PRIVATE ctab_ui)
-add_executable(ctab_studio_recovery_tests ui/test_studio_recovery.cpp)
-target_include_directories(ctab_studio_recovery_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ctab_studio_recovery_tests PRIVATE ctab_core GTest::gtest_main)
-target_compile_definitions(ctab_studio_recovery_tests PRIVATE
-  CTAB_RECOVERY_HELPER="$<TARGET_FILE:studio_recovery_helper>"
-  CTAB_SHARED_DIR="${CTAB_SHARED_DIR}"
-  CTAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(ctab_studio_recovery_tests studio_recovery_helper)
-gtest_discover_tests(ctab_studio_recovery_tests DISCOVERY_TIMEOUT 60)
-
+add_editor_child_test(ctab_studio_recovery_tests studio_recovery_helper CTAB_RECOVERY_HELPER
+                      ui/test_studio_recovery.cpp)
 # Saves that fail (a full disk, a read-only folder) and saves killed mid-write.
-add_executable(studio_save_helper ui/studio_save_helper.cpp)
-target_include_directories(studio_save_helper PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(studio_save_helper PRIVATE ctab_ui)
-add_executable(ctab_studio_save_tests ui/test_studio_saves.cpp)
-target_include_directories(ctab_studio_save_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ctab_studio_save_tests PRIVATE ctab_core GTest::gtest_main)
-target_compile_definitions(ctab_studio_save_tests PRIVATE
-  CTAB_SAVE_HELPER="$<TARGET_FILE:studio_save_helper>"
-  CTAB_SHARED_DIR="${CTAB_SHARED_DIR}"
-  CTAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(ctab_studio_save_tests studio_save_helper)
-gtest_discover_tests(ctab_studio_save_tests DISCOVERY_TIMEOUT 60)
+add_editor_child_test(ctab_studio_save_tests studio_save_helper CTAB_SAVE_HELPER
+                      ui/test_studio_saves.cpp)
