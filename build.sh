@@ -65,8 +65,11 @@ run_sanitized_tests() {
     -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1"
   cmake --build build-asan -j"$JOBS"
   # Qt's and fontconfig's process-long caches are suppressed (.ci/lsan.supp), nothing else.
+  # Under Xvfb, Qt's GLX integration makes libGLX load Mesa's software driver
+  # swrast_dri.so, which leaks 128 bytes and is unloaded before LeakSanitizer reports, so
+  # no suppression can name it: the editor needs no OpenGL, so Qt is told not to load it.
   (cd build-asan && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/../.ci/lsan.supp" \
-    ctest --output-on-failure -j"$JOBS" --timeout 900)
+    QT_XCB_GL_INTEGRATION=none ctest --output-on-failure -j"$JOBS" --timeout 900)
 }
 
 # ThreadSanitizer on what runs threads: the core's live capture, recorder and folder
