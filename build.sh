@@ -68,8 +68,17 @@ run_sanitized_tests() {
   # Under Xvfb, Qt's GLX integration makes libGLX load Mesa's software driver
   # swrast_dri.so, which leaks 128 bytes and is unloaded before LeakSanitizer reports, so
   # no suppression can name it: the editor needs no OpenGL, so Qt is told not to load it.
-  (cd build-asan && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/../.ci/lsan.supp" \
-    QT_XCB_GL_INTEGRATION=none ctest --output-on-failure -j"$JOBS" --timeout 900)
+  # The save tests' editor drops root to the user nobody, whose LeakSanitizer reads the
+  # suppressions at exit: a clone under /root (mode 0700) is closed to it, so the
+  # sanitizers get a copy that everyone may read.
+  local supp
+  supp=$(mktemp /tmp/ctab-lsan-XXXXXX.supp)
+  cp .ci/lsan.supp "$supp"
+  chmod 644 "$supp"
+  (cd build-asan && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$supp" \
+    QT_XCB_GL_INTEGRATION=none ctest --output-on-failure -j"$JOBS" --timeout 900) ||
+    { rm -f "$supp"; return 1; }
+  rm -f "$supp"
 }
 
 # ThreadSanitizer on what runs threads: the core's live capture, recorder and folder
