@@ -208,7 +208,9 @@ class TestEditorCdt : public QObject {
     const int steps = doc()->undoStack()->index();
     // Hovering the right edge shows the resize cursor; dragging it moves cbMax only.
     const QPoint edge = slicePoint(start->cbMax + 1, (start->crMin + start->crMax) / 2.0).toPoint();
-    QTest::mouseMove(slice(), edge);
+    // A hover as mouse tracking delivers it: QTest::mouseMove warps the real pointer on
+    // X11, whose motion event may arrive after the check.
+    moveWithButton(slice(), edge, Qt::NoButton);
     QCOMPARE(slice()->cursor().shape(), Qt::SizeHorCursor);
     const QPoint farther =
         slicePoint(start->cbMax + 1 + 40, (start->crMin + start->crMax) / 2.0).toPoint();
