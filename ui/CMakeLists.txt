@@ -60,6 +60,7 @@ add_library(ctab_ui STATIC
   panels/live_panel.cpp
   panels/live_status.cpp
   dialogs/open_source_dialog.cpp
+  english_plurals.cpp
   main_window.cpp
   studio_app.cpp
   # Headers with Q_OBJECT are listed so AUTOMOC finds them beside their sources.
@@ -83,6 +84,7 @@ add_library(ctab_ui STATIC
   panels/class_palette.h
   panels/class_button.h
   panels/brush_controls.h
+  panels/share_text.h
   panels/statistics_panel.h
   panels/stage_times_panel.h
   panels/frame_strip.h
@@ -113,6 +115,7 @@ add_library(ctab_ui STATIC
   panels/live_panel.h
   panels/live_status.h
   dialogs/open_source_dialog.h
+  english_plurals.h
   main_window.h
 )
 target_include_directories(ctab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

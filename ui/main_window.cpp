@@ -245,6 +245,11 @@ void MainWindow::connectParts() {
           qOverload<>(&QWidget::update));
   connect(imageTool_, &ImageBrushTool::reachChanged, this,
           [this] { slicePanel_->canvas()->setReach(imageTool_->reach()); });
+  connect(imageTool_, &ImageBrushTool::changedNothing, this,
+          [this](const QString& why) { notifier_->say(why, 6000); });
+  // Return or Escape in a toolbar spin box: the keys are the canvas's again.
+  connect(brushControls_, &BrushControls::editingDone, this,
+          [this] { imageArea_->primary()->setFocus(Qt::OtherFocusReason); });
   connect(slicePanel_->tool(), &SliceBrushTool::picked, brush_, &BrushState::setClasses);
   // The calibrate mode: its tool on the frame, the clicks' table in every view (the
   // slice shows it, to be painted once accepted), teach qualities by the palette.

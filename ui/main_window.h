@@ -75,6 +75,7 @@ class MainWindow : public QMainWindow {
   ConversionFlow* conversions() const { return conversions_; }
   TableOperations* tableOperations() const { return tableOperations_; }
   CalibrationFlow* calibration() const { return calibration_; }
+  CalibrateTool* calibrateTool() const { return calibrateTool_; }
   LiveSourceFlow* live() const { return live_; }
   /// The document's tables, one tab each (hidden for a single unnamed table).
   QTabBar* tableTabs() const;

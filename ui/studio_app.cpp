@@ -20,6 +20,7 @@
 #include "document/editor_document.h"
 #include "flows/live_source_flow.h"
 #include "flows/watched_folder.h"
+#include "english_plurals.h"
 #include "main_window.h"
 #include "preview/segmentation_preview.h"
 
@@ -200,6 +201,7 @@ int runStudio(int argc, char** argv) {
   QApplication::setAttribute(Qt::AA_EnableHighDpiScaling);
   QApplication::setAttribute(Qt::AA_UseHighDpiPixmaps);
   QApplication app(argc, argv);
+  installEnglishPlurals();  // "1 cell", "2 cells": Qt shows "(s)" as written otherwise
   nameApplication();
 
   QCommandLineParser parser;

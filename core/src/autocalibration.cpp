@@ -129,53 +129,142 @@ double cellDistance(CellCoord a, CellCoord b, double yWeight) {
   return std::sqrt(dy * dy + dcb * dcb + dcr * dcr);
 }
 
-ColorTable autocalibrate(const std::vector<ColourSample>& samples, const AutocalOptions& options) {
-  // One field per class and one, the last, for the none samples.
-  constexpr int kSlots = kMaxClasses + 1;
-  auto slotOf = [](int classBit) { return classBit == kNoClass ? kMaxClasses : classBit; };
-  std::array<ClassField, kSlots> fields;
+namespace {
+
+// One field per class and one, the last, for the none samples.
+constexpr int kSlots = kMaxClasses + 1;
+int slotOf(int classBit) { return classBit == kNoClass ? kMaxClasses : classBit; }
+bool usable(const ColourSample& s) { return s.classBit >= kNoClass && s.classBit < kMaxClasses; }
+CellCoord cellOf(const ColourSample& s) {
+  return cellCoord(cellIndex(s.colour.y, s.colour.cb, s.colour.cr));
+}
+
+struct SlotFields {
+  std::array<ClassField, kSlots> field;
   std::array<bool, kSlots> taught{};
+
+  // The squared distance of `cell` to the slot's samples; kFar beyond its reach.
+  float at(int slot, CellCoord cell) const {
+    const ClassField& f = field[std::size_t(slot)];
+    if (!taught[std::size_t(slot)] || cell.y < f.box.lo[0] || cell.y > f.box.hi[0] ||
+        cell.cb < f.box.lo[1] || cell.cb > f.box.hi[1] || cell.cr < f.box.lo[2] ||
+        cell.cr > f.box.hi[2])
+      return kFar;
+    return f.d[f.index(cell.y, cell.cb, cell.cr)];
+  }
+};
+
+// Each class's distances only within the reach of its samples: beyond it a cell can
+// neither take the class nor join a set with it.
+void buildFields(const std::vector<ColourSample>& samples, const AutocalOptions& options,
+                 SlotFields& out) {
   for (const ColourSample& s : samples)
-    if (s.classBit >= kNoClass && s.classBit < kMaxClasses) {
-      taught[std::size_t(slotOf(s.classBit))] = true;
-      fields[std::size_t(slotOf(s.classBit))].box.add(cellCoord(cellIndex(s.colour.y, s.colour.cb, s.colour.cr)));
+    if (usable(s)) {
+      out.taught[std::size_t(slotOf(s.classBit))] = true;
+      out.field[std::size_t(slotOf(s.classBit))].box.add(cellOf(s));
     }
-  // Each class's distances only within the reach of its samples: beyond it a cell can
-  // neither take the class nor join a set with it.
   const double reach = options.distance + options.margin;
   for (int c = 0; c < kSlots; ++c)
-    if (taught[std::size_t(c)]) {
-      fields[std::size_t(c)].box.grow(int(std::ceil(reach / options.yWeight)), int(std::ceil(reach)));
-      fields[std::size_t(c)].allocate();
+    if (out.taught[std::size_t(c)]) {
+      out.field[std::size_t(c)].box.grow(int(std::ceil(reach / options.yWeight)), int(std::ceil(reach)));
+      out.field[std::size_t(c)].allocate();
     }
   for (const ColourSample& s : samples)
-    if (s.classBit >= kNoClass && s.classBit < kMaxClasses) {
-      const CellCoord at = cellCoord(cellIndex(s.colour.y, s.colour.cb, s.colour.cr));
-      ClassField& f = fields[std::size_t(slotOf(s.classBit))];
+    if (usable(s)) {
+      const CellCoord at = cellOf(s);
+      ClassField& f = out.field[std::size_t(slotOf(s.classBit))];
       f.d[f.index(at.y, at.cb, at.cr)] = 0;
     }
-  std::vector<float> nearest(std::size_t(kTableCells), kFar);
-  for (int c = 0; c < kSlots; ++c) {
-    if (!taught[std::size_t(c)]) continue;
-    fields[std::size_t(c)].transform(float(options.yWeight));
-    fields[std::size_t(c)].forEach([&](std::uint32_t cell, float d) {
-      nearest[cell] = std::min(nearest[cell], d);
-    });
-  }
-  // Compared as squared distances: d <= D is d^2 <= D^2, d_c <= d + M is d_c^2 <= (d + M)^2.
-  const double reject = options.distance * options.distance + 1e-6;
+  for (int c = 0; c < kSlots; ++c)
+    if (out.taught[std::size_t(c)]) out.field[std::size_t(c)].transform(float(options.yWeight));
+}
+
+// A cell's classes from its squared distance to the nearest sample of any slot and to
+// each class's: compared as squared distances, d <= D is d^2 <= D^2 and
+// d_c <= d + M is d_c^2 <= (d + M)^2.
+template <typename DistanceOf>
+ClassBits decideCell(float nearest, const std::array<bool, kSlots>& taught, DistanceOf distanceOf,
+                     const AutocalOptions& options) {
+  const double best = nearest;
+  if (best > options.distance * options.distance + 1e-6) return 0;
+  const double within = std::sqrt(best) + options.margin;
+  ClassBits bits = 0;
+  for (int c = 0; c < kMaxClasses; ++c)
+    if (taught[std::size_t(c)] && distanceOf(c) <= within * within + 1e-6)
+      bits = static_cast<ClassBits>(bits | (1u << c));
+  return bits;
+}
+
+}  // namespace
+
+struct Autocalibration::Fields {
+  AutocalOptions options;
+  SlotFields slots;
+  std::vector<float> nearest;  // per cell, over every slot
+};
+
+Autocalibration::Autocalibration() : Autocalibration({}, AutocalOptions{}) {}
+Autocalibration::~Autocalibration() = default;
+Autocalibration::Autocalibration(Autocalibration&&) noexcept = default;
+Autocalibration& Autocalibration::operator=(Autocalibration&&) noexcept = default;
+
+Autocalibration::Autocalibration(const std::vector<ColourSample>& samples,
+                                 const AutocalOptions& options)
+    : fields_(std::make_unique<Fields>()) {
+  Fields& f = *fields_;
+  f.options = options;
+  buildFields(samples, options, f.slots);
+  f.nearest.assign(std::size_t(kTableCells), kFar);
+  for (int c = 0; c < kSlots; ++c)
+    if (f.slots.taught[std::size_t(c)])
+      f.slots.field[std::size_t(c)].forEach([&](std::uint32_t cell, float d) {
+        f.nearest[cell] = std::min(f.nearest[cell], d);
+      });
   std::vector<ClassBits> cells(std::size_t(kTableCells), 0);
   for (int c = 0; c < kMaxClasses; ++c) {
-    if (!taught[std::size_t(c)]) continue;
-    const auto bit = static_cast<ClassBits>(1u << c);
-    fields[std::size_t(c)].forEach([&](std::uint32_t cell, float d) {
-      const double best = nearest[cell];
-      if (best > reject) return;
-      const double within = std::sqrt(best) + options.margin;
-      if (d <= within * within + 1e-6) cells[cell] = static_cast<ClassBits>(cells[cell] | bit);
+    if (!f.slots.taught[std::size_t(c)]) continue;
+    f.slots.field[std::size_t(c)].forEach([&](std::uint32_t cell, float) {
+      if (cells[cell]) return;  // decided already, from an earlier class's box
+      const CellCoord at = cellCoord(cell);
+      cells[cell] = decideCell(f.nearest[cell], f.slots.taught,
+                               [&](int k) { return f.slots.at(k, at); }, options);
     });
   }
-  return ColorTable(std::move(cells));
+  table_ = ColorTable(std::move(cells));
+}
+
+ChangeList Autocalibration::changesWith(const std::vector<ColourSample>& extra) const {
+  if (!fields_) return {};  // moved from
+  const Fields& f = *fields_;
+  SlotFields added;
+  buildFields(extra, f.options, added);
+  // Only cells within reach of the extra samples can change.
+  std::vector<std::uint32_t> region;
+  for (int c = 0; c < kSlots; ++c)
+    if (added.taught[std::size_t(c)])
+      added.field[std::size_t(c)].forEach([&](std::uint32_t cell, float) { region.push_back(cell); });
+  std::sort(region.begin(), region.end());
+  region.erase(std::unique(region.begin(), region.end()), region.end());
+  std::array<bool, kSlots> taught = f.slots.taught;
+  for (int c = 0; c < kSlots; ++c) taught[std::size_t(c)] = taught[std::size_t(c)] || added.taught[std::size_t(c)];
+  ChangeList changes;
+  for (std::uint32_t cell : region) {
+    const CellCoord at = cellCoord(cell);
+    // A minimum over the union of seeds is the minimum of the two fields' minima
+    // (rounding is monotonic), so this is the field a rebuild would compute.
+    auto distanceOf = [&](int k) { return std::min(f.slots.at(k, at), added.at(k, at)); };
+    float nearest = f.nearest[cell];
+    for (int c = 0; c < kSlots; ++c)
+      if (added.taught[std::size_t(c)]) nearest = std::min(nearest, added.at(c, at));
+    const ClassBits after = decideCell(nearest, taught, distanceOf, f.options);
+    const ClassBits before = table_.cell(cell);
+    if (after != before) changes.push_back({cell, before, after});
+  }
+  return changes;
+}
+
+ColorTable autocalibrate(const std::vector<ColourSample>& samples, const AutocalOptions& options) {
+  return Autocalibration(samples, options).table();
 }
 
 std::vector<TeachQuality> teachQualities(const std::vector<ColourSample>& samples,

@@ -73,11 +73,13 @@ Result<std::vector<ColourSample>> samplesFromClicks(const std::vector<ClickSampl
   for (std::size_t i = 0; i < clicks.size(); ++i) {
     const ClickSample& c = clicks[i];
     const std::string at = "sample " + std::to_string(i) + ": ";
-    const auto bit = classes.indexOf(c.className);
+    // "none": colours to stay unclassified, as the editor's Shift+clicks save them.
+    const auto bit = c.className == "none" ? std::optional<int>(kNoClass) : classes.indexOf(c.className);
     if (!bit) {
       std::string names;
       for (const BaseClass& b : classes.all()) names += (names.empty() ? "" : ", ") + b.name;
-      return fileError(jsonPath, at + "unknown class '" + c.className + "' (classes: " + names + ")");
+      return fileError(jsonPath, at + "unknown class '" + c.className + "' (classes: " + names +
+                                     ", or none)");
     }
     const std::string image = (std::filesystem::path(c.image).is_absolute() ? std::filesystem::path(c.image)
                                                                              : base / c.image).string();
@@ -126,6 +128,39 @@ ColorTable mergeCalibration(const ColorTable& calibrated, const ColorTable& tabl
   for (std::size_t i = 0; i < cells.size(); ++i)
     if (!cells[i]) cells[i] = table.cell(static_cast<std::uint32_t>(i));
   return ColorTable(std::move(cells));
+}
+
+ClickEffect clickEffect(const Autocalibration& calibration, const ColorTable* mergedInto,
+                        const std::vector<ColourSample>& click, const ImageView& frame) {
+  ClickEffect effect;
+  for (CellChange c : calibration.changesWith(click)) {
+    if (mergedInto) {  // cells the calibration leaves empty show the table's own
+      const ClassBits own = mergedInto->cell(c.index);
+      c.before = c.before ? c.before : own;
+      c.after = c.after ? c.after : own;
+      if (c.before == c.after) continue;
+    }
+    effect.cells.push_back(c);
+  }
+  effect.framePixels = std::size_t(frame.width) * std::size_t(frame.height);
+  effect.pixels = PixelMask(0, 0, frame.width, frame.height);
+  if (effect.cells.empty()) return effect;
+  std::vector<std::uint8_t> changed(std::size_t(kTableCells), 0);
+  for (const CellChange& c : effect.cells) changed[c.index] = 1;
+  for (int y = 0; y < frame.height; ++y) {
+    if (frame.format == PixelFormat::Ycbcr444) {  // the editor's frames: read in place
+      const std::uint8_t* p = frame.row(y);
+      for (int x = 0; x < frame.width; ++x, p += 3)
+        if (changed[cellIndex(p[0], p[1], p[2])]) effect.pixels.insert(x, y);
+      continue;
+    }
+    for (int x = 0; x < frame.width; ++x) {
+      std::uint8_t p[3];
+      pixelAt(frame, x, y, p);
+      if (changed[cellIndex(p[0], p[1], p[2])]) effect.pixels.insert(x, y);
+    }
+  }
+  return effect;
 }
 
 }  // namespace ctab

@@ -5,6 +5,7 @@
 
 #include "ctab/autocalibration.h"
 #include "ctab/click_samples.h"
+#include "ctab/color_table.h"
 #include "ctab/image_io.h"
 #include "ctab/table_io.h"
 
@@ -50,6 +51,75 @@ TEST(CliAutocal, ClicksBecomeATableAsTheCoreBuildsIt) {
   EXPECT_TRUE(written->table == autocalibrate(samples.value(), options));
 }
 
+// The editor saves Shift+clicks as class "none": the shell replays them.
+TEST(CliAutocal, NoneClicksAreTakenAsColoursToStayUnclassified) {
+  ScratchDir dir;
+  std::filesystem::copy_file(source("sample_images/scene_001.png"), dir.file("f.png"));
+  const std::string clicks =
+      R"([{"image": "f.png", "x": 100.5, "y": 200.25, "class": "green", "radius": 5},
+          {"image": "f.png", "x": 102, "y": 204, "class": "none", "radius": 2}])";
+  writeText(dir.file("clicks.json"), clicks);
+  const CliRun r = test::runCtab(dir, {"autocal", "--samples", dir.file("clicks.json"), "--out",
+                                       dir.file("t.ctab")});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  auto parsed = parseClickSamples(clicks, dir.file("clicks.json"));
+  auto samples = samplesFromClicks(parsed.value(), ClassSet::defaults(), dir.file("clicks.json"),
+                                   [](const std::string& p) { return loadImageFile(p); });
+  ASSERT_TRUE(samples.ok()) << samples.error().message;
+  ASSERT_EQ(samples->back().classBit, kNoClass);
+  auto written = loadTable(dir.file("t.ctab"));
+  ASSERT_TRUE(written.ok());
+  EXPECT_TRUE(written->table == autocalibrate(samples.value(), AutocalOptions{}));
+  // The none click counts: the table is not the one without it.
+  std::vector<ColourSample> greenOnly;
+  for (const ColourSample& c : samples.value())
+    if (c.classBit != kNoClass) greenOnly.push_back(c);
+  EXPECT_FALSE(written->table == autocalibrate(greenOnly, AutocalOptions{}));
+}
+
+// A .ctab's saved clicks replay from the colours they hold: no frame needed, and the
+// table is the one the core builds from them (the editor's Accept; the window test
+// checks that against the editor itself).
+TEST(CliAutocal, ACtabsSavedClicksReplayWithoutTheirFrames) {
+  ScratchDir dir;
+  TableDocument doc;
+  doc.table.paint(Ycbcr{200, 128, 128}, 4, PaintOp::SetExclusive, ClassBits(0x40));
+  CalibrationClick green;
+  green.frame = "/nowhere/frame.png";
+  green.classBit = 5;
+  green.colours = {{90, 100, 110}, {92, 101, 111}};
+  CalibrationClick none = green;
+  none.classBit = kNoClass;
+  none.colours = {{100, 104, 112}};
+  doc.clicks = {green, none};
+  ASSERT_TRUE(saveTable(dir.file("clicked.ctab"), doc).ok());
+  const std::vector<ColourSample> samples = samplesOfClicks(doc.clicks);
+  for (bool merge : {false, true}) {
+    std::vector<std::string> args = {"autocal", "--samples", dir.file("clicked.ctab"), "--out",
+                                     dir.file("out.ctab")};
+    if (merge) args.push_back("--merge");
+    const CliRun r = test::runCtab(dir, args);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    auto written = loadTable(dir.file("out.ctab"));
+    ASSERT_TRUE(written.ok());
+    const ColorTable calibrated = autocalibrate(samples, AutocalOptions{});
+    EXPECT_TRUE(written->table == (merge ? mergeCalibration(calibrated, doc.table) : calibrated));
+    EXPECT_TRUE(written->clicks == doc.clicks);  // the calibration can go on from it
+  }
+  // No clicks, or options that need a .ctab: one line, exit 2.
+  ASSERT_TRUE(saveTable(dir.file("plain.ctab"), TableDocument{}).ok());
+  const CliRun empty = test::runCtab(dir, {"autocal", "--samples", dir.file("plain.ctab"), "--out",
+                                           dir.file("o.ctab")});
+  EXPECT_EQ(empty.exitCode, 2);
+  EXPECT_NE(empty.err.find(dir.file("plain.ctab") + ": holds no calibration clicks"), std::string::npos)
+      << empty.err;
+  writeText(dir.file("c.json"), "[]");
+  const CliRun merge = test::runCtab(dir, {"autocal", "--samples", dir.file("c.json"), "--out",
+                                           dir.file("o.ctab"), "--merge"});
+  EXPECT_EQ(merge.exitCode, 2);
+  EXPECT_NE(merge.err.find("--merge needs a .ctab as --samples"), std::string::npos) << merge.err;
+}
+
 TEST(CliAutocal, BadSamplesNameTheirIndexAndExitTwo) {
   ScratchDir dir;
   std::filesystem::copy_file(source("sample_images/scene_001.png"), dir.file("f.png"));
@@ -58,7 +128,7 @@ TEST(CliAutocal, BadSamplesNameTheirIndexAndExitTwo) {
            {"image": "gone.png", "x": 5, "y": 5, "class": "orange"}])", "sample 1: "},
       {R"([{"image": "f.png", "x": 400, "y": 5, "class": "orange"}])",
        "sample 0: point (400, 5) lies outside f.png (320x240)"},
-      {R"([{"image": "f.png", "x": 5, "y": 5, "class": "pnk"}])", "sample 0: unknown class 'pnk'"},
+      {R"([{"image": "f.png", "x": 5, "y": 5, "class": "pnk"}])", "sample 0: unknown class 'pnk' (classes: orange, yellow, skyblue, red, blue, green, white, or none)"},
       {R"([{"image": "f.png", "y": 5, "class": "orange"}])", "sample 0: 'x' must be a number"},
       {R"({"image": "f.png"})", "not a JSON list of samples"},
       {R"([{"image": )", "is not valid JSON"},

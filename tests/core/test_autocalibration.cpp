@@ -119,6 +119,49 @@ TEST(Autocalibration, TeachQualityIsTheShareOfSamplesLeftAlone) {
             "orange 67 (collides with white), white 0 (collides with orange)");
 }
 
+// The editor's preview before a click: what the click would change, from the kept
+// distances, must be exactly the difference a rebuild with the click makes.
+TEST(Autocalibration, ChangesWithAClickAreExactlyWhatARebuildChanges) {
+  std::mt19937 rng(29);
+  std::uniform_int_distribution<int> cell(0, 63), cls(0, 7);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (int round = 0; round < 40; ++round) {
+    std::vector<ColourSample> samples, click;
+    const int n = int(rng() % 12);
+    for (int i = 0; i < n; ++i) {
+      const int c = rng() % 6 == 0 ? kNoClass : cls(rng) % 4;
+      const int y = cell(rng), cb = cell(rng), cr = cell(rng);
+      for (int k = 0; k < 4; ++k)
+        samples.push_back(sampleAt(std::clamp(y + int(rng() % 5) - 2, 0, 63),
+                                   std::clamp(cb + int(rng() % 3) - 1, 0, 63), cr, c));
+    }
+    // A click: a few pixels' colours of one class (or none), now and then near a sample.
+    const int c = rng() % 5 == 0 ? kNoClass : cls(rng) % 4;
+    const ColourSample near = samples.empty() ? sampleAt(30, 30, 30, 0) : samples[rng() % samples.size()];
+    for (int k = 0; k < 1 + int(rng() % 6); ++k) {
+      ColourSample s = round % 2 ? near : sampleAt(cell(rng), cell(rng), cell(rng), 0);
+      s.colour.cb = std::uint8_t(std::clamp(int(s.colour.cb) + int(rng() % 9) - 4, 0, 255));
+      s.classBit = c;
+      click.push_back(s);
+    }
+    // Weights with and without exact squares in binary.
+    const AutocalOptions options{2 + unit(rng) * 14, round % 3 == 0 ? 0.0 : unit(rng) * 2,
+                                 round % 4 == 0 ? 0.25 : 0.1 + unit(rng) * 1.5};
+    const Autocalibration kept(samples, options);
+    ASSERT_TRUE(kept.table() == autocalibrate(samples, options));
+    std::vector<ColourSample> all = samples;
+    all.insert(all.end(), click.begin(), click.end());
+    const ColorTable rebuilt = autocalibrate(all, options);
+    ChangeList expected;
+    for (std::uint32_t i = 0; i < std::uint32_t(kTableCells); ++i)
+      if (rebuilt.cell(i) != kept.table().cell(i)) expected.push_back({i, kept.table().cell(i), rebuilt.cell(i)});
+    const ChangeList changes = kept.changesWith(click);
+    EXPECT_EQ(changes.size(), expected.size()) << "round " << round;
+    EXPECT_TRUE(changes == expected) << "round " << round << " D " << options.distance << " M "
+                                     << options.margin << " W " << options.yWeight;
+  }
+}
+
 TEST(Autocalibration, OptionsAreChecked) {
   EXPECT_TRUE(validate(AutocalOptions{}).ok());
   EXPECT_FALSE(validate(AutocalOptions{0, 0, 1}).ok());

@@ -2,6 +2,7 @@
 // the marker a right-click removes, and Accept's merge into the table, each against
 // cases worked by hand.
 #include <gtest/gtest.h>
+#include <random>
 
 #include "ctab/click_samples.h"
 
@@ -54,6 +55,58 @@ TEST(ClickSamples, AMergeKeepsTheTablesCellsOnlyWhereTheCalibrationLeavesNone) {
   EXPECT_EQ(merged.cell(7), 0b1000);
   EXPECT_EQ(merged.cell(8), 0);
   EXPECT_EQ(computeStats(merged).none, kTableCells - 3);
+}
+
+// The preview before a click: the pixels it tints are exactly those whose class a
+// rebuild with the click changes, in the calibration alone and merged into a table.
+TEST(ClickSamples, AClicksEffectIsThePixelsARebuildChanges) {
+  std::mt19937 rng(2929);
+  YcbcrImage frame{64, 48, {}};
+  for (int i = 0; i < 64 * 48; ++i) {  // a few colour patches, as a scene has
+    const int patch = (i % 64) / 16 + 4 * ((i / 64) / 24);
+    frame.pixels.push_back(std::uint8_t(40 + patch * 20 + int(rng() % 8)));
+    frame.pixels.push_back(std::uint8_t(60 + (patch * 37) % 120 + int(rng() % 8)));
+    frame.pixels.push_back(std::uint8_t(80 + (patch * 53) % 120 + int(rng() % 8)));
+  }
+  const ImageView view = frame.view();
+  ColorTable table;
+  table.paint(Ycbcr{120, 100, 140}, 6, PaintOp::SetExclusive, ClassBits(0x10));
+  for (int round = 0; round < 12; ++round) {
+    std::vector<ColourSample> samples, click;
+    for (int i = 0; i < 20; ++i) {
+      const int x = int(rng() % 64), y = int(rng() % 48);
+      std::uint8_t p[3];
+      pixelAt(view, x, y, p);
+      samples.push_back({Ycbcr{p[0], p[1], p[2]}, int(rng() % 3)});
+    }
+    const int cls = round % 4 == 3 ? kNoClass : int(rng() % 3);
+    for (int k = 0; k < 6; ++k) {
+      std::uint8_t p[3];
+      pixelAt(view, int(rng() % 64), int(rng() % 48), p);
+      click.push_back({Ycbcr{p[0], p[1], p[2]}, cls});
+    }
+    const AutocalOptions options;
+    const Autocalibration calibration(samples, options);
+    std::vector<ColourSample> all = samples;
+    all.insert(all.end(), click.begin(), click.end());
+    const bool merge = round % 2 == 1;
+    const ColorTable shown = merge ? mergeCalibration(calibration.table(), table) : calibration.table();
+    const ColorTable after = merge ? mergeCalibration(autocalibrate(all, options), table)
+                                   : autocalibrate(all, options);
+    const ClickEffect effect = clickEffect(calibration, merge ? &table : nullptr, click, view);
+    std::size_t cells = 0;
+    for (std::uint32_t i = 0; i < std::uint32_t(kTableCells); ++i) cells += shown.cell(i) != after.cell(i);
+    EXPECT_EQ(effect.cells.size(), cells) << "round " << round;
+    PixelMask expected(0, 0, 64, 48);
+    for (int y = 0; y < 48; ++y)
+      for (int x = 0; x < 64; ++x) {
+        std::uint8_t p[3];
+        pixelAt(view, x, y, p);
+        if (shown.classify(p[0], p[1], p[2]) != after.classify(p[0], p[1], p[2])) expected.insert(x, y);
+      }
+    EXPECT_TRUE(effect.pixels == expected) << "round " << round;
+    EXPECT_EQ(effect.framePixels, std::size_t(64 * 48));
+  }
 }
 
 }  // namespace

@@ -23,6 +23,7 @@
 
 #include "ctab/image_io.h"
 
+#include "english_plurals.h"
 #include "main_window.h"
 #include "preview/segmentation_preview.h"
 #include "views/image_canvas.h"
@@ -51,6 +52,7 @@ inline void isolateSettings() {
 /// A main window at the size the tests assume, shown and asked to activate (what a
 /// window manager does; Xvfb has none). Wait with QTest::qWaitForWindowActive.
 inline std::unique_ptr<MainWindow> showMainWindow() {
+  installEnglishPlurals();  // as ctab-studio's main does
   auto window = std::make_unique<MainWindow>();
   window->resize(1280, 800);
   window->show();

@@ -7,7 +7,10 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QProcess>
 #include <QPushButton>
+#include <QSpinBox>
+#include <QStatusBar>
 #include <QRegularExpression>
 #include <QTableWidget>
 #include <QToolButton>
@@ -20,7 +23,10 @@
 #include "ctab/table_io.h"
 
 #include "document/editor_document.h"
+#include "document/frame_library.h"
+#include "actions/editor_actions.h"
 #include "flows/calibration_flow.h"
+#include "tools/calibrate_tool.h"
 #include "panels/class_palette.h"
 #include "panels/samples_panel.h"
 #include "studio_test_support.h"
@@ -45,6 +51,18 @@ class TestEditorCalibrate : public QObject {
     settle(*window_);
   }
   std::vector<ctab::ColourSample> samples() const { return ctab::samplesOfClicks(doc()->clicks()); }
+  // The current frame's classes under a table, pixel by pixel.
+  ctab::ClassImage classesOfFrame(const ctab::ColorTable& table) const {
+    const ctab::ImageView view = window_->frames()->current()->view();
+    ctab::ClassImage image(view.width, view.height);
+    for (int y = 0; y < view.height; ++y)
+      for (int x = 0; x < view.width; ++x) {
+        std::uint8_t p[3];
+        ctab::pixelAt(view, x, y, p);
+        image.at(x, y) = table.classify(p[0], p[1], p[2]);
+      }
+    return image;
+  }
 
  private slots:
   void init() {
@@ -89,11 +107,13 @@ class TestEditorCalibrate : public QObject {
     // Accept: one step; undo gives the table back exactly, redo the calibration.
     const int steps = doc()->undoStack()->count();
     key(Qt::Key_Return, Qt::ControlModifier);
-    QVERIFY(!window_->calibration()->active());
+    QVERIFY(window_->calibration()->active());  // the mode stays: C or Esc leaves it
     QVERIFY(doc()->content().table == expected);
     QCOMPARE(doc()->undoStack()->count(), steps + 1);
     key(Qt::Key_Z, Qt::ControlModifier);
     QVERIFY(doc()->content().table == before);
+    QVERIFY(doc()->table() == expected);  // still calibrating: the clicks' table is shown
+    key(Qt::Key_Escape);
     QVERIFY(doc()->table() == before);
     QCOMPARE(doc()->clicks().size(), std::size_t(2));  // the clicks stay for tomorrow
     key(Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
@@ -167,6 +187,131 @@ class TestEditorCalibrate : public QObject {
     QCOMPARE(doc()->clicks().size(), std::size_t(1));
     QCOMPARE(doc()->clicks()[0].classBit, 5);
     key(Qt::Key_C);
+  }
+
+  // Issue 29, item 1: Accept keeps the mode (a click after it teaches, it does not
+  // paint), the canvas says what a click teaches, and C or Esc leaves.
+  void acceptKeepsTheModeAndTheCanvasSaysWhatAClickTeaches() {
+    key(Qt::Key_C);
+    key(Qt::Key_6);  // green
+    QCOMPARE(canvas()->cursor().shape(), Qt::PointingHandCursor);
+    QVERIFY2(window_->calibrateTool()->banner().startsWith("Calibrating: click teaches green"),
+             qPrintable(window_->calibrateTool()->banner()));
+    clickAt(100, 200);
+    key(Qt::Key_Return, Qt::ControlModifier);
+    QVERIFY(window_->calibration()->active());
+    QVERIFY(window_->statusBar()->currentMessage().contains("still calibrating"));
+    const ctab::ColorTable accepted = doc()->content().table;
+    const int steps = doc()->undoStack()->count();
+    key(Qt::Key_1);  // orange: the ball, as a click, not a brush stroke
+    clickAt(66, 139);
+    QCOMPARE(doc()->clicks().size(), std::size_t(2));
+    QVERIFY(doc()->content().table == accepted);  // no cell painted
+    QCOMPARE(doc()->undoStack()->count(), steps + 1);  // the click, not a stroke
+    QVERIFY(window_->calibrateTool()->banner().contains("teaches orange"));
+    key(Qt::Key_Escape);
+    QVERIFY(!window_->calibration()->active());
+    QCOMPARE(canvas()->cursor().shape(), Qt::CrossCursor);
+    QVERIFY(doc()->content().table == accepted);
+  }
+
+  // Item 2: while hovering, the pixels whose class the click would change are known
+  // before it (and tinted); after it, the status line says how many and what share.
+  void hoverShowsWhatAClickWouldChangeAndTheStatusSaysIt() {
+    key(Qt::Key_C);
+    key(Qt::Key_1);
+    clickAt(66, 139);
+    key(Qt::Key_6);
+    const ctab::ClassImage before = classesOfFrame(doc()->table());
+    // A hover as mouse tracking delivers it (QTest::mouseMove warps X11's pointer, late).
+    moveWithButton(canvas(), viewPoint(canvas(), 100, 200), Qt::NoButton);
+    const ctab::ClickEffect hovered = window_->calibrateTool()->hoverEffect();
+    QVERIFY(!hovered.pixels.empty());
+    clickAt(100, 200);
+    const ctab::ClassImage after = classesOfFrame(doc()->table());
+    ctab::PixelMask changed(0, 0, after.width, after.height);
+    for (int y = 0; y < after.height; ++y)
+      for (int x = 0; x < after.width; ++x)
+        if (before.at(x, y) != after.at(x, y)) changed.insert(x, y);
+    QVERIFY(hovered.pixels == changed);
+    const QString said = window_->statusBar()->currentMessage();
+    QVERIFY2(said.startsWith(QString("Click taught green: %1 cells, ").arg(hovered.cells.size())),
+             qPrintable(said));
+    QVERIFY2(said.contains(" of the frame changed"), qPrintable(said));
+    // Item 7: the same click again changes no cell, and says so.
+    clickAt(100, 200);
+    QCOMPARE(window_->statusBar()->currentMessage(),
+             QString("No cell changed: the clicked colours already hold green"));
+    key(Qt::Key_C);
+  }
+
+  // Item 6: a click's radius is its own; the brush keeps its size.
+  void clicksHaveARadiusOfTheirOwn() {
+    auto* radius = window_->findChild<QSpinBox*>("imageRadius");
+    window_->brush()->setImageRadius(15);
+    key(Qt::Key_C);
+    QCOMPARE(radius->value(), 3);
+    window_->brush()->setImageRadius(8);
+    QVERIFY(window_->calibrateTool()->banner().contains("(8 px)"));
+    key(Qt::Key_6);
+    clickAt(100, 200);
+    QCOMPARE(doc()->clicks().back().radius, 8.0);
+    key(Qt::Key_C);
+    QCOMPARE(radius->value(), 15);
+    key(Qt::Key_C);
+    QCOMPARE(radius->value(), 8);
+    key(Qt::Key_C);
+  }
+
+  // Item 3: the saved clicks replay from the shell to the table the editor accepted,
+  // bit for bit, Shift+clicks (none) and merging included.
+  void theCliReplaysTheSavedClicksToTheAcceptedTable() {
+    for (bool merge : {false, true}) {
+      window_->editorActions()->mergeCalibration->setChecked(merge);
+      key(Qt::Key_C);
+      key(Qt::Key_1);
+      clickAt(66, 139);
+      key(Qt::Key_6);
+      clickAt(100, 200);
+      clickAt(250, 215, Qt::ShiftModifier);
+      key(Qt::Key_Return, Qt::ControlModifier);
+      const QString saved = dir_.filePath(merge ? "merged.ctab" : "clicked.ctab");
+      QVERIFY(doc()->saveAs(saved).ok());
+      const QString replayed = dir_.filePath("replayed.ctab");
+      QProcess ctab;
+      QStringList args{"autocal", "--samples", saved, "--out", replayed};
+      if (merge) {
+        // The merge is into the table as it was before Accept: the one before this step.
+        key(Qt::Key_Z, Qt::ControlModifier);
+        const QString base = dir_.filePath("base.ctab");
+        QVERIFY(doc()->saveAs(base).ok());
+        key(Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+        args = QStringList{"autocal", "--samples", base, "--out", replayed, "--merge"};
+      }
+      ctab.start(CTAB_BINARY, args);
+      QVERIFY(ctab.waitForFinished(60000));
+      QCOMPARE(ctab.exitCode(), 0);
+      auto cli = ctab::loadTable(replayed.toStdString());
+      QVERIFY(cli.ok());
+      QVERIFY(cli->table == doc()->content().table);
+      key(Qt::Key_Escape);
+      doc()->reset();
+      QVERIFY(window_->openTable(sourcePath("resources/default.ctab")));
+      window_->openFrames({sourcePath("sample_images/scene_001.png")});
+      settle(*window_);
+    }
+    window_->editorActions()->mergeCalibration->setChecked(false);
+  }
+
+  // Item 7 for the brush: a dab onto cells that already hold the class says so.
+  void aDabThatChangesNoCellSaysSo() {
+    key(Qt::Key_1);
+    drag(canvas(), {viewPoint(canvas(), 100, 200), viewPoint(canvas(), 101, 200)});
+    settle(*window_);
+    drag(canvas(), {viewPoint(canvas(), 100, 200), viewPoint(canvas(), 101, 200)});
+    settle(*window_);
+    QCOMPARE(window_->statusBar()->currentMessage(),
+             QString("No cell changed: they already hold orange"));
   }
 
   void aTableLearnedFromLabelledFramesIsShownScoredThenTaken() {

@@ -230,7 +230,8 @@ class TestEditorTableOperations : public QObject {
       if (!a->isSeparator()) names << QString(a->text()).remove('&');
     QCOMPARE(names,
              QStringList({"Classes...", "CDT Mode", "Calibrate From Clicks", "Accept Calibration",
-                          "Merge Calibration Into Table", "Learn From Labelled Frames...", "Grow Class", "Shrink Class", "Clear Class",
+                          "Leave Calibrate Mode", "Merge Calibration Into Table",
+                          "Learn From Labelled Frames...", "Grow Class", "Shrink Class", "Clear Class",
                           "Clear All", "Copy Classes From...", "Copy Classes From Table",
                           "Compare With...", "Compare With Table", "End Comparison", "Add Table...",
                           "Duplicate Table...", "Rename Table...", "Remove Table", "Next Table",

@@ -87,8 +87,11 @@ EditorActions::EditorActions(QWidget* window) : QObject(window), window_(window)
   calibrateMode->setCheckable(true);
   calibrateMode->setIconText(tr("Calibrate"));
   acceptCalibration = make(tr("Acce&pt Calibration"), {K("Ctrl+Return")},
-                           tr("Make the clicks' table the table (one undo step)"));
+                           tr("Make the clicks' table the table (one undo step); the mode stays on"));
   acceptCalibration->setIconText(tr("Accept"));
+  leaveCalibration = make(tr("&Leave Calibrate Mode"), {K("Esc")},
+                          tr("Back to the brush; the clicks stay, unaccepted clicks change no cell"));
+  leaveCalibration->setEnabled(false);
   mergeCalibration =
       make(tr("&Merge Calibration Into Table"), {},
            tr("Accept keeps the table's cells where the clicks leave cells empty"));

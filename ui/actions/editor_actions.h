@@ -39,7 +39,7 @@ class EditorActions : public QObject {
   QAction *growClass, *shrinkClass, *clearClass, *clearAll, *copyClasses, *compare, *endCompare;
   QAction *editClasses, *cdtMode;
   // Calibrate: a first table from clicks, and a table learned from labelled frames
-  QAction *calibrateMode, *acceptCalibration, *mergeCalibration, *learnFromFrames;
+  QAction *calibrateMode, *acceptCalibration, *leaveCalibration, *mergeCalibration, *learnFromFrames;
   // Live: a video, stream, camera or watched folder
   QAction *openSource, *reconnectSource, *stopSource, *loopVideo;
   QAction *freezeLive, *stepBack, *stepForward, *keepFrame, *recordLive, *chooseKeepFolder;

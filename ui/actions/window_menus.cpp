@@ -35,7 +35,8 @@ FilledMenus buildMenus(QMainWindow* window, const EditorActions& a,
   table->addAction(a.editClasses);
   table->addAction(a.cdtMode);
   table->addSeparator();
-  table->addActions({a.calibrateMode, a.acceptCalibration, a.mergeCalibration, a.learnFromFrames});
+  table->addActions({a.calibrateMode, a.acceptCalibration, a.leaveCalibration, a.mergeCalibration,
+                     a.learnFromFrames});
   table->addSeparator();
   table->addActions({a.growClass, a.shrinkClass, a.clearClass});
   table->addSeparator();

@@ -189,7 +189,7 @@ void paintCdt(ctab::ColorDetectionTable& cdt, ctab::PaintOp op, ctab::ClassBits 
 }
 }  // namespace
 
-void EditorDocument::paintColours(int stroke, const std::vector<ctab::Ycbcr>& colours, int radius,
+int EditorDocument::paintColours(int stroke, const std::vector<ctab::Ycbcr>& colours, int radius,
                                   ctab::PaintOp op, ctab::ClassBits classes) {
   if (cdt_) {
     // Rectangles grow by the pixels' own colours (the paper's rule) and are cut
@@ -205,14 +205,15 @@ void EditorDocument::paintColours(int stroke, const std::vector<ctab::Ycbcr>& co
           for (const ctab::Ycbcr& colour : colours)
             next.deleteCell(c, ctab::cellIndex(colour.y, colour.cb, colour.cr));
         });
-    pushCdtEdit(std::move(next), paintOpName(op), stroke);
-    return;
+    return pushCdtEdit(std::move(next), paintOpName(op), stroke);
   }
   // Paint to learn the changed cells, then hand them to the stack, whose redo()
   // writes them again: the command stays the one place that changes the table.
   ctab::ChangeList changes = doc_.table.paint(colours, radius, op, classes);
   doc_.table.revert(changes);
+  const int changed = static_cast<int>(changes.size());
   pushEdit(std::move(changes), paintOpName(op), stroke);
+  return changed;
 }
 
 void EditorDocument::paintCells(int stroke, const std::vector<std::uint32_t>& cells,

@@ -125,7 +125,8 @@ class EditorDocument : public QObject {
   ctab::Status removeTable(int index);
 
   /// A brush dab on colours of the image (stroke: see TableEditCommand).
-  void paintColours(int stroke, const std::vector<ctab::Ycbcr>& colours, int radius,
+  /// @return the cells it changed (0: they already held what the brush paints)
+  int paintColours(int stroke, const std::vector<ctab::Ycbcr>& colours, int radius,
                     ctab::PaintOp op, ctab::ClassBits classes);
   /// A brush dab on cells of the colour-space slice.
   void paintCells(int stroke, const std::vector<std::uint32_t>& cells, ctab::PaintOp op,

@@ -4,6 +4,7 @@
 
 #include <QAction>
 #include <QMainWindow>
+#include <QScopedValueRollback>
 
 #include "ctab/brush_sampling.h"
 #include "ctab/click_samples.h"
@@ -13,6 +14,7 @@
 #include "document/editor_document.h"
 #include "document/frame_library.h"
 #include "flows/notifier.h"
+#include "panels/share_text.h"
 #include "tools/brush_state.h"
 
 namespace studio {
@@ -23,6 +25,11 @@ CalibrationFlow::CalibrationFlow(EditorDocument* document, FrameLibrary* frames,
   connect(document_, &EditorDocument::clicksChanged, this, [this] {
     if (active_) rebuild();
   });
+  // Merging shows the table's own cells where the clicks leave none: an undo or redo
+  // of them while calibrating shows through (the preview's own signal is not one).
+  connect(document_, &EditorDocument::cellsChanged, this, [this] {
+    if (active_ && merge_ && !rebuilding_) rebuild();
+  });
   // Another table, another document: its own clicks, and the mode ends unaccepted.
   connect(document_, &EditorDocument::currentTableChanged, this, [this] { setActive(false); });
   connect(document_, &EditorDocument::documentReset, this, [this] { setActive(false); });
@@ -32,12 +39,14 @@ void CalibrationFlow::bindActions(const EditorActions& a) {
   actions_ = &a;
   connect(a.calibrateMode, &QAction::toggled, this, &CalibrationFlow::setActive);
   connect(a.acceptCalibration, &QAction::triggered, this, &CalibrationFlow::accept);
+  connect(a.leaveCalibration, &QAction::triggered, this, [this] { setActive(false); });
   connect(a.mergeCalibration, &QAction::toggled, this, &CalibrationFlow::setMerging);
   connect(a.learnFromFrames, &QAction::triggered, this, &CalibrationFlow::learnFromLabelledFrames);
   connect(this, &CalibrationFlow::activeChanged, this, [this](bool on) {
     const QSignalBlocker block(actions_->calibrateMode);
     actions_->calibrateMode->setChecked(on);
     actions_->acceptCalibration->setEnabled(on);
+    actions_->leaveCalibration->setEnabled(on);  // Esc means nothing else then
   });
   a.acceptCalibration->setEnabled(false);
 }
@@ -50,10 +59,11 @@ void CalibrationFlow::setActive(bool on) {
     return;
   }
   active_ = on;
+  brush_->setCalibrating(on);  // a click's radius is its own, not the painting brush's
   if (on) {
     rebuild();
     notifier_->say(tr("Calibrate: click the objects of each class (Shift+click: none), Accept "
-                      "(Ctrl+Return) to make it the table"),
+                      "(Ctrl+Return) to make it the table; C or Esc leaves"),
                    8000);
   } else {
     document_->setCalibrationPreview(std::nullopt);  // the table's own cells again
@@ -70,12 +80,42 @@ void CalibrationFlow::setMerging(bool merge) {
 }
 
 void CalibrationFlow::rebuild() {
+  const QScopedValueRollback<bool> guard(rebuilding_, true);
   const std::vector<ctab::ColourSample> samples = ctab::samplesOfClicks(document_->clicks());
-  candidate_ = ctab::autocalibrate(samples, options_);
-  if (merge_) candidate_ = ctab::mergeCalibration(candidate_, document_->content().table);
+  calibration_ = ctab::Autocalibration(samples, options_);
+  candidate_ = merge_ ? ctab::mergeCalibration(calibration_.table(), document_->content().table)
+                      : calibration_.table();
   qualities_ = ctab::teachQualities(samples, candidate_);
   document_->setCalibrationPreview(candidate_);
   emit rebuilt();
+}
+
+std::optional<int> CalibrationFlow::taughtBit(bool none) const {
+  if (none) return ctab::kNoClass;
+  // The brush's class; of an ambiguous set, its first member.
+  for (int bit = 0; bit < ctab::kMaxClasses; ++bit)
+    if (brush_->classes() & (1u << bit)) return bit;
+  return std::nullopt;  // no class chosen: nothing to teach
+}
+
+QString CalibrationFlow::taughtName(bool none) const {
+  const std::optional<int> bit = taughtBit(none);
+  if (!bit || *bit == ctab::kNoClass || *bit >= document_->classes().size()) return tr("none");
+  return QString::fromStdString(document_->classes().at(*bit).name);
+}
+
+std::vector<ctab::ColourSample> CalibrationFlow::samplesOf(const ctab::PixelMask& pixels,
+                                                           int bit) const {
+  const Frame* frame = frames_->current();
+  return frame ? ctab::colourSamplesOf(frame->view(), pixels, bit) : std::vector<ctab::ColourSample>{};
+}
+
+ctab::ClickEffect CalibrationFlow::effectOf(const ctab::PixelMask& pixels, bool none) const {
+  const Frame* frame = frames_->current();
+  const std::optional<int> bit = taughtBit(none);
+  if (!active_ || !frame || !bit || pixels.empty()) return {};
+  return ctab::clickEffect(calibration_, merge_ ? &document_->content().table : nullptr,
+                           samplesOf(pixels, *bit), frame->view());
 }
 
 void CalibrationFlow::addClick(QPointF from, QPointF to, bool none) {
@@ -83,21 +123,29 @@ void CalibrationFlow::addClick(QPointF from, QPointF to, bool none) {
   if (!frame || !active_) return;
   const ctab::PixelMask pixels =
       ctab::selectStroke(frame->view(), from.x(), from.y(), to.x(), to.y(), brush_->dabOptions());
-  if (pixels.empty()) return;
-  // The brush's class; of an ambiguous set, its first member.
-  int bit = 0;
-  while (bit < ctab::kMaxClasses && !(brush_->classes() & (1u << bit)))
-    ++bit;
-  if (bit == ctab::kMaxClasses && !none) return;  // no class chosen: nothing to teach
+  const std::optional<int> bit = taughtBit(none);
+  if (pixels.empty() || !bit) return;
+  const ctab::ClickEffect effect = effectOf(pixels, none);
   ctab::CalibrationClick click;
   click.frame = frame->path.toStdString();
   click.x = from.x();
   click.y = from.y();
   click.radius = brush_->imageRadius();
-  click.classBit = none ? ctab::kNoClass : bit;
-  for (const ctab::ColourSample& s : ctab::colourSamplesOf(frame->view(), pixels, click.classBit))
-    click.colours.push_back(s.colour);
+  click.classBit = *bit;
+  for (const ctab::ColourSample& s : samplesOf(pixels, *bit)) click.colours.push_back(s.colour);
   document_->addClick(std::move(click));
+  // Said after every click: a click that flips a wall is seen at once, and one that
+  // changes nothing is not mistaken for a dead key.
+  const QString name = taughtName(none);
+  if (effect.cells.empty()) {
+    notifier_->say(none ? tr("No cell changed: the clicked colours are already none")
+                        : tr("No cell changed: the clicked colours already hold %1").arg(name),
+                   6000);
+    return;
+  }
+  notifier_->say(tr("Click taught %1: %n cell(s), %2 of the frame changed", "", int(effect.cells.size()))
+                     .arg(name, shareText(effect.frameShare())),
+                 6000);
 }
 
 bool CalibrationFlow::removeClickNear(QPointF pos, double reach) {
@@ -114,11 +162,14 @@ void CalibrationFlow::accept() {
   if (!active_) return;
   const ctab::ColorTable result = candidate_;
   const int clicks = static_cast<int>(document_->clicks().size());
-  setActive(false);  // the preview goes first: the step changes the real cells
+  document_->setCalibrationPreview(std::nullopt);  // the preview goes first: the step changes the real cells
   const int changed = document_->replaceCells(
       result, merge_ ? tr("Merge the calibration of %n click(s)", "", clicks)
                      : tr("Calibrate from %n click(s)", "", clicks));
-  notifier_->say(tr("Calibration accepted: %n cell(s) changed", "", changed), 6000);
+  rebuild();  // still calibrating: the next click goes on from here
+  notifier_->say(tr("Calibration accepted: %n cell(s) changed; still calibrating (C or Esc leaves)",
+                    "", changed),
+                 6000);
 }
 
 void CalibrationFlow::learnFromLabelledFrames() {

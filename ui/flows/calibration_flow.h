@@ -7,12 +7,15 @@
 // accepting changes no cell. The clicks are part of the document.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include <QObject>
 #include <QPointF>
+#include <QString>
 
 #include "ctab/autocalibration.h"
+#include "ctab/click_samples.h"
 #include "ctab/color_table.h"
 
 namespace studio {
@@ -48,7 +51,12 @@ class CalibrationFlow : public QObject {
   /// Removes the current frame's click nearest `pos` within `reach` image pixels;
   /// false when none is that near.
   bool removeClickNear(QPointF pos, double reach);
-  /// Makes the candidate the table (one undoable step) and leaves the mode.
+  /// What a click of these pixels of the current frame would change (nothing when
+  /// the mode is off or no class is chosen).
+  ctab::ClickEffect effectOf(const ctab::PixelMask& pixels, bool none) const;
+  /// The class a click teaches now: the brush's (its first member), or none.
+  QString taughtName(bool none) const;
+  /// Makes the candidate the table (one undoable step); the mode stays on.
   void accept();
   /// Asks for the open frames' truth and offers the table learned from it, with its
   /// scores; taking it is one undoable step.
@@ -61,6 +69,9 @@ class CalibrationFlow : public QObject {
 
  private:
   void rebuild();
+  /// The bit a click teaches (kNoClass for none); nullopt when no class is chosen.
+  std::optional<int> taughtBit(bool none) const;
+  std::vector<ctab::ColourSample> samplesOf(const ctab::PixelMask& pixels, int bit) const;
 
   EditorDocument* document_;
   FrameLibrary* frames_;
@@ -68,8 +79,9 @@ class CalibrationFlow : public QObject {
   Notifier* notifier_;
   const EditorActions* actions_ = nullptr;
   ctab::AutocalOptions options_;
-  bool active_ = false, merge_ = false;
-  ctab::ColorTable candidate_;
+  bool active_ = false, merge_ = false, rebuilding_ = false;
+  ctab::Autocalibration calibration_;  // the clicks' table, its distances kept
+  ctab::ColorTable candidate_;         // what is shown: the calibration, merged when merging
   std::vector<ctab::TeachQuality> qualities_;
 };
 

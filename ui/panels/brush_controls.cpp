@@ -1,6 +1,7 @@
 #include "panels/brush_controls.h"
 
 #include <QAction>
+#include <QKeyEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QSpinBox>
@@ -34,7 +35,6 @@ BrushControls::BrushControls(BrushState* brush, QAction* connectedAction, QObjec
   imageRadius_->setObjectName("imageRadius");
   imageRadius_->setRange(0, BrushState::kMaxImageRadius);
   imageRadius_->setSuffix(tr(" px"));
-  imageRadius_->setToolTip(tr("Brush radius in image pixels  ([ and ])"));
   colourRadius_->setObjectName("colourRadius");
   colourRadius_->setRange(0, BrushState::kMaxColourRadius);
   colourRadius_->setSuffix(tr(" cells"));
@@ -54,7 +54,22 @@ BrushControls::BrushControls(BrushState* brush, QAction* connectedAction, QObjec
           &BrushState::setColourRadius);
   connect(tolerance_, qOverload<int>(&QSpinBox::valueChanged), brush_, &BrushState::setTolerance);
   connect(brush_, &BrushState::changed, this, &BrushControls::sync);
+  for (QSpinBox* spin : {imageRadius_, colourRadius_, tolerance_}) spin->installEventFilter(this);
   sync();
+}
+
+bool BrushControls::eventFilter(QObject* watched, QEvent* event) {
+  auto* spin = qobject_cast<QSpinBox*>(watched);
+  if (spin && event->type() == QEvent::KeyPress) {
+    const int key = static_cast<QKeyEvent*>(event)->key();
+    if (key == Qt::Key_Return || key == Qt::Key_Enter || key == Qt::Key_Escape) {
+      if (key == Qt::Key_Escape) sync();  // the typed value is dropped: the brush's again
+      else spin->interpretText();         // the typed value is taken
+      emit editingDone();
+      return true;
+    }
+  }
+  return QObject::eventFilter(watched, event);
 }
 
 void BrushControls::addTo(QToolBar* bar) {
@@ -67,6 +82,9 @@ void BrushControls::addTo(QToolBar* bar) {
 void BrushControls::sync() {
   const QSignalBlocker b1(imageRadius_), b2(colourRadius_), b3(tolerance_);
   imageRadius_->setValue(brush_->imageRadius());
+  imageRadius_->setToolTip(brush_->calibrating()
+                               ? tr("Click radius in image pixels, the calibrate mode's own  ([ and ])")
+                               : tr("Brush radius in image pixels  ([ and ])"));
   colourRadius_->setValue(brush_->colourRadius());
   tolerance_->setValue(brush_->tolerance());
   // The tolerance means nothing to a dab that takes its whole disc.

@@ -3,6 +3,7 @@
 #include <QLabel>
 #include <QVBoxLayout>
 
+#include "panels/share_text.h"
 #include "preview/segmentation_preview.h"
 
 namespace studio {
@@ -26,7 +27,7 @@ void StatisticsPanel::refresh() {
     shares_->setText(tr("No frame\n\n"));
     return;
   }
-  auto pct = [&](std::uint64_t n) { return QString::number(100.0 * n / m.pixels, 'f', 1) + " %"; };
+  auto pct = [&](std::uint64_t n) { return shareText(double(n) / double(m.pixels)); };
   shares_->setText(
       tr("Pixels none %1, ambiguous %2\nof which resolved %3, deleted %4\nBlobs %5")
           .arg(pct(m.none), pct(m.ambiguous), pct(m.resolved), pct(m.ambiguous - m.resolved))

@@ -23,4 +23,16 @@ void drawMaskOutline(QPainter& painter, const ctab::PixelMask& mask, const QTran
   painter.restore();
 }
 
+QImage maskTint(const ctab::PixelMask& mask, const QColor& colour) {
+  QImage image(mask.width(), mask.height(), QImage::Format_ARGB32_Premultiplied);
+  image.fill(Qt::transparent);
+  const QRgb rgb = qPremultiply(colour.rgba());
+  for (int y = 0; y < mask.height(); ++y) {
+    auto* line = reinterpret_cast<QRgb*>(image.scanLine(y));
+    for (int x = 0; x < mask.width(); ++x)
+      if (mask.contains(mask.left() + x, mask.top() + y)) line[x] = rgb;
+  }
+  return image;
+}
+
 }  // namespace studio

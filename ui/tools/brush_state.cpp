@@ -20,8 +20,15 @@ void BrushState::setClasses(ctab::ClassBits classes) {
 
 void BrushState::setImageRadius(int radius) {
   radius = std::clamp(radius, 0, kMaxImageRadius);
-  if (radius == imageRadius_) return;
-  imageRadius_ = radius;
+  int& inUse = calibrating_ ? clickRadius_ : imageRadius_;
+  if (radius == inUse) return;
+  inUse = radius;
+  emit changed();
+}
+
+void BrushState::setCalibrating(bool on) {
+  if (on == calibrating_) return;
+  calibrating_ = on;
   emit changed();
 }
 
@@ -52,7 +59,9 @@ void BrushState::followClassEdit(const ctab::ClassMapping& mapping) {
 }
 
 void BrushState::restore(const QSettings& s) {
-  setImageRadius(s.value("brush/imageRadius", imageRadius_).toInt());
+  imageRadius_ = std::clamp(s.value("brush/imageRadius", imageRadius_).toInt(), 0, kMaxImageRadius);
+  clickRadius_ = std::clamp(s.value("brush/clickRadius", clickRadius_).toInt(), 0, kMaxImageRadius);
+  emit changed();
   setColourRadius(s.value("brush/colourRadius", colourRadius_).toInt());
   setConnectedOnly(s.value("brush/connected", connected_).toBool());
   setTolerance(s.value("brush/tolerance", tolerance_).toInt());
@@ -60,6 +69,7 @@ void BrushState::restore(const QSettings& s) {
 
 void BrushState::save(QSettings& s) const {
   s.setValue("brush/imageRadius", imageRadius_);
+  s.setValue("brush/clickRadius", clickRadius_);
   s.setValue("brush/colourRadius", colourRadius_);
   s.setValue("brush/connected", connected_);
   s.setValue("brush/tolerance", tolerance_);

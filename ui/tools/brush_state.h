@@ -1,6 +1,8 @@
 // What the brush paints and how big it is: the mode, the class set, the image radius
 // (pixels), the colour radius (cells) and which pixels of its disc a dab takes (those
-// joined to the cursor's pixel within a colour tolerance, or all). Shared by the
+// joined to the cursor's pixel within a colour tolerance, or all). A calibrate click
+// has an image radius of its own (a wide painting brush is not a wide click): while
+// calibrating, the image radius is the click's. Shared by the
 // tools, the palette and the toolbar; settings keep the sizes between sessions.
 #pragma once
 
@@ -25,7 +27,9 @@ class BrushState : public QObject {
 
   ctab::PaintOp mode() const { return mode_; }
   ctab::ClassBits classes() const { return classes_; }
-  int imageRadius() const { return imageRadius_; }
+  /// The dab's radius: the brush's, or while calibrating the click's.
+  int imageRadius() const { return calibrating_ ? clickRadius_ : imageRadius_; }
+  bool calibrating() const { return calibrating_; }
   int colourRadius() const { return colourRadius_; }
   /// Connected dabs take only the pixels joined to the cursor's within the tolerance.
   bool connectedOnly() const { return connected_; }
@@ -38,7 +42,9 @@ class BrushState : public QObject {
 
   void setMode(ctab::PaintOp mode);
   void setClasses(ctab::ClassBits classes);
+  /// Sets the radius of the dab in use (the click's while calibrating).
   void setImageRadius(int radius);
+  void setCalibrating(bool on);
   void setColourRadius(int radius);
   void setConnectedOnly(bool connected);
   void setTolerance(int cells);
@@ -57,6 +63,8 @@ class BrushState : public QObject {
   ctab::PaintOp mode_ = ctab::PaintOp::Add;
   ctab::ClassBits classes_ = 1;  // the first class: a new user's first drag paints
   int imageRadius_ = 3;
+  int clickRadius_ = 3;  // the strokes-to-calibrate simulation's R (docs/QUALITY.md)
+  bool calibrating_ = false;
   int colourRadius_ = 1;
   bool connected_ = true;
   int tolerance_ = ctab::DabOptions{}.tolerance;

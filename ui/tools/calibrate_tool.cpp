@@ -19,11 +19,19 @@ CalibrateTool::CalibrateTool(CalibrationFlow* flow, EditorDocument* document, Fr
   connect(document_, &EditorDocument::clicksChanged, this, &CalibrateTool::feedbackChanged);
   connect(frames_, &FrameLibrary::currentChanged, this, &CalibrateTool::refreshHover);
   connect(brush_, &BrushState::changed, this, &CalibrateTool::refreshHover);
+  connect(flow_, &CalibrationFlow::rebuilt, this, &CalibrateTool::refreshHover);
 }
 
 void CalibrateTool::press(const CanvasEvent& e) {
   pressedAt_ = e.pos;
   none_ = e.modifiers & Qt::ShiftModifier;
+}
+
+QString CalibrateTool::banner() const {
+  return tr("Calibrating: click teaches %1 (%2 px) \u00b7 Shift+click: none \u00b7 "
+            "right-click removes \u00b7 C or Esc leaves")
+      .arg(flow_->taughtName(false))
+      .arg(brush_->imageRadius());
 }
 
 void CalibrateTool::move(const CanvasEvent& e) {
@@ -48,6 +56,7 @@ void CalibrateTool::rightPress(const CanvasEvent& e) {
 
 void CalibrateTool::hover(const CanvasEvent& e) {
   hovered_ = e.pos;
+  none_ = e.modifiers & Qt::ShiftModifier;  // what a Shift+click would do is shown too
   refreshHover();
 }
 
@@ -58,13 +67,23 @@ void CalibrateTool::leave() {
 
 void CalibrateTool::refreshHover() {
   const Frame* frame = frames_->current();
-  selection_ = frame && hovered_ ? ctab::selectDab(frame->view(), hovered_->x(), hovered_->y(),
-                                                   brush_->dabOptions())
-                                 : ctab::PixelMask();
+  selection_ = frame && hovered_ && !pressedAt_
+                   ? ctab::selectDab(frame->view(), hovered_->x(), hovered_->y(), brush_->dabOptions())
+                   : ctab::PixelMask();
+  effect_ = flow_->effectOf(selection_, none_);
+  const QColor colour = none_ ? QColor(160, 160, 160) : QColor(255, 60, 220);
+  tint_ = effect_.pixels.empty() ? QImage() : maskTint(effect_.pixels, QColor(colour.red(), colour.green(), colour.blue(), 120));
   emit feedbackChanged();
 }
 
 void CalibrateTool::paintFeedback(QPainter& painter, const QTransform& imageToView) const {
+  if (!tint_.isNull()) {
+    painter.save();
+    painter.setRenderHint(QPainter::SmoothPixmapTransform, false);
+    painter.setTransform(imageToView);
+    painter.drawImage(QPointF(effect_.pixels.left(), effect_.pixels.top()), tint_);
+    painter.restore();
+  }
   drawMaskOutline(painter, selection_, imageToView, QColor(255, 255, 120));
   const Frame* frame = frames_->current();
   if (!frame) return;

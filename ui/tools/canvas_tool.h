@@ -4,6 +4,7 @@
 #pragma once
 
 #include <QPointF>
+#include <QString>
 #include <QTransform>
 #include <Qt>
 
@@ -34,6 +35,10 @@ class CanvasTool {
   virtual void paintFeedback(QPainter& painter, const QTransform& imageToView) const = 0;
   /// The cursor over a position when no button is down (e.g. a resize arrow on an edge).
   virtual Qt::CursorShape cursorAt(const CanvasEvent&) const { return Qt::CrossCursor; }
+  /// A line the view shows over the frame while this tool acts (e.g. "Calibrating:
+  /// click teaches green"), so that a mode that changes what a click does is never
+  /// only a button's state; empty for none.
+  virtual QString banner() const { return {}; }
 };
 
 }  // namespace studio

@@ -36,6 +36,7 @@ void ImageBrushTool::press(const CanvasEvent& e) {
     return;
   }
   stroke_ = nextStrokeNumber();
+  strokeCells_ = strokeColours_ = 0;
   anchor_ = last_ = e.pos;
   if (e.modifiers & Qt::ShiftModifier) {
     gesture_ = Gesture::Rectangle;
@@ -62,11 +63,13 @@ void ImageBrushTool::release(const CanvasEvent& e) {
     const auto colours = ctab::coloursInRect(
         frame->view(), static_cast<int>(std::floor(anchor_.x())), static_cast<int>(std::floor(anchor_.y())),
         static_cast<int>(std::floor(e.pos.x())), static_cast<int>(std::floor(e.pos.y())));
-    document_->paintColours(stroke_, colours, brush_->colourRadius(), brush_->mode(),
-                            brush_->classes());
+    strokeColours_ += int(colours.size());
+    strokeCells_ += document_->paintColours(stroke_, colours, brush_->colourRadius(),
+                                            brush_->mode(), brush_->classes());
   } else if (gesture_ == Gesture::Stroke) {
     dab(last_, e.pos);
   }
+  if (gesture_ != Gesture::None) sayIfNothingChanged();
   gesture_ = Gesture::None;
   hovered_ = e.pos;
   refreshHover();
@@ -105,8 +108,9 @@ void ImageBrushTool::dab(QPointF from, QPointF to) {
   const ctab::PixelMask taken =
       ctab::selectStroke(frame->view(), from.x(), from.y(), to.x(), to.y(), options);
   const auto colours = ctab::coloursOf(frame->view(), taken);
-  document_->paintColours(stroke_, colours, brush_->colourRadius(), brush_->mode(),
-                          brush_->classes());
+  strokeColours_ += int(colours.size());
+  strokeCells_ += document_->paintColours(stroke_, colours, brush_->colourRadius(),
+                                          brush_->mode(), brush_->classes());
   last_ = to;
   // The outline follows the cursor's dab; the slice shows the whole stroke's reach.
   selection_ = ctab::selectDab(frame->view(), to.x(), to.y(), options);
@@ -114,6 +118,21 @@ void ImageBrushTool::dab(QPointF from, QPointF to) {
   reach.insert(reach.end(), colours.begin(), colours.end());
   setReach(std::move(reach));
   emit feedbackChanged();
+}
+
+void ImageBrushTool::sayIfNothingChanged() {
+  if (strokeCells_ > 0 || strokeColours_ == 0) return;
+  const QString classes = QString::fromStdString(document_->classes().describe(brush_->classes()));
+  switch (brush_->mode()) {
+    case ctab::PaintOp::Add: emit changedNothing(tr("No cell changed: they already hold %1").arg(classes)); break;
+    case ctab::PaintOp::SetExclusive:
+      emit changedNothing(tr("No cell changed: they already hold exactly %1").arg(classes));
+      break;
+    case ctab::PaintOp::Remove:
+      emit changedNothing(tr("No cell changed: none of them holds %1").arg(classes));
+      break;
+    case ctab::PaintOp::Clear: emit changedNothing(tr("No cell changed: they are already none")); break;
+  }
 }
 
 void ImageBrushTool::setReach(std::vector<ctab::Ycbcr> colours) {

@@ -43,11 +43,14 @@ class ImageBrushTool : public QObject, public CanvasTool {
   /// The eyedropper took the colour of a pixel.
   void picked(ctab::Ycbcr colour, ctab::ClassBits classes);
   void feedbackChanged();
+  /// A gesture ended having changed no cell: what the cells already hold, to say.
+  void changedNothing(const QString& why);
   void reachChanged();
 
  private:
   enum class Gesture { None, Stroke, Rectangle };
   void dab(QPointF from, QPointF to);
+  void sayIfNothingChanged();
   /// The dab at the last hovered position again (the frame or the brush changed).
   void refreshHover();
   void setReach(std::vector<ctab::Ycbcr> colours);
@@ -61,6 +64,7 @@ class ImageBrushTool : public QObject, public CanvasTool {
   ctab::PixelMask selection_;
   std::vector<ctab::Ycbcr> reach_;
   int stroke_ = 0;
+  int strokeCells_ = 0, strokeColours_ = 0;  // what the gesture under way changed and took
 };
 
 /// A source of stroke numbers shared by all tools, so no two strokes merge.

@@ -51,6 +51,16 @@ void ImageCanvas::setBlobs(const std::vector<ctab::Blob>* blobs, const ctab::Cla
   update();
 }
 
+void ImageCanvas::setTool(CanvasTool* tool) {
+  tool_ = tool;
+  restoreToolCursor();
+  update();
+}
+
+void ImageCanvas::restoreToolCursor() {
+  setCursor(tool_ ? tool_->cursorAt({}) : Qt::CrossCursor);
+}
+
 void ImageCanvas::setCursorRadius(int imagePixels) {
   cursorRadius_ = imagePixels;
   update();
@@ -96,6 +106,7 @@ void ImageCanvas::paintEvent(QPaintEvent*) {
   if (blobs_ && classes_) paintBlobs(painter);
   if (shifts_) paintCentroidShifts(painter);
   if (tool_) tool_->paintFeedback(painter, transform_->imageToView());
+  if (tool_ && !tool_->banner().isEmpty()) paintBanner(painter, tool_->banner());
   if (mouse_ && cursorRadius_ >= 0) {
     const QPointF centre = *mouse_;
     const double r = (cursorRadius_ + 0.5) * transform_->scale();
@@ -105,6 +116,22 @@ void ImageCanvas::paintEvent(QPaintEvent*) {
     painter.setPen(QPen(Qt::white, 1));
     painter.drawEllipse(centre, r, r);
   }
+}
+
+void ImageCanvas::paintBanner(QPainter& painter, const QString& text) const {
+  // Top left, over the frame, small enough to leave the frame visible.
+  QFont font = painter.font();
+  font.setBold(true);
+  painter.setFont(font);
+  const QFontMetrics metrics(font);
+  const QRect box = metrics.boundingRect(QRect(0, 0, width() - 16, height()),
+                                         Qt::TextWordWrap, text).adjusted(-6, -3, 6, 3);
+  const QRect at = box.translated(8 - box.left(), 8 - box.top());
+  painter.setPen(Qt::NoPen);
+  painter.setBrush(QColor(20, 20, 20, 190));
+  painter.drawRoundedRect(at, 4, 4);
+  painter.setPen(QColor(255, 235, 130));
+  painter.drawText(at.adjusted(6, 3, -6, -3), Qt::TextWordWrap, text);
 }
 
 void ImageCanvas::setMarks(const QImage& marks, const ctab::PixelMask& outline) {
@@ -197,7 +224,7 @@ void ImageCanvas::mouseMoveEvent(QMouseEvent* event) {
 void ImageCanvas::mouseReleaseEvent(QMouseEvent* event) {
   if (panning_ && (event->button() == Qt::MiddleButton || event->button() == Qt::LeftButton)) {
     panning_ = false;
-    setCursor(Qt::CrossCursor);
+    restoreToolCursor();
     return;
   }
   if (event->button() == Qt::LeftButton && toolActive_) {
@@ -239,7 +266,7 @@ void ImageCanvas::keyPressEvent(QKeyEvent* event) {
 void ImageCanvas::keyReleaseEvent(QKeyEvent* event) {
   if (event->key() == Qt::Key_Space && !event->isAutoRepeat()) {
     spaceHeld_ = false;
-    setCursor(Qt::CrossCursor);
+    restoreToolCursor();
     if (!pannedWithSpace_) emit spaceTapped();
     return;
   }

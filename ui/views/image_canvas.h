@@ -39,7 +39,8 @@ class ImageCanvas : public QWidget {
   void setBlobs(const std::vector<ctab::Blob>* blobs, const ctab::ClassSet* classes, int minArea);
   /// Lines from recorded to corrected blob centroids (null: none), drawn over the frame.
   void setCentroidShifts(const std::vector<CentroidShift>* shifts, int minArea);
-  void setTool(CanvasTool* tool) { tool_ = tool; }
+  /// The tool that left-button gestures go to; its cursor and banner are shown.
+  void setTool(CanvasTool* tool);
   void setCursorRadius(int imagePixels);
 
   const QImage& image() const { return image_; }
@@ -70,6 +71,8 @@ class ImageCanvas : public QWidget {
  private:
   void paintBlobs(QPainter& painter) const;
   void paintCentroidShifts(QPainter& painter) const;
+  void paintBanner(QPainter& painter, const QString& text) const;
+  void restoreToolCursor();
   void reportHover(QPointF viewPos);
 
   ViewTransform* transform_;

@@ -12,6 +12,7 @@
 // lower envelope of parabolas, axis by axis) follows every click live.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,31 @@ double cellDistance(CellCoord a, CellCoord b, double yWeight);
 /// None samples take part as a class of their own whose cells stay empty; a class tied
 /// with none within the margin keeps the cell.
 ColorTable autocalibrate(const std::vector<ColourSample>& samples, const AutocalOptions& options);
+
+/// @brief The table the samples make, with each class's distances kept, so that what a
+/// further click would change is answered without building the table again (the
+/// editor's preview under the cursor, before the click). `table()` is exactly
+/// `autocalibrate(samples, options)`.
+class Autocalibration {
+ public:
+  Autocalibration();
+  Autocalibration(const std::vector<ColourSample>& samples, const AutocalOptions& options);
+  ~Autocalibration();
+  Autocalibration(Autocalibration&&) noexcept;
+  Autocalibration& operator=(Autocalibration&&) noexcept;
+
+  const ColorTable& table() const { return table_; }
+  /// @brief The cells whose classes would change were `extra` added to the samples, in
+  /// ascending order: `before` from table(), `after` exactly as
+  /// `autocalibrate(samples + extra, options)` has it. Only the cells within reach of
+  /// the extra samples are looked at (a few ten thousand for a click).
+  ChangeList changesWith(const std::vector<ColourSample>& extra) const;
+
+ private:
+  struct Fields;
+  std::unique_ptr<Fields> fields_;
+  ColorTable table_;
+};
 
 /// @brief How well a class was taught (as Pixy's teaching gives a number): the share of
 /// its samples whose cells end holding that class alone, 0-100; and when it is low,

@@ -55,4 +55,18 @@ std::optional<std::size_t> nearestClick(const std::vector<CalibrationClick>& cli
 /// where the calibration leaves a cell empty.
 ColorTable mergeCalibration(const ColorTable& calibrated, const ColorTable& table);
 
+/// @brief What a click would do, told before it is made (and said after it): the cells
+/// whose classes it changes and the frame's pixels that hold them.
+struct ClickEffect {
+  ChangeList cells;  ///< of the table shown: the calibration, merged when merging
+  PixelMask pixels;  ///< the frame's pixels whose cell is among them
+  std::size_t framePixels = 0;
+  double frameShare() const { return framePixels ? double(pixels.count()) / framePixels : 0; }
+};
+
+/// @brief The effect of adding `click` to the calibration's samples, on the table
+/// shown (the calibration alone, or merged into `mergedInto`) and on `frame`'s pixels.
+ClickEffect clickEffect(const Autocalibration& calibration, const ColorTable* mergedInto,
+                        const std::vector<ColourSample>& click, const ImageView& frame);
+
 }  // namespace ctab
