@@ -110,13 +110,38 @@ std::vector<ColourSample> samplesOfClicks(const std::vector<CalibrationClick>& c
   return samples;
 }
 
+namespace {
+std::string fileNameOf(const std::string& path) {
+  return std::filesystem::path(path).filename().string();
+}
+}  // namespace
+
+bool clickIsOn(const std::string& clickFrame, const std::string& frame,
+               const std::vector<std::string>& openFrames) {
+  if (clickFrame == frame) return true;
+  const std::string name = fileNameOf(clickFrame);
+  if (name.empty() || name != fileNameOf(frame)) return false;
+  for (const std::string& open : openFrames) {
+    if (open == clickFrame) return false;  // its own frame is open: not this one
+  }
+  for (const std::string& open : openFrames)
+    if (fileNameOf(open) == name) return open == frame;  // the first of that name
+  return false;
+}
+
+bool clickFrameIsOpen(const std::string& clickFrame, const std::vector<std::string>& openFrames) {
+  for (const std::string& open : openFrames)
+    if (clickIsOn(clickFrame, open, openFrames)) return true;
+  return false;
+}
+
 std::optional<std::size_t> nearestClick(const std::vector<CalibrationClick>& clicks,
                                         const std::string& frame, double x, double y,
-                                        double reach) {
+                                        double reach, const std::vector<std::string>& openFrames) {
   std::optional<std::size_t> nearest;
   double best = reach;
   for (std::size_t i = 0; i < clicks.size(); ++i) {
-    if (clicks[i].frame != frame) continue;
+    if (!clickIsOn(clicks[i].frame, frame, openFrames)) continue;
     const double d = std::hypot(clicks[i].x - x, clicks[i].y - y);
     if (d <= best) best = d, nearest = i;
   }

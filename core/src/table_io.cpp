@@ -14,6 +14,36 @@
 namespace ctab {
 namespace {
 
+// The calibrate mode's clicks name their frames relative to the .ctab's folder in the
+// file, so that a calibration moved with its frames to another laptop goes on; in
+// memory they are absolute, as the editor opens frames.
+std::filesystem::path folderOf(const std::string& tablePath) {
+  std::error_code ec;
+  const std::filesystem::path absolute = std::filesystem::absolute(tablePath, ec);
+  return (ec ? std::filesystem::path(tablePath) : absolute).parent_path().lexically_normal();
+}
+
+void clickFramesRelativeTo(std::vector<CalibrationClick>& clicks, const std::filesystem::path& folder) {
+  for (CalibrationClick& c : clicks) {
+    const std::filesystem::path frame(c.frame);
+    if (!frame.is_absolute()) continue;
+    const std::filesystem::path relative = frame.lexically_normal().lexically_relative(folder);
+    if (!relative.empty()) c.frame = relative.generic_string();
+  }
+}
+
+void resolveClickFrames(std::vector<CalibrationClick>& clicks, const std::filesystem::path& folder) {
+  for (CalibrationClick& c : clicks)
+    if (!c.frame.empty() && !std::filesystem::path(c.frame).is_absolute())
+      c.frame = (folder / c.frame).lexically_normal().string();
+}
+
+void resolveClickFrames(TableSet& set, const std::string& tablePath) {
+  const std::filesystem::path folder = folderOf(tablePath);
+  for (NamedTable& t : set.tables) resolveClickFrames(t.clicks, folder);
+}
+
+
 std::string lowerExtension(const std::string& path) {
   const auto slash = path.find_last_of('/');
   const auto dot = path.find_last_of('.');
@@ -185,6 +215,7 @@ Result<TableDocument> decodeByFormat(const FileFormat& format, const std::string
     case TableFormat::Ctab: {
       auto set = decodeCtabSet(bytes, path);
       if (!set) return set.error();
+      resolveClickFrames(set.value(), path);
       return tableNamed(set.value(), options.table, path);
     }
     case TableFormat::C64: {
@@ -264,9 +295,12 @@ Result<EncodedTable> encodeTable(const std::string& path, const TableDocument& d
         warnings.push_back(path + ": " + f.spec.title + " keeps no metadata");
       break;
     }
-    case TableFormat::Ctab:
-      bytes = encodeCtab(doc);
+    case TableFormat::Ctab: {
+      TableDocument relative = doc;
+      clickFramesRelativeTo(relative.clicks, folderOf(path));
+      bytes = encodeCtab(relative);
       break;
+    }
     case TableFormat::C64: {
       auto encoded = encodeC64(doc, path, options.exportOptions, &report);
       if (!encoded) return encoded.error();
@@ -313,6 +347,7 @@ Result<TableSet> loadTableSet(const std::string& path, const LoadOptions& option
     if (!bytes) return bytes.error();
     if (options.formatRead) *options.formatRead = format.value();
     auto set = decodeCtabSet(bytes.value(), path);
+    if (set) resolveClickFrames(set.value(), path);
     if (!set || !options.classes) return set;
     // The given names replace the file's own, as loadTable() does for one table.
     set->classes = *options.classes;
@@ -376,7 +411,9 @@ Result<SaveWarnings> saveTableSet(const std::string& path, const TableSet& set,
       seen.tables.push_back({t.name, {}, {}});
     }
   }
-  Status written = writeFileAtomically(path, encodeCtabSet(set));
+  TableSet relative = set;
+  for (NamedTable& t : relative.tables) clickFramesRelativeTo(t.clicks, folderOf(path));
+  Status written = writeFileAtomically(path, encodeCtabSet(relative));
   if (!written) return written.error();
   return SaveWarnings{};
 }

@@ -109,5 +109,21 @@ TEST(ClickSamples, AClicksEffectIsThePixelsARebuildChanges) {
   }
 }
 
+// A click finds its frame by path, else (a moved folder) by name among the open ones.
+TEST(ClickSamples, AClickIsOnItsFrameByPathElseByName) {
+  const std::vector<std::string> open = {"/b/x/f.png", "/b/y/f.png", "/b/g.png"};
+  EXPECT_TRUE(clickIsOn("/b/g.png", "/b/g.png", open));
+  EXPECT_TRUE(clickIsOn("/a/f.png", "/b/x/f.png", open));   // moved: the first of its name
+  EXPECT_FALSE(clickIsOn("/a/f.png", "/b/y/f.png", open));  // one frame per click
+  EXPECT_FALSE(clickIsOn("/b/y/f.png", "/b/x/f.png", open));  // its own frame is open
+  EXPECT_FALSE(clickIsOn("/a/h.png", "/b/g.png", open));
+  EXPECT_TRUE(clickFrameIsOpen("/a/f.png", open));
+  EXPECT_FALSE(clickFrameIsOpen("/a/h.png", open));
+  const std::vector<CalibrationClick> clicks = {clickOn("/a/f.png", 10, 10, 0),
+                                                clickOn("/b/y/f.png", 11, 11, 0)};
+  EXPECT_EQ(nearestClick(clicks, "/b/x/f.png", 12, 12, 5, open), std::optional<std::size_t>(0));
+  EXPECT_EQ(nearestClick(clicks, "/b/y/f.png", 12, 12, 5, open), std::optional<std::size_t>(1));
+}
+
 }  // namespace
 }  // namespace ctab::test

@@ -1,8 +1,11 @@
+#include <filesystem>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include "ctab/color_detection_table.h"
+#include "ctab/file_io.h"
+#include "ctab/formats/ctab_format.h"
 #include "ctab/table_io.h"
 
 #include "test_support.h"
@@ -48,6 +51,41 @@ TEST(TableIo, CtabToC64ToCtabKeepsEveryCell) {
   ASSERT_TRUE(c.ok());
   EXPECT_EQ(c->table, doc.table);
   EXPECT_EQ(c->classes, doc.classes);
+}
+
+// Issue 29: the clicks' frames are stored relative to the .ctab, so that a folder of
+// table and frames moved to another laptop goes on calibrating; in memory they are
+// absolute, whichever way the table is saved (one table or a set).
+TEST(TableIo, ClickFramesAreStoredRelativeToTheTableAndFollowAMovedFolder) {
+  ScratchDir dir;
+  const std::string before = dir.file("laptop-a/venue"), after = dir.file("laptop-b/copy");
+  std::filesystem::create_directories(before + "/frames");
+  TableDocument doc;
+  CalibrationClick near, far;
+  near.frame = before + "/frames/f.png";
+  near.colours = {{10, 20, 30}};
+  far.frame = "/elsewhere/g.png";
+  far.colours = {{40, 50, 60}};
+  doc.clicks = {near, far};
+  for (bool asSet : {false, true}) {
+    const std::string table = before + "/t.ctab";
+    ASSERT_TRUE((asSet ? saveTableSet(table, setOf(doc, "top")) : saveTable(table, doc)).ok());
+    auto bytes = readFileBytes(table);
+    auto raw = decodeCtabSet(bytes.value(), table);
+    ASSERT_TRUE(raw.ok());
+    EXPECT_EQ(raw->tables[0].clicks[0].frame, "frames/f.png");
+    EXPECT_EQ(raw->tables[0].clicks[1].frame,
+              std::filesystem::path("/elsewhere/g.png").lexically_relative(before).generic_string());
+    auto loaded = loadTable(table);
+    ASSERT_TRUE(loaded.ok());
+    EXPECT_EQ(loaded->clicks, doc.clicks);
+    std::filesystem::remove_all(dir.file("laptop-b"));
+    std::filesystem::create_directories(dir.file("laptop-b"));
+    std::filesystem::copy(before, after, std::filesystem::copy_options::recursive);
+    auto moved = loadTableSet(after + "/t.ctab");
+    ASSERT_TRUE(moved.ok());
+    EXPECT_EQ(moved->tables[0].clicks[0].frame, after + "/frames/f.png");
+  }
 }
 
 TEST(TableIo, RawRoundTripKeepsEveryCell) {

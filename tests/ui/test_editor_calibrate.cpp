@@ -3,6 +3,10 @@
 // core, a marker is removed, Accept is one undo step that gives the table back
 // exactly, leaving the mode changes nothing, the clicks are saved and reopened.
 #include <QAction>
+#include <QComboBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QFile>
 #include <QDialogButtonBox>
 #include <QLabel>
 #include <QLineEdit>
@@ -181,8 +185,9 @@ class TestEditorCalibrate : public QObject {
     // The clicks panel lists them and removes one.
     auto* list = window_->findChild<QListWidget*>("samplesList");
     QCOMPARE(list->count(), 2);
-    QVERIFY(list->item(0)->text().startsWith("orange"));
-    list->setCurrentRow(0);
+    QVERIFY(list->item(0)->text().startsWith("green"));  // newest first
+    QVERIFY(list->item(1)->text().startsWith("orange"));
+    list->setCurrentRow(1);
     window_->findChild<QPushButton*>("removeSample")->click();
     QCOMPARE(doc()->clicks().size(), std::size_t(1));
     QCOMPARE(doc()->clicks()[0].classBit, 5);
@@ -312,6 +317,81 @@ class TestEditorCalibrate : public QObject {
     settle(*window_);
     QCOMPARE(window_->statusBar()->currentMessage(),
              QString("No cell changed: they already hold orange"));
+  }
+
+  // Item 4: a calibration goes on on another laptop: frames found where the table
+  // says (relative), else by name among the open frames; missing ones are listed.
+  void clicksFindTheirFramesWhenTheFolderMoves() {
+    const QString a = dir_.filePath("laptop-a"), b = dir_.filePath("laptop-b");
+    QDir().mkpath(a);
+    QDir().mkpath(b);
+    for (const char* name : {"scene_001.png", "scene_002.png"}) {
+      QFile::copy(sourcePath(QString("sample_images/") + name), a + "/" + name);
+      QFile::copy(sourcePath(QString("sample_images/") + name), b + "/" + name);
+    }
+    window_->openFrames({a + "/scene_001.png", a + "/scene_002.png"});
+    settle(*window_);
+    key(Qt::Key_C);
+    key(Qt::Key_6);
+    window_->frames()->setCurrentIndex(window_->frames()->count() - 2);  // a's scene_001
+    clickAt(100, 200);
+    window_->frames()->setCurrentIndex(window_->frames()->count() - 1);  // a's scene_002
+    clickAt(100, 200);
+    key(Qt::Key_Escape);
+    QVERIFY(doc()->saveAs(a + "/t.ctab").ok());
+    // Only b's copy of scene_001 is open with the table: found by its name; scene_002's
+    // click is kept and listed as a problem.
+    QVERIFY(window_->openTable(a + "/t.ctab"));
+    window_->frames()->clear();
+    window_->openFrames({b + "/scene_001.png"});
+    settle(*window_);
+    QCOMPARE(doc()->clicks().size(), std::size_t(2));
+    QCOMPARE(window_->frames()->indexOfClickFrame(doc()->clicks()[0].frame), 0);
+    QCOMPARE(window_->frames()->indexOfClickFrame(doc()->clicks()[1].frame), -1);
+    auto* problems = window_->findChild<QListWidget*>("problemsList");
+    QStringList lines;
+    for (int i = 0; i < problems->count(); ++i) lines << problems->item(i)->text();
+    QVERIFY2(lines.join("\n").contains(QDir::cleanPath(a + "/scene_002.png") +
+                                        ": 1 calibration click on a frame that is not open"),
+             qPrintable(lines.join("\n")));
+    // The right-click finds the moved frame's marker.
+    key(Qt::Key_C);
+    clickAt(100, 200, Qt::NoModifier, Qt::RightButton);
+    QCOMPARE(doc()->clicks().size(), std::size_t(1));
+    key(Qt::Key_C);
+  }
+
+  // Item 5: the Clicks dock lists the newest first, filters by class, names the frame
+  // on screen, and a double-click shows a click's frame.
+  void theClicksDockListsNewestFirstWithAFilter() {
+    window_->openFrames({sourcePath("sample_images/scene_002.png")});
+    settle(*window_);
+    key(Qt::Key_C);
+    key(Qt::Key_6);
+    window_->frames()->setCurrentIndex(0);
+    clickAt(100, 200);
+    key(Qt::Key_1);
+    window_->frames()->setCurrentIndex(1);
+    clickAt(66, 139);
+    auto* list = window_->findChild<QListWidget*>("samplesList");
+    QCOMPARE(list->count(), 2);
+    QVERIFY(list->item(0)->text().startsWith("orange"));  // the newest
+    QVERIFY(list->item(1)->text().startsWith("green"));
+    auto* shown = window_->findChild<QLabel*>("samplesShownFrame");
+    QCOMPARE(shown->text(), QString("On screen: scene_002.png"));
+    auto* filter = window_->findChild<QComboBox*>("samplesFilter");
+    filter->setCurrentIndex(filter->findText("green"));
+    QCOMPARE(list->count(), 1);
+    QVERIFY(list->item(0)->text().startsWith("green"));
+    window_->findChild<QDockWidget*>("samplesDock")->raise();
+    QApplication::processEvents();
+    const QPoint line = list->visualItemRect(list->item(0)).center();
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, Qt::NoModifier, line);  // a double
+    QTest::mouseDClick(list->viewport(), Qt::LeftButton, Qt::NoModifier, line);  // click's two
+    QCOMPARE(window_->frames()->currentIndex(), 0);
+    QCOMPARE(shown->text(), QString("On screen: scene_001.png"));
+    filter->setCurrentIndex(0);
+    key(Qt::Key_C);
   }
 
   void aTableLearnedFromLabelledFramesIsShownScoredThenTaken() {

@@ -5,6 +5,8 @@
 #include <QDir>
 #include <QFileInfo>
 
+#include "ctab/click_samples.h"
+
 namespace studio {
 namespace {
 
@@ -236,6 +238,20 @@ QString rawFormatName(ctab::PixelFormat format) {
       return "yuyv-macro";
   }
   return {};
+}
+
+std::vector<std::string> FrameLibrary::paths() const {
+  std::vector<std::string> out;
+  out.reserve(frames_.size());
+  for (const auto& f : frames_) out.push_back(f->path.toStdString());
+  return out;
+}
+
+int FrameLibrary::indexOfClickFrame(const std::string& clickFrame) const {
+  const std::vector<std::string> open = paths();
+  for (std::size_t i = 0; i < open.size(); ++i)
+    if (ctab::clickIsOn(clickFrame, open[i], open)) return static_cast<int>(i);
+  return -1;
 }
 
 }  // namespace studio

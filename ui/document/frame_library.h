@@ -81,6 +81,10 @@ class FrameLibrary : public QObject {
   /// -1 when there are no frames.
   int currentIndex() const { return current_; }
   const Frame* current() const { return current_ >= 0 ? &at(current_) : nullptr; }
+  /// Every open frame's path, in order (what the core matches clicks' frames against).
+  std::vector<std::string> paths() const;
+  /// The open frame a calibrate click was made on (by path, else by file name), or -1.
+  int indexOfClickFrame(const std::string& clickFrame) const;
   void setCurrentIndex(int index);
   void next() { setCurrentIndex(current_ + 1); }
   void previous() { setCurrentIndex(current_ - 1); }

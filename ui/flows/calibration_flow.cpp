@@ -1,9 +1,11 @@
 #include "flows/calibration_flow.h"
 
+#include <map>
 #include <optional>
 
 #include <QAction>
 #include <QMainWindow>
+#include <QStringList>
 #include <QScopedValueRollback>
 
 #include "ctab/brush_sampling.h"
@@ -30,6 +32,10 @@ CalibrationFlow::CalibrationFlow(EditorDocument* document, FrameLibrary* frames,
   connect(document_, &EditorDocument::cellsChanged, this, [this] {
     if (active_ && merge_ && !rebuilding_) rebuild();
   });
+  connect(document_, &EditorDocument::clicksChanged, this, &CalibrationFlow::reportMissingFrames);
+  connect(frames_, &FrameLibrary::framesChanged, this, &CalibrationFlow::reportMissingFrames);
+  connect(document_, &EditorDocument::currentTableChanged, this, &CalibrationFlow::reportMissingFrames);
+  connect(document_, &EditorDocument::documentReset, this, &CalibrationFlow::reportMissingFrames);
   // Another table, another document: its own clicks, and the mode ends unaccepted.
   connect(document_, &EditorDocument::currentTableChanged, this, [this] { setActive(false); });
   connect(document_, &EditorDocument::documentReset, this, [this] { setActive(false); });
@@ -88,6 +94,21 @@ void CalibrationFlow::rebuild() {
   qualities_ = ctab::teachQualities(samples, candidate_);
   document_->setCalibrationPreview(candidate_);
   emit rebuilt();
+}
+
+void CalibrationFlow::reportMissingFrames() {
+  QStringList lines;
+  if (frames_->fileCount() > 0) {  // before any frame is open, every click waits for one
+    const std::vector<std::string> open = frames_->paths();
+    std::map<std::string, int> missing;  // frame -> clicks, in path order
+    for (const ctab::CalibrationClick& c : document_->clicks())
+      if (!ctab::clickFrameIsOpen(c.frame, open)) ++missing[c.frame];
+    for (const auto& [frame, clicks] : missing)
+      lines << tr("%1: %n calibration click(s) on a frame that is not open (kept; open the frame, "
+                  "or a folder with a frame of that name)", "", clicks)
+                   .arg(QString::fromStdString(frame));
+  }
+  emit missingFramesChanged(lines);
 }
 
 std::optional<int> CalibrationFlow::taughtBit(bool none) const {
@@ -152,7 +173,8 @@ bool CalibrationFlow::removeClickNear(QPointF pos, double reach) {
   const Frame* frame = frames_->current();
   if (!frame) return false;
   const std::optional<std::size_t> nearest =
-      ctab::nearestClick(document_->clicks(), frame->path.toStdString(), pos.x(), pos.y(), reach);
+      ctab::nearestClick(document_->clicks(), frame->path.toStdString(), pos.x(), pos.y(), reach,
+                         frames_->paths());
   if (!nearest) return false;
   document_->removeClick(*nearest);
   return true;

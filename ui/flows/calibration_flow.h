@@ -66,9 +66,13 @@ class CalibrationFlow : public QObject {
   void activeChanged(bool active);
   /// The candidate and the teach qualities were built again.
   void rebuilt();
+  /// One line per frame that has clicks but is not open (while some frames are): the
+  /// clicks are kept, and count, but their markers cannot be shown.
+  void missingFramesChanged(const QStringList& lines);
 
  private:
   void rebuild();
+  void reportMissingFrames();
   /// The bit a click teaches (kNoClass for none); nullopt when no class is chosen.
   std::optional<int> taughtBit(bool none) const;
   std::vector<ctab::ColourSample> samplesOf(const ctab::PixelMask& pixels, int bit) const;

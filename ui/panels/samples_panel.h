@@ -1,10 +1,14 @@
-// The calibrate mode's clicks, one line each (class, frame, place, pixels), sorted by
-// class: a click is removed with Delete or the button, and a double-click shows its
-// frame.
+// The calibrate mode's clicks, one line each (class, frame, place, pixels), newest
+// first, with a class filter: a click is removed with Delete or the button, a
+// double-click shows its frame (found by path, or by name when the folder moved), and
+// a line above the list names the frame on screen. Clicks whose frame is not open are
+// listed in grey.
 #pragma once
 
 #include <QWidget>
 
+class QComboBox;
+class QLabel;
 class QListWidget;
 class QPushButton;
 
@@ -27,9 +31,13 @@ class SamplesPanel : public QWidget {
 
  private:
   void refresh();
+  void refreshFilter();
+  void showShownFrame();
 
   EditorDocument* document_;
   FrameLibrary* frames_;
+  QLabel* shown_;
+  QComboBox* filter_;
   QListWidget* list_;
   QPushButton* remove_;
 };

@@ -88,10 +88,11 @@ void CalibrateTool::paintFeedback(QPainter& painter, const QTransform& imageToVi
   const Frame* frame = frames_->current();
   if (!frame) return;
   const std::string path = frame->path.toStdString();
+  const std::vector<std::string> open = frames_->paths();
   painter.save();
   painter.setRenderHint(QPainter::Antialiasing, true);
   for (const ctab::CalibrationClick& c : document_->clicks()) {
-    if (c.frame != path) continue;
+    if (!ctab::clickIsOn(c.frame, path, open)) continue;  // a moved frame by its name
     const QPointF at = imageToView.map(QPointF(c.x, c.y));
     const double r = std::max(5.0, (c.radius + 0.5) * imageToView.m11());
     const QColor colour = c.classBit < 0 ? QColor(150, 150, 150)

@@ -46,10 +46,22 @@ std::vector<ColourSample> colourSamplesOf(const ImageView& image, const PixelMas
 /// @brief Every colour of every click as a sample of the click's class (none included).
 std::vector<ColourSample> samplesOfClicks(const std::vector<CalibrationClick>& clicks);
 
-/// @brief The click on `frame` nearest to (x, y) within `reach` pixels, if any.
+/// @brief Whether a click made on `clickFrame` is on the open frame `frame`: the same
+/// path, or, when no open frame has the click's path (a folder moved to another
+/// laptop), the first open frame of the same file name. `openFrames`: every open
+/// frame's path, `frame` among them.
+bool clickIsOn(const std::string& clickFrame, const std::string& frame,
+               const std::vector<std::string>& openFrames);
+
+/// @brief Whether any open frame is the click's (as clickIsOn finds it).
+bool clickFrameIsOpen(const std::string& clickFrame, const std::vector<std::string>& openFrames);
+
+/// @brief The click on `frame` nearest to (x, y) within `reach` pixels, if any; a click
+/// is on `frame` as clickIsOn says (with no `openFrames`, by its path alone).
 std::optional<std::size_t> nearestClick(const std::vector<CalibrationClick>& clicks,
                                         const std::string& frame, double x, double y,
-                                        double reach);
+                                        double reach,
+                                        const std::vector<std::string>& openFrames = {});
 
 /// @brief A calibration merged into a table: the calibrated cells, and the table's own
 /// where the calibration leaves a cell empty.
