@@ -262,6 +262,8 @@ void MainWindow::connectParts() {
   });
   connect(calibration_, &CalibrationFlow::rebuilt, this,
           [this] { palette_->setTeachQualities(calibration_->qualities()); });
+  connect(files_, &DocumentFiles::tableWarnings, problems_,
+          [this](const QStringList& lines) { problems_->setGroup("table", lines); });
   connect(calibration_, &CalibrationFlow::missingFramesChanged, problems_,
           [this](const QStringList& lines) { problems_->setGroup("clicks", lines); });
   connect(overview_, &SliceOverview::levelChosen, this, [this](int level) {

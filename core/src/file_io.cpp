@@ -1,6 +1,8 @@
 #include "ctab/file_io.h"
 
 #include <cerrno>
+#include <csignal>
+#include <filesystem>
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
@@ -128,6 +130,28 @@ FileStamp stampFile(const std::string& path) {
     hash = (hash ^ b) * 1099511628211ull;
   stamp.hash = hash;
   return stamp;
+}
+
+std::vector<std::string> removeStaleTemporaries(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> removed;
+  const fs::path table(path);
+  const std::string prefix = table.filename().string() + ".tmp-";
+  std::error_code ec;
+  const fs::path folder = table.has_parent_path() ? table.parent_path() : fs::path(".");
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string pid = name.substr(prefix.size());
+    if (pid.find_first_not_of("0123456789") != std::string::npos || pid.size() > 9) continue;
+    // kill(pid, 0) fails with ESRCH only when no such process runs: the save was
+    // killed. It succeeds, or fails with EPERM (another user's), while it runs.
+    const long id = std::stol(pid);
+    if (id <= 0 || ::kill(pid_t(id), 0) == 0 || errno != ESRCH) continue;
+    std::error_code removeError;
+    if (fs::remove(it->path(), removeError)) removed.push_back(it->path().string());
+  }
+  return removed;
 }
 
 }  // namespace ctab

@@ -4,6 +4,8 @@
 // bytes.
 #include <filesystem>
 #include <gtest/gtest.h>
+#include <unistd.h>
+#include <sys/wait.h>
 #include <random>
 
 #include "ctab/file_io.h"
@@ -88,6 +90,27 @@ TEST(FileStamps, ASaveLeavesOnlyTheFileAndAFailedOneTheOldFile) {
   ASSERT_FALSE(failed.ok());
   EXPECT_NE(failed.error().message.find(dir.file("folder.ctab")), std::string::npos);
   EXPECT_TRUE(fs::is_directory(dir.file("folder.ctab")));
+}
+
+// Issue 29: a save killed mid-write leaves table.ctab.tmp-PID; the next open or save
+// removes it when that process is gone, and leaves a running save's alone.
+TEST(FileStamps, StaleTemporariesOfDeadSavesAreRemovedAndLiveOnesKept) {
+  test::ScratchDir dir;
+  const std::string table = dir.file("t.ctab");
+  test::writeBytes(table, Bytes{1, 2, 3});
+  // A process that has ended: a child that exits at once, reaped.
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ::waitpid(child, nullptr, 0);
+  const std::string dead = table + ".tmp-" + std::to_string(child);
+  const std::string running = table + ".tmp-" + std::to_string(::getpid());
+  const std::string other = dir.file("u.ctab.tmp-") + std::to_string(child);
+  const std::string notPid = table + ".tmp-abc";
+  for (const std::string& f : {dead, running, other, notPid}) test::writeBytes(f, Bytes{9});
+  const std::vector<std::string> removed = removeStaleTemporaries(table);
+  EXPECT_EQ(removed, std::vector<std::string>{dead});
+  EXPECT_FALSE(std::filesystem::exists(dead));
+  for (const std::string& f : {running, other, notPid, table}) EXPECT_TRUE(std::filesystem::exists(f)) << f;
 }
 
 }  // namespace

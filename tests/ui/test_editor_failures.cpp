@@ -3,7 +3,12 @@
 // the good ones; a damaged table opened over the work in progress; two editors on one
 // table file (two laptops on one share), where the second must not overwrite the
 // first's work unasked.
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <QAction>
+#include <QFile>
+#include <QStatusBar>
 #include <QListWidget>
 #include <QPushButton>
 #include <QMessageBox>
@@ -199,6 +204,44 @@ class TestEditorFailures : public QObject {
     QVERIFY(cellsOnDisk(copy) == first.document()->content().table);
     QVERIFY(cellsOnDisk(shared) == secondWork);
     second.document()->reset();
+  }
+
+  // Issue 29, item 17: what reading a table mended is in the Problems panel at open.
+  void aTablesLoadWarningsAreListedWhenItIsOpened() {
+    const QString c64 = dir_.filePath("no_end_marker.c64");
+    ctab::TableDocument doc;
+    QVERIFY(ctab::saveTable(c64.toStdString(), doc).ok());
+    QFile file(c64);
+    QVERIFY(file.resize(file.size() - 4));  // the end marker cut off
+    QVERIFY(window_->openTable(c64));
+    auto* problems = window_->findChild<QListWidget*>("problemsList");
+    QCOMPARE(problems->count(), 1);
+    QVERIFY2(problems->item(0)->text().contains("the end marker after the 262144 cells is missing"),
+             qPrintable(problems->item(0)->text()));
+    QVERIFY(window_->statusBar()->currentMessage().contains("with 1 warning: see Problems"));
+    QVERIFY(window_->openTable(sourcePath("resources/default.ctab")));
+    QCOMPARE(problems->count(), 0);  // another table: its own warnings, here none
+  }
+
+  // Item 15: a save killed mid-write left table.ctab.tmp-PID; the next open removes it
+  // and says so, and a running save's temporary (this process's) stays.
+  void theTemporaryOfAKilledSaveIsRemovedAtTheNextOpen() {
+    const QString table = dir_.filePath("killed.ctab");
+    QVERIFY(QFile::copy(sourcePath("resources/default.ctab"), table));
+    const pid_t child = ::fork();
+    if (child == 0) ::_exit(0);
+    ::waitpid(child, nullptr, 0);
+    const QString stale = table + ".tmp-" + QString::number(child);
+    const QString running = table + ".tmp-" + QString::number(::getpid());
+    writeBytes(stale, "partial");
+    writeBytes(running, "partial");
+    QVERIFY(window_->openTable(table));
+    QVERIFY(!QFile::exists(stale));
+    QVERIFY(QFile::exists(running));
+    QVERIFY2(window_->statusBar()->currentMessage().contains(
+                 "removed 1 temporary file that an interrupted save left: killed.ctab.tmp-"),
+             qPrintable(window_->statusBar()->currentMessage()));
+    QFile::remove(running);
   }
 };
 

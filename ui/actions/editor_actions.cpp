@@ -89,7 +89,7 @@ EditorActions::EditorActions(QWidget* window) : QObject(window), window_(window)
   acceptCalibration = make(tr("Acce&pt Calibration"), {K("Ctrl+Return")},
                            tr("Make the clicks' table the table (one undo step); the mode stays on"));
   acceptCalibration->setIconText(tr("Accept"));
-  leaveCalibration = make(tr("&Leave Calibrate Mode"), {K("Esc")},
+  leaveCalibration = make(tr("Leave Cal&ibrate Mode"), {K("Esc")},
                           tr("Back to the brush; the clicks stay, unaccepted clicks change no cell"));
   leaveCalibration->setEnabled(false);
   mergeCalibration =

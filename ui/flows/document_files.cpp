@@ -11,6 +11,10 @@
 #include <QPushButton>
 #include <QSettings>
 
+#include "ctab/file_io.h"
+#include "ctab/formats/foreign_table.h"
+#include "ctab/table_io.h"
+
 #include "actions/editor_actions.h"
 #include "dialogs/metadata_dialog.h"
 #include "dialogs/raw_format_dialog.h"
@@ -55,14 +59,35 @@ void DocumentFiles::bindActions(const EditorActions& a, QMenu* recentMenu) {
 }
 
 bool DocumentFiles::openTable(const QString& path) {
-  const ctab::Status status = document_->open(path);
+  ctab::ConversionReport report;
+  ctab::LoadOptions options;
+  options.report = &report;  // what reading it mended or skipped, for the Problems panel
+  const ctab::Status status = document_->open(path, options);
   if (!status) {
     notifier_->error(QString::fromStdString(status.error().message));
     return false;
   }
   addRecentFile(path);
-  notifier_->say(tr("Opened %1").arg(path));
+  QStringList warnings;
+  for (const std::string& w : report.warnings) warnings << QString::fromStdString(w);
+  emit tableWarnings(warnings);
+  const QString removed = removeStaleTemporaries(path);
+  notifier_->say(warnings.isEmpty() && removed.isEmpty()
+                     ? tr("Opened %1").arg(path)
+                     : !removed.isEmpty() ? tr("Opened %1; %2").arg(path, removed)
+                                          : tr("Opened %1 with %n warning(s): see Problems", "",
+                                               warnings.size())
+                                                .arg(path));
   return true;
+}
+
+QString DocumentFiles::removeStaleTemporaries(const QString& path) {
+  QStringList names;
+  for (const std::string& f : ctab::removeStaleTemporaries(path.toStdString()))
+    names << QFileInfo(QString::fromStdString(f)).fileName();
+  if (names.isEmpty()) return {};
+  return tr("removed %n temporary file(s) that an interrupted save left: %1", "", names.size())
+      .arg(names.join(", "));
 }
 
 void DocumentFiles::openDropped(const QStringList& paths,
@@ -142,7 +167,9 @@ bool DocumentFiles::save() {
     notifier_->error(QString::fromStdString(saved.error().message));
     return false;
   }
-  notifier_->say(tr("Saved %1").arg(document_->path()));
+  const QString removed = removeStaleTemporaries(document_->path());
+  notifier_->say(removed.isEmpty() ? tr("Saved %1").arg(document_->path())
+                                   : tr("Saved %1; %2").arg(document_->path(), removed));
   return true;
 }
 

@@ -57,6 +57,8 @@ class DocumentFiles : public QObject {
  signals:
   /// Frames were opened (the table set remembers them for the current table).
   void framesOpened();
+  /// What reading the opened table mended or skipped (empty: nothing), one line each.
+  void tableWarnings(const QStringList& lines);
 
  private:
   enum class ChangedOnDiskAnswer { Overwrite, SaveElsewhere, Cancel };
@@ -67,6 +69,8 @@ class DocumentFiles : public QObject {
   void openFolderDialog();
   void editMetadata();
   void addRecentFile(const QString& path);
+  /// Removes the temporaries that killed saves of `path` left; "" or what was said.
+  QString removeStaleTemporaries(const QString& path);
   void rebuildRecentMenu();
   std::optional<RawFrameFormat> askRawFormat(const QString& folder, const QString& sample);
 

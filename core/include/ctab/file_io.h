@@ -28,6 +28,11 @@ Result<Bytes> readFileBytes(const std::string& path, std::uint64_t maxBytes = kM
 /// path is left as it was.
 Status writeFileAtomically(const std::string& path, const Bytes& bytes);
 
+/// @brief Removes what saves of `path` killed mid-write left beside it: files named
+/// `path.tmp-PID` whose process is gone (a save under way in a running process, another
+/// editor's, is left alone). Returns the names removed, for the user to be told.
+std::vector<std::string> removeStaleTemporaries(const std::string& path);
+
 /// @brief What a file held when it was last read or written: whether it exists, its
 /// size and a 64-bit FNV-1a hash of its bytes. Two stamps differ when another program
 /// wrote the file in between (an editor on another laptop, on the same USB stick):
