@@ -51,6 +51,7 @@ add_library(ctab_ui STATIC
   flows/calibration_flow.cpp
   tools/calibrate_tool.cpp
   panels/samples_panel.cpp
+  dialogs/keep_folder_dialog.cpp
   dialogs/learn_dialog.cpp
   panels/pixel_readout.cpp
   panels/problems_panel.cpp
@@ -106,6 +107,7 @@ add_library(ctab_ui STATIC
   flows/calibration_flow.h
   tools/calibrate_tool.h
   panels/samples_panel.h
+  dialogs/keep_folder_dialog.h
   dialogs/learn_dialog.h
   panels/pixel_readout.h
   panels/problems_panel.h

@@ -96,6 +96,35 @@ TEST(VideoSource, EachSourceThatCannotOpenSaysWhichAndWhy) {
   for (const std::string& m : {camera, said, unknown}) EXPECT_EQ(m.find('\n'), std::string::npos);
 }
 
+// Issue 29, item 9: a server that takes the connection and then sends nothing is said
+// as that, not as one that "answered but sent no video".
+TEST(VideoSource, AStalledServerIsSaidAsSendingNothing) {
+  const int listener = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(::bind(listener, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+  ASSERT_EQ(::listen(listener, 4), 0);  // the kernel accepts; nobody ever answers
+  socklen_t length = sizeof address;
+  ::getsockname(listener, reinterpret_cast<sockaddr*>(&address), &length);
+  const std::string url = "http://127.0.0.1:" + std::to_string(ntohs(address.sin_port)) + "/stream";
+  auto opened = openVideoSource(classifySource(url));
+  ::close(listener);
+  ASSERT_FALSE(opened.ok());
+  EXPECT_EQ(opened.error().message,
+            url + ": connected, but no frame came in 5 s (the server sends nothing)");
+}
+
+TEST(SourceSpec, CodecsAreNamedAsUsersKnowThem) {
+  EXPECT_EQ(codecName("mjpe"), "MJPEG");  // what OpenCV says of an HTTP MJPEG stream
+  EXPECT_EQ(codecName("MJPG"), "MJPEG");
+  EXPECT_EQ(codecName("avc1"), "H.264");
+  EXPECT_EQ(codecName("hev1"), "H.265");
+  EXPECT_EQ(codecName("FMP4"), "MPEG-4");
+  EXPECT_EQ(codecName(""), "raw");
+  EXPECT_EQ(codecName("abcd"), "ABCD");
+}
+
 TEST(VideoSource, FramesAreWhatOpenCvDecodesAndAKeptFrameReadsTheSame) {
   ScratchDir dir;
   const std::string video = dir.file("clip.avi");

@@ -171,6 +171,7 @@ class TestEditorLive : public QObject {
     QVERIFY2(rates->text().contains(" fps | Display: "), qPrintable(rates->text()));
     // MJPEG: the status bar says its colours are not the robot's.
     QVERIFY(window_->findChild<QLabel*>("lossyWarning")->isVisibleTo(window_.get()));
+    QCOMPARE(window_->findChild<QLabel*>("lossyWarning")->text(), QString(" lossy: MJPEG "));
     // The Live dock came up with the source, hidden before it.
     QVERIFY(window_->findChild<QDockWidget*>("liveDock")->isVisibleTo(window_.get()));
 
@@ -221,6 +222,10 @@ class TestEditorLive : public QObject {
     QCOMPARE(kept->view.width, shown.width);
     QVERIFY(std::equal(shown.ycbcr.begin(), shown.ycbcr.end(), kept->bytes.begin()));
     QVERIFY(frames->liveIsCurrent());  // the user goes on with the live frame
+    // One frame, one number: the status bar's frozen frame is the one Keep names.
+    const QString number = QString::number(live()->shownFrame()->sequence);
+    QVERIFY2(statusLine().startsWith("Kept frame " + number + " as "), qPrintable(statusLine()));
+    QVERIFY2(rates->text().startsWith("Frozen: frame " + number + " ("), qPrintable(rates->text()));
 
     // Space again: live, and a recording writes every frame until stopped.
     QTest::keyClick(canvas(), Qt::Key_Space);
@@ -233,6 +238,26 @@ class TestEditorLive : public QObject {
     QVERIFY(!live()->recording());
     QVERIFY2(filesIn(keep, "live_*.png") >= 8, qPrintable(statusLine()));
     QVERIFY2(statusLine().startsWith("Recorded "), qPrintable(statusLine()));
+  }
+
+  // Issue 29, item 11: the keep folder's dialog says what the folder is for and makes
+  // a folder typed that does not exist yet.
+  void theKeepFolderDialogSaysWhatItIsForAndMakesANewFolder() {
+    QDir().mkpath(dir_.filePath("venue"));
+    const QString wanted = dir_.filePath("venue/kept_today");
+    QString title, label;
+    answerNextDialog([&](QWidget* dialog) {
+      auto* files = qobject_cast<QFileDialog*>(dialog);
+      QVERIFY(files);
+      title = files->windowTitle();
+      label = files->labelText(QFileDialog::FileName);
+      acceptFileDialog(files, wanted);
+    });
+    QVERIFY(live()->chooseKeepFolder());
+    QVERIFY(QFileInfo(wanted).isDir());
+    QCOMPARE(QDir(live()->keepFolder()).absolutePath(), QDir(wanted).absolutePath());
+    QVERIFY2(title.contains("where K keeps live frames and Ctrl+R records them"), qPrintable(title));
+    QVERIFY2(label.contains("a new name is made"), qPrintable(label));
   }
 
   // Through the window system, as a keyboard makes them: Space on the frame freezes

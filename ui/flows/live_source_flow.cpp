@@ -16,6 +16,7 @@
 #include "ctab/live/frame_recorder.h"
 #include "ctab/live/live_capture.h"
 #include "ctab/live/source_spec.h"
+#include "dialogs/keep_folder_dialog.h"
 #include "dialogs/open_source_dialog.h"
 #include "document/editor_document.h"
 #include "document/frame_library.h"
@@ -170,7 +171,8 @@ void LiveSourceFlow::finishOpen() {
   statsTimer_.start();
   const ctab::SourceInfo& info = capture_->info();
   QString said = tr("Playing %1").arg(description());
-  if (info.lossy) said += tr(" \u2014 lossy (%1): check the table on raw frames").arg(q(info.codec));
+  if (info.lossy)
+    said += tr(" \u2014 lossy (%1): check the table on raw frames").arg(q(ctab::codecName(info.codec)));
   notifier_->say(said, 8000);
 }
 
@@ -385,10 +387,11 @@ bool LiveSourceFlow::chooseKeepFolder() {
   QString start = keepFolder();
   if (start.isEmpty())
     start = document_->path().isEmpty() ? QDir::homePath() : QFileInfo(document_->path()).absolutePath();
-  const QString folder = QFileDialog::getExistingDirectory(
-      notifier_->window(), tr("Folder for kept and recorded frames"), start);
-  if (folder.isEmpty()) return false;
+  KeepFolderDialog dialog(notifier_->window(), start);
+  if (dialog.exec() != QDialog::Accepted || dialog.folder().isEmpty()) return false;
+  const QString folder = dialog.folder();
   setKeepFolder(folder);
+  notifier_->say(tr("Kept and recorded frames go to %1").arg(folder), 6000);
   return true;
 }
 
@@ -427,7 +430,10 @@ QString LiveSourceFlow::description() const {
   if (!capture_) return text_;
   const ctab::SourceInfo& info = capture_->info();
   QString text = tr("%1 %2x%3").arg(q(info.description)).arg(info.width).arg(info.height);
-  if (info.fps > 0) text += tr(" at %1 fps").arg(info.fps, 0, 'f', info.fps == int(info.fps) ? 0 : 1);
+  // A file's own rate is what it plays at; a stream's or camera's stated rate is often a
+  // container's default (25), so only the measured one is said (Capture: X fps).
+  if (info.paced && info.fps > 0)
+    text += tr(" at %1 fps").arg(info.fps, 0, 'f', info.fps == int(info.fps) ? 0 : 1);
   return text;
 }
 

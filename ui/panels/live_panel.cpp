@@ -86,7 +86,10 @@ void LivePanel::refresh() {
       state_->setText(tr("Opening..."));
       break;
     case State::Playing:
-      state_->setText(live_->frozen() ? tr("Frozen at frame %1 of %2")
+      state_->setText(live_->frozen() ? tr("Frozen at frame %1 (%2 of the last %3)")
+                                             .arg(live_->shownFrame()
+                                                      ? qlonglong(live_->shownFrame()->sequence)
+                                                      : 0)
                                              .arg(live_->historyPosition() + 1)
                                              .arg(live_->historyLength())
                                       : live_->recording() ? tr("Playing, recording")

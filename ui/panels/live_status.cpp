@@ -4,6 +4,7 @@
 #include <QLabel>
 #include <QToolButton>
 
+#include "ctab/live/source_spec.h"
 #include "flows/live_source_flow.h"
 
 namespace studio {
@@ -37,10 +38,10 @@ void LiveStatus::refresh() {
   reconnect_->setVisible(state == State::Stopped);
   if (const ctab::SourceInfo* info = live_->info(); info && info->lossy) {
     lossy_->setVisible(true);
-    lossy_->setText(tr(" lossy: %1 ").arg(QString::fromStdString(info->codec)));
+    lossy_->setText(tr(" lossy: %1 ").arg(QString::fromStdString(ctab::codecName(info->codec))));
     lossy_->setToolTip(tr("The source is compressed (%1): its colours are not the robot's raw "
                           "colours, so check a table calibrated on it on raw frames")
-                           .arg(QString::fromStdString(info->codec)));
+                           .arg(QString::fromStdString(ctab::codecName(info->codec))));
   } else {
     lossy_->setVisible(false);
   }
@@ -55,7 +56,11 @@ void LiveStatus::refresh() {
       if (live_->watchingFolder())
         text = tr("Watching %1").arg(live_->sourceText());
       else if (live_->frozen())
-        text = tr("Frozen: frame %1 of %2").arg(live_->historyPosition() + 1).arg(live_->historyLength());
+        // The frame by its capture number, as Keep names it; its place in the history after.
+        text = tr("Frozen: frame %1 (%2 of the last %3)")
+                   .arg(live_->shownFrame() ? qlonglong(live_->shownFrame()->sequence) : 0)
+                   .arg(live_->historyPosition() + 1)
+                   .arg(live_->historyLength());
       else
         text = tr("Capture: %1 fps | Display: %2 fps")
                    .arg(live_->captureRate(), 0, 'f', 1)

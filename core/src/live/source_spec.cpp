@@ -53,4 +53,24 @@ bool isLossyCodec(const std::string& fourcc) {
   return std::find(lossless.begin(), lossless.end(), code) == lossless.end();
 }
 
+std::string codecName(const std::string& fourcc) {
+  std::string code;
+  for (char c : fourcc)
+    if (c != '\0' && c != ' ') code += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  // FFmpeg's and V4L2's tags for the same codecs (an HTTP MJPEG stream says "mjpe").
+  static const std::array<std::pair<const char*, const char*>, 21> known = {{
+      {"mjpg", "MJPEG"}, {"mjpe", "MJPEG"}, {"mjpa", "MJPEG"}, {"mjpb", "MJPEG"},
+      {"jpeg", "MJPEG"}, {"avrn", "MJPEG"}, {"dmb1", "MJPEG"}, {"h264", "H.264"},
+      {"avc1", "H.264"}, {"x264", "H.264"}, {"hevc", "H.265"}, {"h265", "H.265"},
+      {"hev1", "H.265"}, {"hvc1", "H.265"}, {"mp4v", "MPEG-4"}, {"fmp4", "MPEG-4"},
+      {"xvid", "MPEG-4"}, {"divx", "MPEG-4"}, {"vp80", "VP8"}, {"vp90", "VP9"},
+      {"av01", "AV1"}}};
+  if (code.empty()) return "raw";
+  for (const auto& [tag, name] : known)
+    if (code == tag) return name;
+  std::string upper = code;
+  for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return upper;
+}
+
 }  // namespace ctab

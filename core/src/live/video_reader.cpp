@@ -2,6 +2,7 @@
 
 #include "ctab/image_io.h"
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <sys/stat.h>
@@ -60,12 +61,13 @@ class OpenCvReader : public FrameReader {
       pending_ = cv::Mat();
     } else {
       bool ok = false;
+      const auto asked = std::chrono::steady_clock::now();
       try {
         ok = capture_.read(frame);
       } catch (const cv::Exception&) {
         ok = false;
       }
-      if (!ok || frame.empty()) return stopped();
+      if (!ok || frame.empty()) return stopped(std::chrono::steady_clock::now() - asked);
     }
     // Every consumer (the segmenter's buffers, the recorder, the editor's views) was
     // sized by the first frame: a source whose size changes is a different source.
@@ -94,8 +96,11 @@ class OpenCvReader : public FrameReader {
   }
 
  private:
-  ReadResult stopped() const {
+  // Why the read ended: a failed read that took the whole read time-out waited for a
+  // frame that never came (a stalled server); a quick one met a closed stream.
+  ReadResult stopped(std::chrono::steady_clock::duration waited) const {
     const std::string& where = info_.spec.location;
+    const bool stalled = waited >= std::chrono::milliseconds(kStreamReadTimeoutMs * 9 / 10);
     switch (info_.spec.kind) {
       case SourceKind::File:
         return {ReadOutcome::End, where + ": ended after " + std::to_string(frames_) + " frames"};
@@ -104,9 +109,13 @@ class OpenCvReader : public FrameReader {
           return {ReadOutcome::Failed, where + ": the camera was unplugged"};
         return {ReadOutcome::Failed, where + ": the camera stopped sending frames"};
       default:
+        if (stalled)
+          return {ReadOutcome::Failed, where + ": no frame for " +
+                                           std::to_string(kStreamReadTimeoutMs / 1000) +
+                                           " s after " + std::to_string(frames_) +
+                                           " frames (the server stopped sending)"};
         return {ReadOutcome::Failed,
-                where + ": the stream stopped (its server went away, or sent nothing for " +
-                    std::to_string(kStreamReadTimeoutMs / 1000) + " s)"};
+                where + ": the server closed the stream after " + std::to_string(frames_) + " frames"};
     }
   }
 
@@ -158,11 +167,22 @@ Result<std::unique_ptr<FrameReader>> openVideoSource(const SourceSpec& spec) {
         break;
       case SourceKind::Url:
         if (Status s = probeStreamHost(where, kStreamReadTimeoutMs); !s) return s.error();
-        capture.open(where, cv::CAP_FFMPEG,
-                     {cv::CAP_PROP_OPEN_TIMEOUT_MSEC, kStreamOpenTimeoutMs,
-                      cv::CAP_PROP_READ_TIMEOUT_MSEC, kStreamReadTimeoutMs});
-        if (!capture.isOpened())
-          return fileError(where, "the server answered but sent no video that FFmpeg can read");
+        {
+          const auto asked = std::chrono::steady_clock::now();
+          capture.open(where, cv::CAP_FFMPEG,
+                       {cv::CAP_PROP_OPEN_TIMEOUT_MSEC, kStreamOpenTimeoutMs,
+                        cv::CAP_PROP_READ_TIMEOUT_MSEC, kStreamReadTimeoutMs});
+          // A server that takes the connection and then sends nothing makes FFmpeg wait
+          // its whole time-out; one that sends what is not video fails at once.
+          const bool waited = std::chrono::steady_clock::now() - asked >=
+                              std::chrono::milliseconds(kStreamOpenTimeoutMs * 9 / 10);
+          if (!capture.isOpened())
+            return fileError(where, waited ? "connected, but no frame came in " +
+                                                 std::to_string(kStreamOpenTimeoutMs / 1000) +
+                                                 " s (the server sends nothing)"
+                                           : "the server answered but sent no video that FFmpeg "
+                                             "can read");
+        }
         break;
       case SourceKind::Device:
         if (Status s = checkDevice(where); !s) return s.error();
@@ -189,7 +209,10 @@ Result<std::unique_ptr<FrameReader>> openVideoSource(const SourceSpec& spec) {
   }
   if (!read || first.empty())
     return fileError(where, spec.kind == SourceKind::File ? "holds no frame that can be decoded"
-                                                          : "opened, but sent no frame");
+                            : spec.kind == SourceKind::Url
+                                ? "opened, but no frame came in " +
+                                      std::to_string(kStreamReadTimeoutMs / 1000) + " s"
+                                : "opened, but sent no frame");
   if (const std::string problem = imageSizeProblem(first.cols, first.rows); !problem.empty())
     return fileError(where, "frame " + problem);
   info.width = first.cols;

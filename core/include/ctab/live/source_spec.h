@@ -29,4 +29,9 @@ const char* sourceKindName(SourceKind kind);
 /// count as lossy: a warning too many is cheaper than a table tuned on artefacts.
 bool isLossyCodec(const std::string& fourcc);
 
+/// @brief The codec as users know it, from its four-character code: "MJPEG" for MJPG,
+/// mjpe, AVRN and the like, "H.264", "H.265", "MPEG-4", "VP8", "VP9"; other codes as
+/// written, upper-cased; "raw" for none.
+std::string codecName(const std::string& fourcc);
+
 }  // namespace ctab
