@@ -45,6 +45,7 @@ add_library(ctab_ui STATIC
   actions/window_menus.cpp
   flows/notifier.cpp
   flows/document_files.cpp
+  flows/file_watch.cpp
   flows/conversion_flow.cpp
   flows/table_set_tabs.cpp
   flows/table_operations.cpp
@@ -101,6 +102,7 @@ add_library(ctab_ui STATIC
   actions/editor_actions.h
   flows/notifier.h
   flows/document_files.h
+  flows/file_watch.h
   flows/conversion_flow.h
   flows/table_set_tabs.h
   flows/table_operations.h

@@ -23,6 +23,7 @@
 #include "document/editor_document.h"
 #include "flows/calibration_flow.h"
 #include "flows/conversion_flow.h"
+#include "flows/file_watch.h"
 #include "flows/live_source_flow.h"
 #include "flows/notifier.h"
 #include "flows/table_operations.h"
@@ -82,6 +83,7 @@ MainWindow::MainWindow(QWidget* parent)
       actions_(new EditorActions(this)),
       brushControls_(new BrushControls(brush_, actions_->connectedDab, this)),
       files_(new DocumentFiles(document_, frames_, autosave_, notifier_, this)),
+      fileWatch_(new FileWatch(document_, notifier_, this)),
       conversions_(new ConversionFlow(document_, files_, notifier_, this)),
       tableOperations_(
           new TableOperations(document_, brush_, comparison_, files_, notifier_, this)),

@@ -28,6 +28,7 @@ class BrushState;
 class ClassPalette;
 class ComparisonPreview;
 class ConversionFlow;
+class FileWatch;
 class EditorActions;
 class EditorDocument;
 class FrameStrip;
@@ -72,6 +73,7 @@ class MainWindow : public QMainWindow {
   Autosave* autosave() const { return autosave_; }
   EditorActions* editorActions() const { return actions_; }
   DocumentFiles* files() const { return files_; }
+  FileWatch* fileWatch() const { return fileWatch_; }
   ConversionFlow* conversions() const { return conversions_; }
   TableOperations* tableOperations() const { return tableOperations_; }
   CalibrationFlow* calibration() const { return calibration_; }
@@ -132,6 +134,7 @@ class MainWindow : public QMainWindow {
   EditorActions* actions_;
   BrushControls* brushControls_;
   DocumentFiles* files_;
+  FileWatch* fileWatch_;
   ConversionFlow* conversions_;
   TableOperations* tableOperations_;
   TableSetTabs* tables_;

@@ -206,6 +206,53 @@ class TestEditorFailures : public QObject {
     second.document()->reset();
   }
 
+  // Issue 29, item 16: another program writes the open file: the editor offers to
+  // reload at once; unsaved work can stay as a table of the set.
+  void aFileChangedOnDiskIsOfferedForReloadKeepingTheWork() {
+    const QString path = dir_.filePath("watched.ctab");
+    QVERIFY(QFile::copy(sourcePath("resources/default.ctab"), path));
+    QFile::setPermissions(path, QFile::ReadOwner | QFile::WriteOwner);
+    QVERIFY(window_->openTable(path));
+    ctab::TableDocument other = ctab::loadTable(path.toStdString()).value();
+    other.table.paint(ctab::Ycbcr{30, 200, 40}, 3, ctab::PaintOp::SetExclusive, ctab::ClassBits(4));
+    // Unsaved work of our own.
+    EditorDocument* doc = window_->document();
+    doc->paintColours(1, {ctab::Ycbcr{200, 60, 200}}, 2, ctab::PaintOp::SetExclusive, ctab::ClassBits(1));
+    const ctab::ColorTable mine = doc->content().table;
+    QVERIFY(doc->isModified());
+    QString asked;
+    answerNextDialog([&](QWidget* box) {
+      asked = box->objectName();
+      box->findChild<QPushButton*>("reloadKeepButton")->click();
+    });
+    QVERIFY(ctab::saveTable(path.toStdString(), other).ok());  // another editor's save
+    QTRY_COMPARE_WITH_TIMEOUT(asked, QString("fileChangedBox"), 5000);
+    QTRY_COMPARE(doc->tableCount(), 2);
+    QVERIFY(doc->tableContent(0).table == other.table);
+    QCOMPARE(doc->tableName(1), QString("mine"));
+    QVERIFY(doc->tableContent(1).table == mine);
+    QVERIFY(doc->isModified());  // the kept table is not saved yet
+    QVERIFY(!doc->changedOnDisk());
+
+    // Without unsaved work: Reload takes the file as it is; our own save asks nothing.
+    QVERIFY(window_->save());
+    QTest::qWait(600);
+    QCOMPARE(QApplication::activeModalWidget(), static_cast<QWidget*>(nullptr));
+    ctab::TableDocument third = other;
+    third.table.paint(ctab::Ycbcr{90, 90, 90}, 2, ctab::PaintOp::SetExclusive, ctab::ClassBits(2));
+    asked.clear();
+    answerNextDialog([&](QWidget* box) {
+      asked = box->objectName();
+      QVERIFY(!box->findChild<QPushButton*>("reloadKeepButton"));
+      box->findChild<QPushButton*>("reloadButton")->click();
+    });
+    QVERIFY(ctab::saveTable(path.toStdString(), third).ok());
+    QTRY_COMPARE_WITH_TIMEOUT(asked, QString("fileChangedBox"), 5000);
+    QTRY_VERIFY(doc->content().table == third.table);
+    QCOMPARE(doc->tableCount(), 1);
+    QVERIFY(!doc->isModified());
+  }
+
   // Issue 29, item 17: what reading a table mended is in the Problems panel at open.
   void aTablesLoadWarningsAreListedWhenItIsOpened() {
     const QString c64 = dir_.filePath("no_end_marker.c64");
