@@ -16,6 +16,7 @@
 #include "actions/editor_actions.h"
 #include "ctab/table_io.h"
 #include "document/editor_document.h"
+#include "flows/file_watch.h"
 #include "studio_test_support.h"
 
 using namespace studio;
@@ -163,6 +164,9 @@ class TestEditorFailures : public QObject {
     auto secondWindow = showMainWindow();
     MainWindow& second = *secondWindow;
     for (MainWindow* w : {&first, &second}) {
+      // Save's own question is this test's; the watch's, asked when the other editor
+      // writes, is tested on its own (aFileChangedOnDisk...) and would come between.
+      w->fileWatch()->setEnabled(false);
       QVERIFY(w->openTable(shared));
       w->openFrames({frame});
       settle(*w);

@@ -9,6 +9,7 @@
 
 #include <QAction>
 #include <QProcess>
+#include <QSpinBox>
 #include <QStandardPaths>
 #include <QUndoStack>
 
@@ -16,6 +17,7 @@
 #include "panels/help_overlay.h"
 #include "studio_test_support.h"
 #include "tools/brush_state.h"
+#include "views/image_canvas.h"
 #include "views/image_view_area.h"
 
 using namespace studio;
@@ -152,6 +154,37 @@ class TestEditorShortcuts : public QObject {
     press("ctrl+minus");
     QTRY_VERIFY2_WITH_TIMEOUT(scale() < zoomed, "ctrl+minus", 3000);
     QVERIFY2(ambiguityMessages.isEmpty(), qPrintable(ambiguityMessages.join('\n')));
+  }
+
+  // Issue 29, item 13: a toolbar spin box eats digits and [ ]; Return takes the typed
+  // value and gives the keys back to the canvas, Escape drops it and does the same.
+  void returnOrEscapeInASpinBoxGivesTheKeysBackToTheCanvas() {
+    window_->openFrames({sourcePath("sample_images/scene_001.png")});
+    auto* radius = window_->findChild<QSpinBox*>("imageRadius");
+    ImageCanvas* canvas = window_->imageArea()->primary();
+    radius->setFocus();
+    QTRY_VERIFY(radius->hasFocus());
+    radius->selectAll();
+    QTest::keyClicks(radius, "7");
+    QTest::keyClick(radius, Qt::Key_Return);
+    QCOMPARE(window_->brush()->imageRadius(), 7);
+    QTRY_VERIFY(canvas->hasFocus());
+    pressKey(window_.get(), Qt::Key_6);  // a class key works again at once
+    QCOMPARE(window_->brush()->classes(), ctab::ClassBits(1u << 5));
+    radius->setFocus();
+    QTRY_VERIFY(radius->hasFocus());
+    radius->selectAll();
+    QTest::keyClicks(radius, "12");
+    QTest::keyClick(radius, Qt::Key_Escape);
+    QCOMPARE(window_->brush()->imageRadius(), 7);  // the typed value was dropped
+    QCOMPARE(radius->value(), 7);
+    QTRY_VERIFY(canvas->hasFocus());
+    // Item 14: the colour radius reads "1 cell", then "2 cells".
+    auto* colour = window_->findChild<QSpinBox*>("colourRadius");
+    window_->brush()->setColourRadius(1);
+    QCOMPARE(colour->text(), QString("1 cell"));
+    window_->brush()->setColourRadius(2);
+    QCOMPARE(colour->text(), QString("2 cells"));
   }
 };
 

@@ -1,5 +1,6 @@
 #include "flows/file_watch.h"
 
+#include <QApplication>
 #include <QFileInfo>
 #include <QFileSystemWatcher>
 #include <QMainWindow>
@@ -50,6 +51,13 @@ void FileWatch::onChanged() {
 
 void FileWatch::check() {
   if (asking_ || !document_->changedOnDisk()) return;
+  if (!enabled_) return;
+  // Never over another question: a box that came up over a dialog would be answered
+  // blind; it is asked once that dialog is closed.
+  if (QApplication::activeModalWidget()) {
+    settle_->start(500);
+    return;
+  }
   const ctab::FileStamp now = ctab::stampFile(document_->path().toStdString());
   if (now == lastAsked_) return;  // ignored once: asked again only after another write
   lastAsked_ = now;

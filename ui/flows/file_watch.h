@@ -2,7 +2,8 @@
 // it, the user is offered to reload it at once (not only told at Save). With unsaved
 // work they choose: reload and discard it, reload and keep it as a table of the set
 // (one per table with edits, named after it), or ignore the change (Save still asks).
-// The document's own saves change its stamp and ask nothing.
+// The document's own saves change its stamp and ask nothing. The question waits until
+// no other dialog is open.
 #pragma once
 
 #include <QObject>
@@ -26,6 +27,8 @@ class FileWatch : public QObject {
   enum class Answer { Reload, ReloadKeepingWork, Ignore };
   /// Reloads the file as `answer` says (what the question's buttons do).
   void apply(Answer answer);
+  /// Off: changes are not asked about (Save still asks).
+  void setEnabled(bool on) { enabled_ = on; }
 
  signals:
   /// The file was read again (the load's own warnings go where an open's go).
@@ -43,6 +46,7 @@ class FileWatch : public QObject {
   QTimer* settle_;  // a writer's temporary and rename arrive as several events
   ctab::FileStamp lastAsked_;
   bool asking_ = false;
+  bool enabled_ = true;
 };
 
 }  // namespace studio

@@ -54,7 +54,10 @@ BrushControls::BrushControls(BrushState* brush, QAction* connectedAction, QObjec
           &BrushState::setColourRadius);
   connect(tolerance_, qOverload<int>(&QSpinBox::valueChanged), brush_, &BrushState::setTolerance);
   connect(brush_, &BrushState::changed, this, &BrushControls::sync);
-  for (QSpinBox* spin : {imageRadius_, colourRadius_, tolerance_}) spin->installEventFilter(this);
+  for (QSpinBox* spin : {imageRadius_, colourRadius_, tolerance_}) {
+    spin->setKeyboardTracking(false);  // a typed "12" is 12 at Return, not 1 first
+    spin->installEventFilter(this);
+  }
   sync();
 }
 
@@ -87,6 +90,9 @@ void BrushControls::sync() {
                                : tr("Brush radius in image pixels  ([ and ])"));
   colourRadius_->setValue(brush_->colourRadius());
   tolerance_->setValue(brush_->tolerance());
+  // "1 cell", "2 cells": a spin box's suffix does not follow its value by itself.
+  colourRadius_->setSuffix(brush_->colourRadius() == 1 ? tr(" cell") : tr(" cells"));
+  tolerance_->setSuffix(brush_->tolerance() == 1 ? tr(" cell") : tr(" cells"));
   // The tolerance means nothing to a dab that takes its whole disc.
   tolerance_->setEnabled(brush_->connectedOnly());
 }
