@@ -135,8 +135,12 @@ ctab::ClickEffect CalibrationFlow::effectOf(const ctab::PixelMask& pixels, bool 
   const Frame* frame = frames_->current();
   const std::optional<int> bit = taughtBit(none);
   if (!active_ || !frame || !bit || pixels.empty()) return {};
-  return ctab::clickEffect(calibration_, merge_ ? &document_->content().table : nullptr,
-                           samplesOf(pixels, *bit), frame->view());
+  return effectOfSamples(samplesOf(pixels, *bit));
+}
+
+ctab::ClickEffect CalibrationFlow::effectOfSamples(const std::vector<ctab::ColourSample>& samples) const {
+  return ctab::clickEffect(calibration_, merge_ ? &document_->content().table : nullptr, samples,
+                           frames_->current()->view());
 }
 
 void CalibrationFlow::addClick(QPointF from, QPointF to, bool none) {
@@ -146,14 +150,15 @@ void CalibrationFlow::addClick(QPointF from, QPointF to, bool none) {
       ctab::selectStroke(frame->view(), from.x(), from.y(), to.x(), to.y(), brush_->dabOptions());
   const std::optional<int> bit = taughtBit(none);
   if (pixels.empty() || !bit) return;
-  const ctab::ClickEffect effect = effectOf(pixels, none);
+  const std::vector<ctab::ColourSample> samples = samplesOf(pixels, *bit);
+  const ctab::ClickEffect effect = effectOfSamples(samples);  // said once the click is in
   ctab::CalibrationClick click;
   click.frame = frame->path.toStdString();
   click.x = from.x();
   click.y = from.y();
   click.radius = brush_->imageRadius();
   click.classBit = *bit;
-  for (const ctab::ColourSample& s : samplesOf(pixels, *bit)) click.colours.push_back(s.colour);
+  for (const ctab::ColourSample& s : samples) click.colours.push_back(s.colour);
   document_->addClick(std::move(click));
   // Said after every click: a click that flips a wall is seen at once, and one that
   // changes nothing is not mistaken for a dead key.

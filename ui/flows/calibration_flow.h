@@ -76,6 +76,8 @@ class CalibrationFlow : public QObject {
   /// The bit a click teaches (kNoClass for none); nullopt when no class is chosen.
   std::optional<int> taughtBit(bool none) const;
   std::vector<ctab::ColourSample> samplesOf(const ctab::PixelMask& pixels, int bit) const;
+  /// The effect of these samples on the current frame (one must be shown).
+  ctab::ClickEffect effectOfSamples(const std::vector<ctab::ColourSample>& samples) const;
 
   EditorDocument* document_;
   FrameLibrary* frames_;
