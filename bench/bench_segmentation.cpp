@@ -196,6 +196,23 @@ void BM_CMVisionDesign_Speckle(benchmark::State& state) {
 }
 BENCHMARK(BM_CMVisionDesign_Speckle)->Unit(benchmark::kMicrosecond);
 
+// What the editor pays after every stroke before it segments again: one cell changed,
+// so the classifier lays out its reordered copy of the table anew.
+void BM_PrepareAfterTableChange(benchmark::State& state) {
+  ColorTable table = scene(1, false).table;
+  PixelClassifier classifier;
+  std::uint32_t cell = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    table.setCell(cell, static_cast<ClassBits>(table.cell(cell) ^ 1));
+    cell = (cell + 4099) % kTableCells;
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(classifier.prepare(table));
+  }
+  state.SetLabel(kernelName(KernelChoice::Best));
+}
+BENCHMARK(BM_PrepareAfterTableChange)->Unit(benchmark::kMicrosecond);
+
 // Arguments: scale, half ambiguous, kernels.
 void BM_ClassifyOnly_Scene(benchmark::State& state) {
   const auto& s = scene(static_cast<int>(state.range(0)), state.range(1) != 0);

@@ -3,17 +3,15 @@
 // segmentation. And a live source (issue 23): an MJPEG video of the scene played at
 // 30 frames a second with every view on (split original | resolved, blobs, the
 // statistics and the colour space's frame marks), timed from each frame decoded on
-// the capture thread to the canvas having painted it. The frame is the benchmark's 640x480 field scene, read as a raw
-// 4:4:4 file so that its colours are exactly the table's; the brush has a 5-cell
-// colour radius. Each iteration paints and the next erases the same cells, so every
-// press changes the table as a user's strokes do.
+// the capture thread to the canvas having painted it. The frame is the benchmark's 640x480 field
+// scene, read as a raw 4:4:4 file so that its colours are exactly the table's; the brush has a
+// 5-cell colour radius. Each iteration paints and the next erases the same cells, so every press
+// changes the table as a user's strokes do.
+#include <algorithm>
 #include <benchmark/benchmark.h>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
-
-#include <algorithm>
-#include <chrono>
-
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -79,7 +77,12 @@ struct LiveEditor {
     QApplication::processEvents();
     window.preview()->flush();
     window.imageArea()->primary()->installEventFilter(&counter);
+    // The paint that shows a segmentation is the first after it, in whichever
+    // processEvents call it comes.
+    QObject::connect(window.preview(), &SegmentationPreview::updated, &counter,
+                     [this] { paintsAtUpdate = counter.paints; });
   }
+  int paintsAtUpdate = 0;
 
   // A press at image pixel (x, y), waited for until the canvas has painted the
   // segmentation it caused, then the release (the end of the one-press stroke).
@@ -92,8 +95,7 @@ struct LiveEditor {
     QApplication::sendEvent(canvas, &down);
     while (window.preview()->updates() == updatesBefore)
       QApplication::processEvents();
-    const int paintsBefore = counter.paints;
-    while (counter.paints == paintsBefore)
+    while (counter.paints == paintsAtUpdate)
       QApplication::processEvents();
     QMouseEvent up(QEvent::MouseButtonRelease, at, canvas->mapToGlobal(at), Qt::LeftButton,
                    Qt::NoButton, Qt::NoModifier);
@@ -115,6 +117,7 @@ void runStrokes(benchmark::State& state, int scale, bool halfAmbiguous) {
     state.ResumeTiming();
     editor.press(pixel);
   }
+  state.counters["paints_per_press"] = double(editor.counter.paints) / double(state.iterations());
   state.counters["segment_ms"] =
       editor.window.preview()->statistics().mean(StageStatistics::kRows - 1);
 }
@@ -143,7 +146,8 @@ class LivePaintClock : public QObject {
     if (shown && shown->sequence != lastSequence) {
       lastSequence = shown->sequence;
       const auto now = std::chrono::steady_clock::now();
-      latenciesMs.push_back(std::chrono::duration<double, std::milli>(now - shown->decodedAt).count());
+      latenciesMs.push_back(
+          std::chrono::duration<double, std::milli>(now - shown->decodedAt).count());
     }
     return true;
   }

@@ -106,6 +106,7 @@ MainWindow::MainWindow(QWidget* parent)
   modeLabel_->setStyleSheet("QLabel { background: #2c3e50; color: white; border-radius: 3px; }");
   statusBar()->addPermanentWidget(liveStatus_);
   statusBar()->addPermanentWidget(modeLabel_);
+  opacity_->setObjectName("overlayOpacity");
   opacity_->setRange(0, 100);
   opacity_->setValue(85);
   opacity_->setMinimumWidth(80);  // narrower, it is a dot: the toolbar overflows instead

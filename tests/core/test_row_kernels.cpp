@@ -61,6 +61,32 @@ TEST(RowKernels, ReorderedTableHoldsEveryCellAtItsPextIndex) {
   }
 }
 
+TEST(RowKernels, AnUpdatedReorderedTableEqualsOneLaidOutAnew) {
+  std::mt19937 rng(4);
+  ColorTable table = test::randomTable(rng, 8, true, 0.7);
+  std::vector<ClassBits> laidOut, updated, fresh;
+  updateReorderedForPext(table, laidOut, updated);  // nothing laid out yet: all of it
+  reorderForPext(table, fresh);
+  ASSERT_EQ(updated, fresh);
+  for (int edit = 0; edit < 40; ++edit) {
+    // Strokes of every size, single cells, and a whole new table now and then.
+    if (edit % 13 == 12) {
+      table = test::randomTable(rng, 8, true, 0.5);
+    } else {
+      const auto colour = Ycbcr{static_cast<std::uint8_t>(rng()), static_cast<std::uint8_t>(rng()),
+                                static_cast<std::uint8_t>(rng())};
+      table.paint(colour, static_cast<int>(rng() % 12), PaintOp::SetExclusive,
+                  static_cast<ClassBits>(rng() % 256));
+      table.setCell(static_cast<std::uint32_t>(rng() % kTableCells),
+                    static_cast<ClassBits>(rng() % 256));
+    }
+    updateReorderedForPext(table, laidOut, updated);
+    reorderForPext(table, fresh);
+    ASSERT_EQ(updated, fresh) << "edit " << edit;
+    ASSERT_TRUE(std::equal(laidOut.begin(), laidOut.end(), table.data())) << "edit " << edit;
+  }
+}
+
 TEST(RowKernels, EncodeRunsEqualsThePortableKernel) {
   std::mt19937 rng(2);
   for (const RowKernels* k : supportedKernels()) {

@@ -1,10 +1,12 @@
 // The editor driven as a user drives it: paint on a frame, see the preview follow,
 // undo and redo, save and reopen, and be asked before losing work.
+#include <cstdlib>
 #include <random>
 
 #include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QSlider>
 #include <QUndoStack>
 
 #include "ctab/brush_sampling.h"
@@ -55,6 +57,10 @@ class TestEditorPainting : public QObject {
             viewPoint(canvas(), c.x() + 3, c.y() + 1)};
   }
   ctab::ColorTable coreTable() const { return window_->document()->table(); }
+  // The toolbar's overlay opacity, 0 to 1.
+  double overlayOpacity() const {
+    return window_->findChild<QSlider*>("overlayOpacity")->value() / 100.0;
+  }
 
  private slots:
   void init() {
@@ -106,8 +112,8 @@ class TestEditorPainting : public QObject {
     const QPoint at = viewPoint(canvas(), edge->x(), edge->y());
     const QPointF imagePos = canvas()->transform()->toImage(QPointF(at));
     moveWithButton(canvas(), at, Qt::NoButton);  // a hover, as mouse tracking sends it
-    const ctab::PixelMask expected = ctab::selectDab(view, imagePos.x(), imagePos.y(),
-                                                     window_->brush()->dabOptions());
+    const ctab::PixelMask expected =
+        ctab::selectDab(view, imagePos.x(), imagePos.y(), window_->brush()->dabOptions());
     QCOMPARE(window_->brush()->dabOptions().shape, ctab::DabShape::Connected);
     QVERIFY(window_->imageTool()->selection() == expected);
     QVERIFY(expected.count() > 3);
@@ -172,7 +178,30 @@ class TestEditorPainting : public QObject {
     // And the resolved view shows orange there, in the overlay the canvas draws.
     QCOMPARE(window_->preview()->resolvedClasses().at(c.x(), c.y()), ctab::ClassBits{1});
     const ctab::Rgb orange = window_->document()->classes().at(0).color;
-    QCOMPARE(canvas()->overlay().pixel(c.x(), c.y()), qRgb(orange.r, orange.g, orange.b));
+    const QColor shown = canvas()->overlay().pixelColor(c);
+    QVERIFY2(std::abs(shown.red() - orange.r) <= 1 && std::abs(shown.green() - orange.g) <= 1 &&
+                 std::abs(shown.blue() - orange.b) <= 1,
+             qPrintable(shown.name()));
+    QCOMPARE(shown.alpha(), qRound(overlayOpacity() * 255));
+  }
+
+  void theOpacitySliderSetsTheOverlaysOpacity() {
+    drag(canvas(), ballStroke());
+    settle(*window_);
+    const QPoint c = ballCentre();
+    auto* slider = window_->findChild<QSlider*>("overlayOpacity");
+    QVERIFY(slider);
+    for (int percent : {100, 40, 0}) {
+      slider->setValue(percent);
+      settle(*window_);
+      QCOMPARE(canvas()->overlay().pixelColor(c).alpha(), qRound(percent * 2.55));
+    }
+    // Transparent where no class is: the frame shows through whatever the slider says.
+    slider->setValue(100);
+    settle(*window_);
+    const QPoint corner(0, 0);
+    if (window_->preview()->resolvedClasses().at(0, 0) == 0)
+      QCOMPARE(canvas()->overlay().pixelColor(corner).alpha(), 0);
   }
 
   void redOverOrangeMakesAmbiguousCellsAndTheCoreResolvesThem() {
@@ -199,7 +228,8 @@ class TestEditorPainting : public QObject {
     QVERIFY(window_->preview()->resolvedClasses() == expectedResolved);
     QVERIFY(window_->preview()->segmentation().rawClasses == expected.rawClasses);
     QCOMPARE(window_->preview()->segmentation().blobs.size(), expected.blobs.size());
-    QCOMPARE(canvas()->overlay(), classOverlay(expectedResolved, window_->document()->classes()));
+    QCOMPARE(canvas()->overlay(),
+             classOverlay(expectedResolved, window_->document()->classes(), 2, overlayOpacity()));
   }
 
   void thirtyRandomStrokesUndoAndRedoExactly() {

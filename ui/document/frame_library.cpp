@@ -10,12 +10,17 @@
 namespace studio {
 namespace {
 
-QImage rgbImage(const ctab::ImageView& view) {
+// In the raster engine's own format: a canvas draws it at every repaint, and an
+// RGB888 frame would be converted again each time (twice in the split view).
+QImage displayImage(const ctab::ImageView& view) {
   const std::vector<std::uint8_t> rgb = ctab::toRgb(view);
-  QImage image(view.width, view.height, QImage::Format_RGB888);
-  for (int y = 0; y < view.height; ++y)
-    std::copy_n(&rgb[static_cast<std::size_t>(y) * view.width * 3], view.width * 3,
-                image.scanLine(y));
+  QImage image(view.width, view.height, QImage::Format_RGB32);
+  for (int y = 0; y < view.height; ++y) {
+    const std::uint8_t* from = &rgb[static_cast<std::size_t>(y) * view.width * 3];
+    auto* to = reinterpret_cast<QRgb*>(image.scanLine(y));
+    for (int x = 0; x < view.width; ++x, from += 3)
+      to[x] = qRgb(from[0], from[1], from[2]);
+  }
   return image;
 }
 
@@ -77,7 +82,7 @@ void FrameLibrary::openFile(const QString& path, std::vector<QString>& added) {
   auto frame = std::make_unique<Frame>();
   frame->path = path;
   frame->image = std::move(loaded.value());
-  frame->rgb = rgbImage(frame->image.view);
+  frame->rgb = displayImage(frame->image.view);
   frame->thumbnail = frame->rgb.scaled(120, 90, Qt::KeepAspectRatio, Qt::SmoothTransformation);
   frames_.push_back(std::move(frame));
   added.push_back(path);
@@ -172,11 +177,12 @@ void FrameLibrary::setLiveFrame(ctab::FramePtr captured, const QString& source) 
   // alive, so a frame the history has dropped is never painted from freed memory.
   auto* keeper = new ctab::FramePtr(live.captured);
   live.rgb = QImage(
-      static_cast<const uchar*>(live.captured->rgb.data()), live.captured->width, live.captured->height,
-      live.captured->width * 3, QImage::Format_RGB888,
+      static_cast<const uchar*>(live.captured->rgb.data()), live.captured->width,
+      live.captured->height, live.captured->width * 3, QImage::Format_RGB888,
       [](void* info) { delete static_cast<ctab::FramePtr*>(info); }, keeper);
   const auto now = std::chrono::steady_clock::now();
-  const bool renewThumbnail = added || resized || now - thumbnailAt_ > std::chrono::milliseconds(500);
+  const bool renewThumbnail =
+      added || resized || now - thumbnailAt_ > std::chrono::milliseconds(500);
   if (renewThumbnail) {
     thumbnailAt_ = now;
     live.thumbnail = live.rgb.scaled(120, 90, Qt::KeepAspectRatio, Qt::FastTransformation);
@@ -184,7 +190,7 @@ void FrameLibrary::setLiveFrame(ctab::FramePtr captured, const QString& source) 
   if (added) {
     if (current_ >= 0) ++current_;  // the same frame stays current, one place on
     emit framesChanged();
-    setCurrentIndex(0);             // a source just opened is what the user wants to see
+    setCurrentIndex(0);  // a source just opened is what the user wants to see
     return;
   }
   emit liveFrameChanged();
@@ -243,7 +249,8 @@ QString rawFormatName(ctab::PixelFormat format) {
 std::vector<std::string> FrameLibrary::paths() const {
   std::vector<std::string> out;
   out.reserve(frames_.size());
-  for (const auto& f : frames_) out.push_back(f->path.toStdString());
+  for (const auto& f : frames_)
+    out.push_back(f->path.toStdString());
   return out;
 }
 

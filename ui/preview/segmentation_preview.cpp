@@ -1,16 +1,25 @@
 #include "preview/segmentation_preview.h"
 
+#include <QCoreApplication>
+
 #include "document/editor_document.h"
 #include "document/frame_library.h"
 #include "render/class_overlay.h"
 
 namespace studio {
+namespace {
+
+// The event that runs a scheduled update. A posted event, not a zero-length timer:
+// Qt posts a widget's repaint at low priority, so the update runs before the views
+// repaint and they paint once, with the new segmentation, instead of first repainting
+// the stale one (an edit's cursor feedback asks for a repaint too). Window-system
+// events still come first: every pending mouse event is taken before it runs.
+const QEvent::Type kUpdateEvent = static_cast<QEvent::Type>(QEvent::registerEventType());
+
+}  // namespace
 
 SegmentationPreview::SegmentationPreview(EditorDocument* document, QObject* parent)
     : QObject(parent), document_(document) {
-  timer_.setSingleShot(true);
-  timer_.setInterval(0);
-  connect(&timer_, &QTimer::timeout, this, &SegmentationPreview::update);
   connect(document_, &EditorDocument::tableChanged, this, &SegmentationPreview::invalidate);
   connect(document_, &EditorDocument::classesChanged, this, &SegmentationPreview::invalidate);
 }
@@ -28,7 +37,16 @@ ctab::Status SegmentationPreview::setOptions(const ctab::SegmenterOptions& optio
 
 void SegmentationPreview::invalidate() {
   stale_ = true;
-  if (!timer_.isActive()) timer_.start();
+  if (scheduled_) return;
+  scheduled_ = true;
+  QCoreApplication::postEvent(this, new QEvent(kUpdateEvent));
+}
+
+bool SegmentationPreview::event(QEvent* event) {
+  if (event->type() != kUpdateEvent) return QObject::event(event);
+  scheduled_ = false;
+  if (stale_) update();
+  return true;
 }
 
 void SegmentationPreview::flush() {
@@ -36,23 +54,37 @@ void SegmentationPreview::flush() {
 }
 
 void SegmentationPreview::update() {
-  timer_.stop();
   stale_ = false;
   if (!frame_) {
     result_ = {};
     resolved_ = {};
-    rawOverlay_ = resolvedOverlay_ = QImage();
     summary_ = {};
   } else {
     if (!segmenter_.segment(frame_->view(), document_->table(), result_)) return;
     statistics_.add(result_.timings);
     ctab::renderRuns(result_.runs, result_.width, result_.height, resolved_);
-    rawOverlay_ = classOverlay(result_.rawClasses, document_->classes());
-    resolvedOverlay_ = classOverlay(resolved_, document_->classes());
     summary_ = ctab::summarize(result_);
   }
+  rawOverlay_ = resolvedOverlay_ = QImage();
+  rawOverlayStale_ = resolvedOverlayStale_ = frame_ != nullptr;
   ++updates_;
   emit updated();
+}
+
+const QImage& SegmentationPreview::rawOverlay(double opacity) const {
+  if (rawOverlayStale_ || opacity != rawOpacity_)
+    rawOverlay_ = classOverlay(result_.rawClasses, document_->classes(), 2, opacity);
+  rawOverlayStale_ = false;
+  rawOpacity_ = opacity;
+  return rawOverlay_;
+}
+
+const QImage& SegmentationPreview::resolvedOverlay(double opacity) const {
+  if (resolvedOverlayStale_ || opacity != resolvedOpacity_)
+    resolvedOverlay_ = classOverlay(resolved_, document_->classes(), 2, opacity);
+  resolvedOverlayStale_ = false;
+  resolvedOpacity_ = opacity;
+  return resolvedOverlay_;
 }
 
 ctab::PixelExplanation SegmentationPreview::explain(int x, int y) const {

@@ -6,10 +6,10 @@
 
 #include <QImage>
 #include <QObject>
-#include <QTimer>
 
 #include "ctab/segmentation.h"
 #include "ctab/segmentation_summary.h"
+
 #include "preview/stage_statistics.h"
 
 namespace studio {
@@ -37,8 +37,11 @@ class SegmentationPreview : public QObject {
 
   const ctab::Segmentation& segmentation() const { return result_; }
   const ctab::ClassImage& resolvedClasses() const { return resolved_; }
-  const QImage& rawOverlay() const { return rawOverlay_; }
-  const QImage& resolvedOverlay() const { return resolvedOverlay_; }
+  /// The pictures of the raw and the resolved classes at an opacity, each drawn when
+  /// first asked for after an update or at another opacity: a view shows one of them
+  /// (none while the frame is shown plain), and each costs a pass over the frame.
+  const QImage& rawOverlay(double opacity = 1.0) const;
+  const QImage& resolvedOverlay(double opacity = 1.0) const;
   const ctab::SegmentationSummary& summary() const { return summary_; }
   const StageStatistics& statistics() const { return statistics_; }
   /// What happened at a pixel of the current frame (see ctab::Segmenter::explain).
@@ -46,6 +49,9 @@ class SegmentationPreview : public QObject {
 
  signals:
   void updated();
+
+ protected:
+  bool event(QEvent* event) override;
 
  private:
   void update();
@@ -55,11 +61,13 @@ class SegmentationPreview : public QObject {
   ctab::Segmenter segmenter_;
   ctab::Segmentation result_;
   ctab::ClassImage resolved_;
-  QImage rawOverlay_, resolvedOverlay_;
+  mutable QImage rawOverlay_, resolvedOverlay_;
+  mutable bool rawOverlayStale_ = false, resolvedOverlayStale_ = false;
+  mutable double rawOpacity_ = 1.0, resolvedOpacity_ = 1.0;
   ctab::SegmentationSummary summary_;
   StageStatistics statistics_;
-  QTimer timer_;
   bool stale_ = false;
+  bool scheduled_ = false;  ///< an update event is posted
   std::uint64_t updates_ = 0;
 };
 

@@ -13,8 +13,10 @@ namespace studio {
 
 QColor toQColor(ctab::Rgb rgb);
 
-/// ARGB32 image of the class image; `stripe` is the stripe width in pixels.
-QImage classOverlay(const ctab::ClassImage& classes, const ctab::ClassSet& set, int stripe = 2);
+/// The class image as a premultiplied ARGB32 picture, its class colours at `opacity`
+/// (none is transparent); `stripe` is the stripe width in pixels.
+QImage classOverlay(const ctab::ClassImage& classes, const ctab::ClassSet& set, int stripe = 2,
+                    double opacity = 1.0);
 
 /// A swatch for a class set: its colour, or stripes for an ambiguous set.
 QImage classSwatch(ctab::ClassBits bits, const ctab::ClassSet& set, int size);

@@ -38,11 +38,6 @@ void ImageCanvas::setOverlay(const QImage& overlay) {
   update();
 }
 
-void ImageCanvas::setOverlayOpacity(double opacity) {
-  overlayOpacity_ = opacity;
-  update();
-}
-
 void ImageCanvas::setBlobs(const std::vector<ctab::Blob>* blobs, const ctab::ClassSet* classes,
                            int minArea) {
   blobs_ = blobs;
@@ -94,11 +89,7 @@ void ImageCanvas::paintEvent(QPaintEvent*) {
   painter.setRenderHint(QPainter::SmoothPixmapTransform, false);
   painter.setTransform(transform_->imageToView());
   painter.drawImage(QPointF(0, 0), image_);
-  if (!overlay_.isNull()) {
-    painter.setOpacity(overlayOpacity_);
-    painter.drawImage(QPointF(0, 0), overlay_);
-    painter.setOpacity(1.0);
-  }
+  if (!overlay_.isNull()) painter.drawImage(QPointF(0, 0), overlay_);
   if (!marks_.isNull()) painter.drawImage(QPointF(0, 0), marks_);
   painter.resetTransform();
   drawMaskOutline(painter, marksOutline_, transform_->imageToView(), QColor(255, 0, 255));
@@ -124,8 +115,9 @@ void ImageCanvas::paintBanner(QPainter& painter, const QString& text) const {
   font.setBold(true);
   painter.setFont(font);
   const QFontMetrics metrics(font);
-  const QRect box = metrics.boundingRect(QRect(0, 0, width() - 16, height()),
-                                         Qt::TextWordWrap, text).adjusted(-6, -3, 6, 3);
+  const QRect box =
+      metrics.boundingRect(QRect(0, 0, width() - 16, height()), Qt::TextWordWrap, text)
+          .adjusted(-6, -3, 6, 3);
   const QRect at = box.translated(8 - box.left(), 8 - box.top());
   painter.setPen(Qt::NoPen);
   painter.setBrush(QColor(20, 20, 20, 190));

@@ -30,8 +30,8 @@ class ImageCanvas : public QWidget {
   /// What the empty canvas asks for (e.g. naming the table the frames are for); ""
   /// for the usual request.
   void setEmptyText(const QString& text);
-  void setOverlay(const QImage& overlay);  ///< a null image shows none
-  void setOverlayOpacity(double opacity);
+  /// Drawn as given, its opacity inside it (see classOverlay); a null image shows none.
+  void setOverlay(const QImage& overlay);
   /// A translucent layer over the overlay and the outline of the pixels it marks (a
   /// comparison's changed pixels): what is painted stays visible under them.
   void setMarks(const QImage& marks, const ctab::PixelMask& outline);
@@ -78,7 +78,6 @@ class ImageCanvas : public QWidget {
   ViewTransform* transform_;
   QImage image_, overlay_, marks_;
   ctab::PixelMask marksOutline_;
-  double overlayOpacity_ = 0.85;
   const std::vector<ctab::Blob>* blobs_ = nullptr;
   const ctab::ClassSet* classes_ = nullptr;
   int minBlobArea_ = 1;

@@ -64,8 +64,8 @@ void ImageViewArea::setSplit(bool split) {
 }
 
 void ImageViewArea::setOverlayOpacity(double opacity) {
-  primary_->setOverlayOpacity(opacity);
-  secondary_->setOverlayOpacity(opacity);
+  opacity_ = opacity;
+  refresh();
 }
 
 void ImageViewArea::setMinBlobArea(int pixels) {
@@ -84,17 +84,19 @@ void ImageViewArea::actualSize() {
 void ImageViewArea::refresh() {
   const Frame* frame = preview_->frame();
   const QImage image = frame ? frame->rgb : QImage();
-  const QImage& raw = preview_->rawOverlay();
-  const QImage& resolved = preview_->resolvedOverlay();
+  // Only the overlay shown is asked for: the preview draws each on demand.
+  const auto chosenOverlay = [this] {
+    return overlay_ == Overlay::Raw        ? preview_->rawOverlay(opacity_)
+           : overlay_ == Overlay::Resolved ? preview_->resolvedOverlay(opacity_)
+                                           : QImage();
+  };
   const auto* blobs = blobs_ && frame ? &preview_->segmentation().blobs : nullptr;
   primary_->setImage(image);
   const bool shifts = motion_ && motion_->showCorrectedCentroids() && frame;
   primary_->setCentroidShifts(shifts ? &motion_->centroidShifts() : nullptr, minBlobArea_);
   if (split_ && motion_ && motion_->showCorrectedImage() && !motion_->correctedImage().isNull()) {
     // Left as recorded, right as if the whole frame had been taken at once.
-    primary_->setOverlay(overlay_ == Overlay::Raw        ? raw
-                         : overlay_ == Overlay::Resolved ? resolved
-                                                         : QImage());
+    primary_->setOverlay(chosenOverlay());
     primary_->setBlobs(blobs, classes_, minBlobArea_);
     secondary_->setImage(motion_->correctedImage());
     secondary_->setOverlay(QImage());
@@ -106,13 +108,11 @@ void ImageViewArea::refresh() {
     primary_->setOverlay(QImage());
     primary_->setBlobs(nullptr, classes_, minBlobArea_);
     secondary_->setImage(image);
-    secondary_->setOverlay(resolved);
+    secondary_->setOverlay(preview_->resolvedOverlay(opacity_));
     secondary_->setBlobs(blobs, classes_, minBlobArea_);
     return;
   }
-  primary_->setOverlay(overlay_ == Overlay::Raw        ? raw
-                       : overlay_ == Overlay::Resolved ? resolved
-                                                       : QImage());
+  primary_->setOverlay(chosenOverlay());
   primary_->setBlobs(blobs, classes_, minBlobArea_);
 }
 

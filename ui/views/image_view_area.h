@@ -66,6 +66,7 @@ class ImageViewArea : public QWidget {
   ImageCanvas* primary_;
   ImageCanvas* secondary_;
   Overlay overlay_ = Overlay::Resolved;
+  double opacity_ = 0.85;  ///< drawn into the overlay pictures, not by the canvases
   bool blobs_ = false, split_ = false;
   int minBlobArea_ = 20;
 };

@@ -42,6 +42,7 @@ class PixelClassifier {
   void refresh(const ColorTable& table);
 
   std::vector<ClassBits> reordered_;
+  std::vector<ClassBits> laidOut_;  ///< the cells reordered_ was made from
   std::uint64_t revision_ = 0;
   bool valid_ = false;
   bool ambiguous_ = false;

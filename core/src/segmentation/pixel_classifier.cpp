@@ -12,7 +12,9 @@ PixelClassifier::PixelClassifier(KernelChoice kernels) : kernels_(&detail::kerne
 // derived from a table survives frames and is redone after each edit.
 void PixelClassifier::refresh(const ColorTable& table) {
   if (valid_ && revision_ == table.revision()) return;
-  if (kernels_->pextOrderTable) detail::reorderForPext(table, reordered_);
+  // Incremental: after a stroke only the lines it touched are laid out again (the
+  // whole table took 0.3-0.7 ms, which the editor paid after every stroke).
+  if (kernels_->pextOrderTable) detail::updateReorderedForPext(table, laidOut_, reordered_);
   const ClassBits* cells = table.data();
   ambiguous_ = std::any_of(cells, cells + kTableCells, [](ClassBits v) { return isAmbiguous(v); });
   revision_ = table.revision();

@@ -65,6 +65,13 @@ std::uint32_t EncodeRuns_AVX512(const ClassBits* classes, int width, std::uint16
 /// little-endian `Y Cb Cr` or `Y0 Cb Y1 Cr` word gathers the six high bits).
 void reorderForPext(const ColorTable& table, std::vector<ClassBits>& out);
 
+/// reorderForPext() again after an edit: `laidOut` holds the cells that `out` was
+/// made from (empty: none), and only the 64-cell lines of Cr that differ from the
+/// table's are written anew; then `laidOut` holds the table's cells. A stroke changes
+/// a few hundred lines of 4,096.
+void updateReorderedForPext(const ColorTable& table, std::vector<ClassBits>& laidOut,
+                            std::vector<ClassBits>& out);
+
 /// The portable C kernels.
 const RowKernels& portableKernels();
 /// The fastest kernels this CPU runs.

@@ -1,4 +1,6 @@
 // Chooses the row kernels once, from what the CPU reports at run time.
+#include <cstring>
+
 #include "cpu_features.h"
 #include "row_kernels.h"
 
@@ -67,11 +69,37 @@ const RowKernels& bestKernels() {
 void reorderForPext(const ColorTable& table, std::vector<ClassBits>& out) {
   out.resize(kTableCells);
   const ClassBits* cells = table.data();
-  // Written in order, read in 64-byte rows of Cr: each source line is used whole.
-  for (int cr = 0; cr < kTableSide; ++cr)
-    for (int cb = 0; cb < kTableSide; ++cb)
-      for (int y = 0; y < kTableSide; ++y)
-        out[static_cast<std::size_t>(y | cb << 6 | cr << 12)] = cells[(y << 12) | (cb << 6) | cr];
+  // A transpose of Y and Cr for every Cb. Source line (Y, Cb) and destination line
+  // (Cr, Cb) both fall in the L1 set that Cb picks (the table is 4 KiB a level), so
+  // one Cb's 128 lines thrash a 12-way set whatever the order. Tiles of 4 x 4 lines,
+  // swept across all Cb innermost, keep 8 lines a set and 32 KiB in all: in L1.
+  constexpr int kTile = 4;
+  for (int y0 = 0; y0 < kTableSide; y0 += kTile)
+    for (int cr0 = 0; cr0 < kTableSide; cr0 += kTile)
+      for (int cb = 0; cb < kTableSide; ++cb)
+        for (int y = y0; y < y0 + kTile; ++y)
+          for (int cr = cr0; cr < cr0 + kTile; ++cr)
+            out[static_cast<std::size_t>(y | cb << 6 | cr << 12)] =
+                cells[(y << 12) | (cb << 6) | cr];
+}
+
+void updateReorderedForPext(const ColorTable& table, std::vector<ClassBits>& laidOut,
+                            std::vector<ClassBits>& out) {
+  const ClassBits* cells = table.data();
+  if (laidOut.size() != kTableCells || out.size() != kTableCells) {
+    reorderForPext(table, out);
+    laidOut.assign(cells, cells + kTableCells);
+    return;
+  }
+  for (int y = 0; y < kTableSide; ++y)
+    for (int cb = 0; cb < kTableSide; ++cb) {
+      const std::size_t line = static_cast<std::size_t>((y << 12) | (cb << 6));
+      if (std::memcmp(cells + line, &laidOut[line], kTableSide) == 0) continue;
+      std::memcpy(&laidOut[line], cells + line, kTableSide);
+      ClassBits* to = out.data() + (y | cb << 6);
+      for (int cr = 0; cr < kTableSide; ++cr)
+        to[cr << 12] = cells[line + cr];
+    }
 }
 
 }  // namespace ctab::detail
