@@ -54,6 +54,13 @@
 #include "views/slice_panel.h"
 
 namespace studio {
+namespace {
+
+// Raised when the default docks move, so that a layout saved before is not restored
+// over them (1: the Live dock under the image, tabbed with the frames).
+constexpr int kDockLayoutVersion = 1;
+
+}  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
@@ -153,7 +160,7 @@ MainWindow::MainWindow(QWidget* parent)
   updateTitle();
   problemsDock_->setVisible(false);  // until there is something in it
   liveDock_->setVisible(false);      // until a source opens
-  framesDock_->raise();               // not the tab that hiding the problems left in front
+  framesDock_->raise();              // not the tab that hiding the problems left in front
   imageArea_->primary()->setFocus();
 }
 
@@ -234,16 +241,17 @@ void MainWindow::connectParts() {
   // The tools and the views.
   connect(imageArea_, &ImageViewArea::hovered, readout_, &PixelReadout::showPixel);
   connect(slicePanel_, &SlicePanel::hovered, readout_, &PixelReadout::showCell);
-  connect(imageTool_, &ImageBrushTool::picked, this, [this](ctab::Ycbcr colour, ctab::ClassBits classes) {
-    // The eyedropper: the classes under the cursor, and the slice at its Y level.
-    if (classes) brush_->setClasses(classes);
-    slicePanel_->setLevel(colour.y >> 2);
-    notifier_->say(tr("Picked %1 at Y %2 Cb %3 Cr %4")
-                       .arg(QString::fromStdString(document_->classes().describe(classes)))
-                       .arg(colour.y)
-                       .arg(colour.cb)
-                       .arg(colour.cr));
-  });
+  connect(imageTool_, &ImageBrushTool::picked, this,
+          [this](ctab::Ycbcr colour, ctab::ClassBits classes) {
+            // The eyedropper: the classes under the cursor, and the slice at its Y level.
+            if (classes) brush_->setClasses(classes);
+            slicePanel_->setLevel(colour.y >> 2);
+            notifier_->say(tr("Picked %1 at Y %2 Cb %3 Cr %4")
+                               .arg(QString::fromStdString(document_->classes().describe(classes)))
+                               .arg(colour.y)
+                               .arg(colour.cb)
+                               .arg(colour.cr));
+          });
   connect(imageTool_, &ImageBrushTool::feedbackChanged, imageArea_->primary(),
           qOverload<>(&QWidget::update));
   connect(imageTool_, &ImageBrushTool::reachChanged, this,
@@ -254,6 +262,8 @@ void MainWindow::connectParts() {
   connect(brushControls_, &BrushControls::editingDone, this,
           [this] { imageArea_->primary()->setFocus(Qt::OtherFocusReason); });
   connect(slicePanel_->tool(), &SliceBrushTool::picked, brush_, &BrushState::setClasses);
+  connect(slicePanel_->tool(), &SliceBrushTool::changedNothing, this,
+          [this](const QString& why) { notifier_->say(why, 6000); });
   // The calibrate mode: its tool on the frame, the clicks' table in every view (the
   // slice shows it, to be painted once accepted), teach qualities by the palette.
   connect(calibrateTool_, &CalibrateTool::feedbackChanged, imageArea_->primary(),
@@ -333,14 +343,16 @@ void MainWindow::createDocks() {
   stageTimesDock_ = dock(stageTimes_, tr("Stage times"), "stageTimesDock", Qt::RightDockWidgetArea);
   tabifyDockWidget(statisticsDock_, stageTimesDock_);
   tabifyDockWidget(statisticsDock_, motionDock_);
-  liveDock_ = dock(scrolled(livePanel_), tr("Live"), "liveDock", Qt::RightDockWidgetArea);
-  tabifyDockWidget(statisticsDock_, liveDock_);
   statisticsDock_->raise();
   framesDock_ = dock(strip_, tr("Frames"), "framesDock", Qt::BottomDockWidgetArea);
   problemsDock_ = dock(problems_, tr("Problems"), "problemsDock", Qt::BottomDockWidgetArea);
   tabifyDockWidget(framesDock_, problemsDock_);
   samplesDock_ = dock(samples_, tr("Clicks"), "samplesDock", Qt::BottomDockWidgetArea);
   tabifyDockWidget(framesDock_, samplesDock_);
+  // Under the image, the width of it: in the right column, tabbed with the statistics,
+  // its last rows were cut off and the colour space shrank when it appeared.
+  liveDock_ = dock(scrolled(livePanel_), tr("Live"), "liveDock", Qt::BottomDockWidgetArea);
+  tabifyDockWidget(framesDock_, liveDock_);
   framesDock_->raise();
 }
 
@@ -379,14 +391,14 @@ void MainWindow::restoreSettings() {
       move(room.topLeft() + QPoint((room.width() - width()) / 2, (room.height() - height()) / 2));
     }
   }
-  layoutRestored_ = restoreState(s.value("window/state").toByteArray());
+  layoutRestored_ = restoreState(s.value("window/state").toByteArray(), kDockLayoutVersion);
   brush_->restore(s);
 }
 
 void MainWindow::saveSettings() const {
   QSettings s;
   s.setValue("window/geometry", saveGeometry());
-  s.setValue("window/state", saveState());
+  s.setValue("window/state", saveState(kDockLayoutVersion));
   brush_->save(s);
 }
 

@@ -4,18 +4,18 @@
 // exactly, leaving the mode changes nothing, the clicks are saved and reopened.
 #include <QAction>
 #include <QComboBox>
+#include <QDialogButtonBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QFile>
-#include <QDialogButtonBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QProcess>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSpinBox>
 #include <QStatusBar>
-#include <QRegularExpression>
 #include <QTableWidget>
 #include <QToolButton>
 #include <QUndoStack>
@@ -26,15 +26,17 @@
 #include "ctab/image_io.h"
 #include "ctab/table_io.h"
 
+#include "actions/editor_actions.h"
 #include "document/editor_document.h"
 #include "document/frame_library.h"
-#include "actions/editor_actions.h"
 #include "flows/calibration_flow.h"
-#include "tools/calibrate_tool.h"
 #include "panels/class_palette.h"
 #include "panels/samples_panel.h"
 #include "studio_test_support.h"
 #include "tools/brush_state.h"
+#include "tools/calibrate_tool.h"
+#include "views/slice_canvas.h"
+#include "views/slice_panel.h"
 
 using namespace studio;
 using namespace studio::test;
@@ -211,7 +213,7 @@ class TestEditorCalibrate : public QObject {
     key(Qt::Key_1);  // orange: the ball, as a click, not a brush stroke
     clickAt(66, 139);
     QCOMPARE(doc()->clicks().size(), std::size_t(2));
-    QVERIFY(doc()->content().table == accepted);  // no cell painted
+    QVERIFY(doc()->content().table == accepted);       // no cell painted
     QCOMPARE(doc()->undoStack()->count(), steps + 1);  // the click, not a stroke
     QVERIFY(window_->calibrateTool()->banner().contains("teaches orange"));
     key(Qt::Key_Escape);
@@ -317,6 +319,28 @@ class TestEditorCalibrate : public QObject {
     settle(*window_);
     QCOMPARE(window_->statusBar()->currentMessage(),
              QString("No cell changed: they already hold orange"));
+    // And in the colour-space slice: a stroke, then the same again, then a rectangle
+    // of cells that the eraser finds empty.
+    window_->statusBar()->clearMessage();
+    SliceCanvas* slice = window_->slicePanel()->canvas();
+    window_->slicePanel()->setLevel(5);
+    const QPoint from = slice->cellRect(10, 40).center().toPoint(),
+                 to = slice->cellRect(12, 40).center().toPoint();
+    drag(slice, {from, to});
+    settle(*window_);
+    QCOMPARE(window_->statusBar()->currentMessage(), QString());  // it changed cells
+    drag(slice, {from, to});
+    settle(*window_);
+    QCOMPARE(window_->statusBar()->currentMessage(),
+             QString("No cell changed: they already hold orange"));
+    key(Qt::Key_E);  // the eraser
+    window_->statusBar()->clearMessage();
+    drag(slice,
+         {slice->cellRect(50, 2).center().toPoint(), slice->cellRect(52, 3).center().toPoint()},
+         Qt::ShiftModifier);
+    settle(*window_);
+    QCOMPARE(window_->statusBar()->currentMessage(),
+             QString("No cell changed: they are already none"));
   }
 
   // Item 4: a calibration goes on on another laptop: frames found where the table
@@ -350,9 +374,10 @@ class TestEditorCalibrate : public QObject {
     QCOMPARE(window_->frames()->indexOfClickFrame(doc()->clicks()[1].frame), -1);
     auto* problems = window_->findChild<QListWidget*>("problemsList");
     QStringList lines;
-    for (int i = 0; i < problems->count(); ++i) lines << problems->item(i)->text();
+    for (int i = 0; i < problems->count(); ++i)
+      lines << problems->item(i)->text();
     QVERIFY2(lines.join("\n").contains(QDir::cleanPath(a + "/scene_002.png") +
-                                        ": 1 calibration click on a frame that is not open"),
+                                       ": 1 calibration click on a frame that is not open"),
              qPrintable(lines.join("\n")));
     // The right-click finds the moved frame's marker.
     key(Qt::Key_C);
@@ -386,7 +411,7 @@ class TestEditorCalibrate : public QObject {
     window_->findChild<QDockWidget*>("samplesDock")->raise();
     QApplication::processEvents();
     const QPoint line = list->visualItemRect(list->item(0)).center();
-    QTest::mouseClick(list->viewport(), Qt::LeftButton, Qt::NoModifier, line);  // a double
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, Qt::NoModifier, line);   // a double
     QTest::mouseDClick(list->viewport(), Qt::LeftButton, Qt::NoModifier, line);  // click's two
     QCOMPARE(window_->frames()->currentIndex(), 0);
     QCOMPARE(shown->text(), QString("On screen: scene_001.png"));

@@ -14,6 +14,7 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QProcess>
+#include <QScrollArea>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTcpServer>
@@ -59,8 +60,9 @@ class MjpegServer : public QObject {
         connect(socket, &QTcpSocket::readyRead, this, [this, socket] {
           request_[socket] += socket->readAll();
           if (!request_[socket].contains("\r\n\r\n") || clients_.contains(socket)) return;
-          socket->write("HTTP/1.0 200 OK\r\nContent-Type: multipart/x-mixed-replace; "
-                        "boundary=frame\r\nCache-Control: no-cache\r\n\r\n");
+          socket->write(
+              "HTTP/1.0 200 OK\r\nContent-Type: multipart/x-mixed-replace; "
+              "boundary=frame\r\nCache-Control: no-cache\r\n\r\n");
           clients_ << socket;
         });
       }
@@ -75,7 +77,8 @@ class MjpegServer : public QObject {
   void close() {
     port_ = server_.serverPort();
     timer_.stop();
-    for (QTcpSocket* socket : clients_) socket->abort();
+    for (QTcpSocket* socket : clients_)
+      socket->abort();
     clients_.clear();
     server_.close();
   }
@@ -151,6 +154,44 @@ class TestEditorLive : public QObject {
     window_.reset();
   }
 
+  void theLiveDockShowsAllOfItselfAndTheColourSpaceKeepsItsRoom() {
+    // At the default 1280x800: every control of the Live dock in sight, none cut off
+    // at the bottom, and the colour space as large as before the source opened.
+    settle(*window_);
+    auto* slice = window_->findChild<QDockWidget*>("sliceDock");
+    const QSize sliceBefore = slice->size();
+    openByDialog(video(60, 30));
+    QTRY_VERIFY_WITH_TIMEOUT(live()->state() == State::Playing && live()->shownFrame(), 10000);
+    auto* dock = window_->findChild<QDockWidget*>("liveDock");
+    QTRY_VERIFY(dock->isVisibleTo(window_.get()));
+    settle(*window_);
+    QVERIFY2(slice->width() >= sliceBefore.width() && slice->height() >= sliceBefore.height(),
+             qPrintable(QString("the colour space went from %1x%2 to %3x%4")
+                            .arg(sliceBefore.width())
+                            .arg(sliceBefore.height())
+                            .arg(slice->width())
+                            .arg(slice->height())));
+    auto* scroll = qobject_cast<QScrollArea*>(dock->widget());
+    QVERIFY(scroll);
+    const QRect seen = scroll->viewport()->rect();
+    QWidget* panel = scroll->widget();
+    int controls = 0;
+    for (QWidget* w : panel->findChildren<QWidget*>()) {
+      if (!w->isVisibleTo(panel) || w->parentWidget() != panel) continue;
+      const QRect at(w->mapTo(scroll->viewport(), QPoint(0, 0)), w->size());
+      QVERIFY2(seen.contains(at), qPrintable(QString("%1 '%2' at %3,%4 %5x%6 outside %7x%8")
+                                                 .arg(w->metaObject()->className(), w->objectName())
+                                                 .arg(at.x())
+                                                 .arg(at.y())
+                                                 .arg(at.width())
+                                                 .arg(at.height())
+                                                 .arg(seen.width())
+                                                 .arg(seen.height())));
+      ++controls;
+    }
+    QVERIFY(controls >= 15);  // ten buttons, the history's box and the texts
+  }
+
   void aVideoPlaysFreezesStepsKeepsAndRecords() {
     const QString path = video(90, 30);
     QVERIFY(!path.isEmpty());
@@ -160,7 +201,8 @@ class TestEditorLive : public QObject {
     FrameLibrary* frames = window_->frames();
     QCOMPARE(frames->liveIndex(), 0);
     QVERIFY(frames->liveIsCurrent());
-    QCOMPARE(window_->findChild<QListWidget*>("frameStrip")->item(0)->text(), QString("\u25cf Live"));
+    QCOMPARE(window_->findChild<QListWidget*>("frameStrip")->item(0)->text(),
+             QString("\u25cf Live"));
     QTRY_VERIFY_WITH_TIMEOUT(live()->captured() >= 15, 5000);
     QTRY_VERIFY_WITH_TIMEOUT(live()->displayRate() > 5, 5000);
     settle(*window_);
@@ -256,7 +298,8 @@ class TestEditorLive : public QObject {
     QVERIFY(live()->chooseKeepFolder());
     QVERIFY(QFileInfo(wanted).isDir());
     QCOMPARE(QDir(live()->keepFolder()).absolutePath(), QDir(wanted).absolutePath());
-    QVERIFY2(title.contains("where K keeps live frames and Ctrl+R records them"), qPrintable(title));
+    QVERIFY2(title.contains("where K keeps live frames and Ctrl+R records them"),
+             qPrintable(title));
     QVERIFY2(label.contains("a new name is made"), qPrintable(label));
   }
 
@@ -372,7 +415,8 @@ class TestEditorLive : public QObject {
     window_->openSource(url);
     QTRY_VERIFY_WITH_TIMEOUT(live()->state() == State::Stopped, 10000);
     QVERIFY2(live()->stoppedWhy().contains("connection refused"), qPrintable(live()->stoppedWhy()));
-    for (const QString& why : {live()->stoppedWhy()}) QVERIFY(!why.contains('\n'));
+    for (const QString& why : {live()->stoppedWhy()})
+      QVERIFY(!why.contains('\n'));
     // Both in the Problems panel, each one line; the status bar says the last.
     auto* problems = window_->findChild<QListWidget*>("problemsList");
     QCOMPARE(problems->count(), 2);
@@ -397,7 +441,9 @@ class TestEditorLive : public QObject {
       QTRY_VERIFY(live()->shownFrame()->sequence > shownBefore);
       // The first frame taken after the wait is one of the newest, not the next.
       QVERIFY2(live()->shownFrame()->sequence + 3 >= capturedNow,
-               qPrintable(QString("shown %1, captured %2").arg(live()->shownFrame()->sequence).arg(capturedNow)));
+               qPrintable(QString("shown %1, captured %2")
+                              .arg(live()->shownFrame()->sequence)
+                              .arg(capturedNow)));
       QVERIFY(live()->historySize() <= 10);
       QVERIFY(live()->historyBytes() <= 10 * live()->shownFrame()->bytes());
     }

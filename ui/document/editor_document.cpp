@@ -156,8 +156,7 @@ ctab::Status EditorDocument::importDocument(const ctab::TableDocument& imported,
     // The tables share their classes: the file's cells come in under the set's
     // classes of the same names, or those the mapping gives (or are left out).
     auto translated = ctab::translateClasses(imported, doc_.classes, mapping);
-    if (!translated)
-      return ctab::Error{fileName.toStdString() + ": " + translated.error().message};
+    if (!translated) return ctab::Error{fileName.toStdString() + ": " + translated.error().message};
     step.changes = ctab::diff(doc_.table, translated.value());
   } else {
     step.changes = ctab::diff(doc_.table, imported.table);
@@ -190,7 +189,7 @@ void paintCdt(ctab::ColorDetectionTable& cdt, ctab::PaintOp op, ctab::ClassBits 
 }  // namespace
 
 int EditorDocument::paintColours(int stroke, const std::vector<ctab::Ycbcr>& colours, int radius,
-                                  ctab::PaintOp op, ctab::ClassBits classes) {
+                                 ctab::PaintOp op, ctab::ClassBits classes) {
   if (cdt_) {
     // Rectangles grow by the pixels' own colours (the paper's rule) and are cut
     // by the pixels' cells, so that an erased pixel is unclassified afterwards.
@@ -216,8 +215,8 @@ int EditorDocument::paintColours(int stroke, const std::vector<ctab::Ycbcr>& col
   return changed;
 }
 
-void EditorDocument::paintCells(int stroke, const std::vector<std::uint32_t>& cells,
-                                ctab::PaintOp op, ctab::ClassBits classes) {
+int EditorDocument::paintCells(int stroke, const std::vector<std::uint32_t>& cells,
+                               ctab::PaintOp op, ctab::ClassBits classes) {
   if (cdt_) {
     ctab::ColorDetectionTable next = *cdt_;
     paintCdt(
@@ -230,12 +229,13 @@ void EditorDocument::paintCells(int stroke, const std::vector<std::uint32_t>& ce
           for (std::uint32_t cell : cells)
             next.deleteCell(c, cell);
         });
-    pushCdtEdit(std::move(next), paintOpName(op) + tr(" in slice"), stroke);
-    return;
+    return pushCdtEdit(std::move(next), paintOpName(op) + tr(" in slice"), stroke);
   }
   ctab::ChangeList changes = doc_.table.paintCells(cells, op, classes);
   doc_.table.revert(changes);
+  const int changed = static_cast<int>(changes.size());
   pushEdit(std::move(changes), paintOpName(op) + tr(" in slice"), stroke);
+  return changed;
 }
 
 namespace {
@@ -403,7 +403,8 @@ void EditorDocument::addClick(ctab::CalibrationClick click) {
   const bool none = click.classBit < 0;
   const QString what = none ? tr("none") : className(click.classBit);
   after.push_back(std::move(click));
-  push(new ClicksCommand(this, table_().id, doc_.clicks, std::move(after), tr("Click %1").arg(what)));
+  push(new ClicksCommand(this, table_().id, doc_.clicks, std::move(after),
+                         tr("Click %1").arg(what)));
 }
 
 void EditorDocument::removeClick(std::size_t index) {

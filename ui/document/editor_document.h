@@ -127,10 +127,11 @@ class EditorDocument : public QObject {
   /// A brush dab on colours of the image (stroke: see TableEditCommand).
   /// @return the cells it changed (0: they already held what the brush paints)
   int paintColours(int stroke, const std::vector<ctab::Ycbcr>& colours, int radius,
-                    ctab::PaintOp op, ctab::ClassBits classes);
+                   ctab::PaintOp op, ctab::ClassBits classes);
   /// A brush dab on cells of the colour-space slice.
-  void paintCells(int stroke, const std::vector<std::uint32_t>& cells, ctab::PaintOp op,
-                  ctab::ClassBits classes);
+  /// @return the cells it changed (0: they already held what the brush paints)
+  int paintCells(int stroke, const std::vector<std::uint32_t>& cells, ctab::PaintOp op,
+                 ctab::ClassBits classes);
   void setMetadata(const ctab::Metadata& metadata);
 
   // The calibrate mode's clicks on the current table's frames (part of the document,

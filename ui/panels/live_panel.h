@@ -21,10 +21,15 @@ class LivePanel : public QWidget {
 
   QSpinBox* historyFrames() const { return history_; }
 
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+
  private:
   void refresh();
   void revealOnOpen();
+  void showElidedTexts();
 
+  QString sourceText_, keepText_;  ///< whole, as their labels' tooltips
   LiveSourceFlow* live_;
   QLabel *source_, *state_, *counts_, *memory_, *keepFolder_;
   QSpinBox* history_;

@@ -40,6 +40,11 @@ SamplesPanel::SamplesPanel(EditorDocument* document, FrameLibrary* frames, QWidg
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   // One row of controls above the list, so that the list has the dock's height.
+  // Narrow enough to share the bottom row with the Live dock: the frame's name gives
+  // way first (its tooltip keeps it whole), the filter shows at least a class name.
+  shown_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  filter_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  filter_->setMinimumContentsLength(8);
   auto* top = new QHBoxLayout;
   top->addWidget(shown_, 1);
   top->addWidget(filter_);
@@ -85,6 +90,7 @@ void SamplesPanel::showShownFrame() {
   const Frame* frame = frames_->current();
   shown_->setText(frame ? tr("On screen: %1").arg(QFileInfo(frame->path).fileName())
                         : tr("No frame on screen"));
+  shown_->setToolTip(shown_->text());
 }
 
 void SamplesPanel::refresh() {

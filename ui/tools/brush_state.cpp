@@ -75,4 +75,19 @@ void BrushState::save(QSettings& s) const {
   s.setValue("brush/tolerance", tolerance_);
 }
 
+QString BrushState::noChangeMessage(const ctab::ClassSet& set) const {
+  const QString classes = QString::fromStdString(set.describe(classes_));
+  switch (mode_) {
+    case ctab::PaintOp::Add:
+      return tr("No cell changed: they already hold %1").arg(classes);
+    case ctab::PaintOp::SetExclusive:
+      return tr("No cell changed: they already hold exactly %1").arg(classes);
+    case ctab::PaintOp::Remove:
+      return tr("No cell changed: none of them holds %1").arg(classes);
+    case ctab::PaintOp::Clear:
+      break;
+  }
+  return tr("No cell changed: they are already none");
+}
+
 }  // namespace studio

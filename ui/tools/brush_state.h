@@ -12,6 +12,7 @@ class QSettings;
 
 #include "ctab/brush_sampling.h"
 #include "ctab/class_edit.h"
+#include "ctab/class_set.h"
 #include "ctab/color_table.h"
 
 namespace studio {
@@ -26,6 +27,8 @@ class BrushState : public QObject {
   explicit BrushState(QObject* parent = nullptr) : QObject(parent) {}
 
   ctab::PaintOp mode() const { return mode_; }
+  /// What to say when a stroke of this brush changed no cell: why it did not.
+  QString noChangeMessage(const ctab::ClassSet& classes) const;
   ctab::ClassBits classes() const { return classes_; }
   /// The dab's radius: the brush's, or while calibrating the click's.
   int imageRadius() const { return calibrating_ ? clickRadius_ : imageRadius_; }

@@ -1,8 +1,9 @@
 #include "tools/image_brush_tool.h"
 
-#include <QPainter>
 #include <algorithm>
 #include <cmath>
+
+#include <QPainter>
 
 #include "document/editor_document.h"
 #include "document/frame_library.h"
@@ -28,7 +29,8 @@ void ImageBrushTool::press(const CanvasEvent& e) {
   const Frame* frame = frames_->current();
   if (!frame) return;
   if (e.modifiers & Qt::AltModifier) {
-    const int x = static_cast<int>(std::floor(e.pos.x())), y = static_cast<int>(std::floor(e.pos.y()));
+    const int x = static_cast<int>(std::floor(e.pos.x())),
+              y = static_cast<int>(std::floor(e.pos.y()));
     if (x < 0 || y < 0 || x >= frame->view().width || y >= frame->view().height) return;
     std::uint8_t p[3];
     ctab::pixelAt(frame->view(), x, y, p);
@@ -61,8 +63,9 @@ void ImageBrushTool::release(const CanvasEvent& e) {
   const Frame* frame = frames_->current();
   if (gesture_ == Gesture::Rectangle && frame) {
     const auto colours = ctab::coloursInRect(
-        frame->view(), static_cast<int>(std::floor(anchor_.x())), static_cast<int>(std::floor(anchor_.y())),
-        static_cast<int>(std::floor(e.pos.x())), static_cast<int>(std::floor(e.pos.y())));
+        frame->view(), static_cast<int>(std::floor(anchor_.x())),
+        static_cast<int>(std::floor(anchor_.y())), static_cast<int>(std::floor(e.pos.x())),
+        static_cast<int>(std::floor(e.pos.y())));
     strokeColours_ += int(colours.size());
     strokeCells_ += document_->paintColours(stroke_, colours, brush_->colourRadius(),
                                             brush_->mode(), brush_->classes());
@@ -78,7 +81,7 @@ void ImageBrushTool::release(const CanvasEvent& e) {
 void ImageBrushTool::hover(const CanvasEvent& e) {
   // Shift and Alt presses take a rectangle or a single colour, not a dab.
   hovered_ = e.modifiers & (Qt::ShiftModifier | Qt::AltModifier) ? std::nullopt
-                                                                  : std::optional<QPointF>(e.pos);
+                                                                 : std::optional<QPointF>(e.pos);
   refreshHover();
 }
 
@@ -109,8 +112,8 @@ void ImageBrushTool::dab(QPointF from, QPointF to) {
       ctab::selectStroke(frame->view(), from.x(), from.y(), to.x(), to.y(), options);
   const auto colours = ctab::coloursOf(frame->view(), taken);
   strokeColours_ += int(colours.size());
-  strokeCells_ += document_->paintColours(stroke_, colours, brush_->colourRadius(),
-                                          brush_->mode(), brush_->classes());
+  strokeCells_ += document_->paintColours(stroke_, colours, brush_->colourRadius(), brush_->mode(),
+                                          brush_->classes());
   last_ = to;
   // The outline follows the cursor's dab; the slice shows the whole stroke's reach.
   selection_ = ctab::selectDab(frame->view(), to.x(), to.y(), options);
@@ -122,33 +125,21 @@ void ImageBrushTool::dab(QPointF from, QPointF to) {
 
 void ImageBrushTool::sayIfNothingChanged() {
   if (strokeCells_ > 0 || strokeColours_ == 0) return;
-  const QString classes = QString::fromStdString(document_->classes().describe(brush_->classes()));
-  switch (brush_->mode()) {
-    case ctab::PaintOp::Add: emit changedNothing(tr("No cell changed: they already hold %1").arg(classes)); break;
-    case ctab::PaintOp::SetExclusive:
-      emit changedNothing(tr("No cell changed: they already hold exactly %1").arg(classes));
-      break;
-    case ctab::PaintOp::Remove:
-      emit changedNothing(tr("No cell changed: none of them holds %1").arg(classes));
-      break;
-    case ctab::PaintOp::Clear: emit changedNothing(tr("No cell changed: they are already none")); break;
-  }
+  emit changedNothing(brush_->noChangeMessage(document_->classes()));
 }
 
 void ImageBrushTool::setReach(std::vector<ctab::Ycbcr> colours) {
   auto cell = [](const ctab::Ycbcr& c) { return ctab::cellIndex(c.y, c.cb, c.cr); };
   std::sort(colours.begin(), colours.end(),
             [&](const ctab::Ycbcr& a, const ctab::Ycbcr& b) { return cell(a) < cell(b); });
-  colours.erase(std::unique(colours.begin(), colours.end(),
-                            [&](const ctab::Ycbcr& a, const ctab::Ycbcr& b) {
-                              return cell(a) == cell(b);
-                            }),
-                colours.end());
-  const bool same = colours.size() == reach_.size() &&
-                    std::equal(colours.begin(), colours.end(), reach_.begin(),
-                               [&](const ctab::Ycbcr& a, const ctab::Ycbcr& b) {
-                                 return cell(a) == cell(b);
-                               });
+  colours.erase(
+      std::unique(colours.begin(), colours.end(),
+                  [&](const ctab::Ycbcr& a, const ctab::Ycbcr& b) { return cell(a) == cell(b); }),
+      colours.end());
+  const bool same =
+      colours.size() == reach_.size() &&
+      std::equal(colours.begin(), colours.end(), reach_.begin(),
+                 [&](const ctab::Ycbcr& a, const ctab::Ycbcr& b) { return cell(a) == cell(b); });
   if (same) return;
   reach_ = std::move(colours);
   emit reachChanged();

@@ -7,6 +7,7 @@
 #include <QObject>
 
 #include "ctab/class_set.h"
+
 #include "tools/canvas_tool.h"
 
 namespace studio {
@@ -30,6 +31,8 @@ class SliceBrushTool : public QObject, public CanvasTool {
 
  signals:
   void picked(ctab::ClassBits classes);
+  /// A stroke changed no cell; `why` says so (e.g. they already hold orange).
+  void changedNothing(const QString& why);
 
  private:
   void dab(QPoint from, QPoint to);
@@ -37,6 +40,7 @@ class SliceBrushTool : public QObject, public CanvasTool {
   BrushState* brush_;
   int level_ = 32;
   int stroke_ = 0;
+  int strokeCells_ = 0;  ///< cells this stroke has changed
   bool painting_ = false;
   bool rectangle_ = false;
   QPoint last_, anchor_;
