@@ -13,6 +13,7 @@
 #include <QStandardPaths>
 #include <QUndoStack>
 
+#include "actions/editor_actions.h"
 #include "document/editor_document.h"
 #include "panels/help_overlay.h"
 #include "studio_test_support.h"
@@ -124,7 +125,8 @@ class TestEditorShortcuts : public QObject {
         {"w", [=] { return int(brush->connectedOnly()); }, +1},
         {"3", [=] { return int(brush->classes()); }, 4 - 1},
         {"e", [=] { return int(brush->mode()); }, int(ctab::PaintOp::Clear) - int(brush->mode())},
-        {"a", [=] { return int(brush->mode()); }, int(ctab::PaintOp::Add) - int(ctab::PaintOp::Clear)},
+        {"a", [=] { return int(brush->mode()); },
+         int(ctab::PaintOp::Add) - int(ctab::PaintOp::Clear)},
         {"F3", [this] { return int(window_->imageArea()->overlay()); },
          int(Overlay::Raw) - int(window_->imageArea()->overlay())},
         {"Next", [this] { return window_->frames()->currentIndex(); }, +1},
@@ -153,6 +155,49 @@ class TestEditorShortcuts : public QObject {
     const int zoomed = scale();
     press("ctrl+minus");
     QTRY_VERIFY2_WITH_TIMEOUT(scale() < zoomed, "ctrl+minus", 3000);
+    QVERIFY2(ambiguityMessages.isEmpty(), qPrintable(ambiguityMessages.join('\n')));
+  }
+
+  // Issue 29: the calibrate flow's keys and a click, through the window system. C enters
+  // the mode, a class key chooses what a click teaches, a real click teaches it,
+  // Ctrl+Return accepts and the mode stays, Esc leaves it.
+  void realKeysAndAClickDriveTheCalibrateMode() {
+    if (QGuiApplication::platformName() != "xcb")
+      QSKIP("needs a real X display (the ui.xvfb variant of this test runs it)");
+    const QString xdotool = QStandardPaths::findExecutable("xdotool");
+    if (xdotool.isEmpty()) QSKIP("needs xdotool (Debian package xdotool) to send real key presses");
+    QVERIFY(window_->openTable(sourcePath("resources/default.ctab")));
+    window_->openFrames({sourcePath("sample_images/scene_001.png")});
+    settle(*window_);
+    ImageCanvas* canvas = window_->imageArea()->primary();
+    canvas->setFocus();
+    auto run = [&](const QStringList& args) {
+      QProcess xdo;
+      xdo.start(xdotool, args);
+      QVERIFY2(xdo.waitForFinished(10000) && xdo.exitCode() == 0,
+               qPrintable("xdotool " + args.join(' ') + ": " + xdo.readAllStandardError()));
+    };
+    const EditorActions& a = *window_->editorActions();
+    run({"key", "c"});
+    QTRY_VERIFY_WITH_TIMEOUT(a.calibrateMode->isChecked(), 3000);
+    run({"key", "6"});
+    QTRY_COMPARE_WITH_TIMEOUT(window_->brush()->classes(), ctab::ClassBits(1u << 5), 3000);
+    // A left click in the canvas's middle, on the frame however it is zoomed: one green
+    // click. Placed relative to the window, as xdotool finds it.
+    QVERIFY(canvas->pixelAt(canvas->rect().center()));
+    const QPoint at = canvas->mapTo(window_.get(), canvas->rect().center());
+    run({"mousemove", "--window", QString::number(window_->winId()), QString::number(at.x()),
+         QString::number(at.y())});
+    QTest::qWait(100);  // the move's hover arrives before the press
+    run({"click", "1"});
+    QTRY_COMPARE_WITH_TIMEOUT(window_->document()->clicks().size(), std::size_t(1), 3000);
+    QCOMPARE(window_->document()->clicks()[0].classBit, 5);
+    const ctab::ColorTable shown = window_->document()->table();
+    run({"key", "ctrl+Return"});
+    QTRY_VERIFY_WITH_TIMEOUT(window_->document()->content().table == shown, 3000);
+    QVERIFY(a.calibrateMode->isChecked());  // accepting keeps the mode
+    run({"key", "Escape"});
+    QTRY_VERIFY_WITH_TIMEOUT(!a.calibrateMode->isChecked(), 3000);
     QVERIFY2(ambiguityMessages.isEmpty(), qPrintable(ambiguityMessages.join('\n')));
   }
 
