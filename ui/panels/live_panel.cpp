@@ -5,12 +5,10 @@
 #include <QDockWidget>
 #include <QFormLayout>
 #include <QGridLayout>
+#include <QHBoxLayout>
 #include <QLabel>
-#include <QMainWindow>
 #include <QSpinBox>
-#include <QTimer>
 #include <QToolButton>
-#include <QVBoxLayout>
 
 #include "actions/editor_actions.h"
 #include "flows/live_source_flow.h"
@@ -37,6 +35,7 @@ LivePanel::LivePanel(LiveSourceFlow* live, const EditorActions& a, QWidget* pare
   for (QLabel* label : {source_, keepFolder_})
     label->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   state_->setObjectName("liveState");
+  counts_->setToolTip(tr("Frames the display had no time for are not shown: the newest wins"));
   history_->setObjectName("historyFrames");
   history_->setRange(0, 10000);
   history_->setSuffix(tr(" frames"));
@@ -118,7 +117,6 @@ void LivePanel::refresh() {
   memory_->setText(tr("%1 held, %2 MiB")
                        .arg(live_->historySize())
                        .arg(live_->historyBytes() / double(1 << 20), 0, 'f', 1));
-  counts_->setToolTip(tr("Frames the display had no time for are not shown: the newest wins"));
 }
 
 void LivePanel::revealOnOpen() {

@@ -40,8 +40,9 @@ SamplesPanel::SamplesPanel(EditorDocument* document, FrameLibrary* frames, QWidg
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   // One row of controls above the list, so that the list has the dock's height.
-  // Narrow enough to share the bottom row with the Live dock: the frame's name gives
-  // way first (its tooltip keeps it whole), the filter shows at least a class name.
+  // Narrow, so that the bottom tab group's minimum width does not squeeze the image:
+  // the frame's name gives way first (its tooltip keeps it whole), the filter shows at
+  // least a class name.
   shown_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   filter_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   filter_->setMinimumContentsLength(8);

@@ -65,26 +65,26 @@ void SegmentationPreview::update() {
     ctab::renderRuns(result_.runs, result_.width, result_.height, resolved_);
     summary_ = ctab::summarize(result_);
   }
-  rawOverlay_ = resolvedOverlay_ = QImage();
-  rawOverlayStale_ = resolvedOverlayStale_ = frame_ != nullptr;
+  rawOverlay_.image = resolvedOverlay_.image = QImage();
   ++updates_;
   emit updated();
 }
 
+const QImage& SegmentationPreview::OverlayCache::at(const ctab::ClassImage& classes,
+                                                    const ctab::ClassSet& set, double wanted) {
+  // Without a frame the class image is empty, and so is its picture.
+  if ((image.isNull() && !classes.pixels.empty()) || wanted != opacity)
+    image = classOverlay(classes, set, 2, wanted);
+  opacity = wanted;
+  return image;
+}
+
 const QImage& SegmentationPreview::rawOverlay(double opacity) const {
-  if (rawOverlayStale_ || opacity != rawOpacity_)
-    rawOverlay_ = classOverlay(result_.rawClasses, document_->classes(), 2, opacity);
-  rawOverlayStale_ = false;
-  rawOpacity_ = opacity;
-  return rawOverlay_;
+  return rawOverlay_.at(result_.rawClasses, document_->classes(), opacity);
 }
 
 const QImage& SegmentationPreview::resolvedOverlay(double opacity) const {
-  if (resolvedOverlayStale_ || opacity != resolvedOpacity_)
-    resolvedOverlay_ = classOverlay(resolved_, document_->classes(), 2, opacity);
-  resolvedOverlayStale_ = false;
-  resolvedOpacity_ = opacity;
-  return resolvedOverlay_;
+  return resolvedOverlay_.at(resolved_, document_->classes(), opacity);
 }
 
 ctab::PixelExplanation SegmentationPreview::explain(int x, int y) const {

@@ -61,9 +61,14 @@ class SegmentationPreview : public QObject {
   ctab::Segmenter segmenter_;
   ctab::Segmentation result_;
   ctab::ClassImage resolved_;
-  mutable QImage rawOverlay_, resolvedOverlay_;
-  mutable bool rawOverlayStale_ = false, resolvedOverlayStale_ = false;
-  mutable double rawOpacity_ = 1.0, resolvedOpacity_ = 1.0;
+  // A class image's picture, drawn when asked for: null until then, and again after
+  // an update or at another opacity.
+  struct OverlayCache {
+    QImage image;
+    double opacity = 1.0;
+    const QImage& at(const ctab::ClassImage& classes, const ctab::ClassSet& set, double opacity);
+  };
+  mutable OverlayCache rawOverlay_, resolvedOverlay_;
   ctab::SegmentationSummary summary_;
   StageStatistics statistics_;
   bool stale_ = false;
