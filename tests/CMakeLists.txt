@@ -75,9 +75,9 @@ if(NOT XVFB_RUN)
 endif()
 foreach(name test_editor_painting test_editor_window test_editor_motion test_editor_autosave
                 test_editor_table_operations test_editor_classes test_editor_cdt
-                test_editor_tables test_document_histories test_editor_conversions
-                test_editor_shortcuts test_editor_flows test_editor_calibrate test_editor_live
-                test_editor_failures)
+                test_editor_tables test_editor_across_tables test_document_histories
+                test_editor_conversions test_editor_shortcuts test_editor_flows
+                test_editor_calibrate test_editor_live test_editor_failures)
   add_executable(${name} ui/${name}.cpp ui/studio_test_support.h)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/ui ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ctab_ui Qt5::Test nlohmann_json::nlohmann_json)
