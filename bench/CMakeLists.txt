@@ -32,4 +32,4 @@ target_link_libraries(ctab_bench_brush PRIVATE ctab_bench_scenes benchmark::benc
 
 # A first table from clicks (issue 22).
 add_executable(ctab_bench_autocal bench_autocal.cpp)
-target_link_libraries(ctab_bench_autocal PRIVATE ctab_core benchmark::benchmark)
+target_link_libraries(ctab_bench_autocal PRIVATE ctab_core ctab_bench_scenes benchmark::benchmark)
