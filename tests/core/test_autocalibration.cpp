@@ -65,6 +65,25 @@ TEST(Autocalibration, MatchesNearestSampleByBruteForceOnRandomSamples) {
   }
 }
 
+TEST(Autocalibration, MatchesBruteForceWithSamplesSpreadOverTheWholeCube) {
+  // The worst case's shape: every class's box is the whole cube and the distances
+  // dense, with reaches longer than the cube (the transforms' windows clamped).
+  std::mt19937 rng(31);
+  std::uniform_int_distribution<int> cell(0, 63);
+  std::vector<ColourSample> samples;
+  for (int i = 0; i < 240; ++i)
+    samples.push_back(sampleAt(cell(rng), cell(rng), cell(rng), i % 9 == 8 ? kNoClass : i % 8));
+  for (const AutocalOptions& options :
+       {AutocalOptions{10, 0.5, 0.25}, AutocalOptions{37.3, 2.2, 0.71}, AutocalOptions{64, 6, 1.3}}) {
+    const ColorTable fast = autocalibrate(samples, options);
+    const ColorTable slow = slowAutocalibrate(samples, options);
+    std::size_t wrong = 0;
+    for (std::uint32_t i = 0; i < std::uint32_t(kTableCells); ++i) wrong += fast.cell(i) != slow.cell(i);
+    EXPECT_EQ(wrong, 0u) << "D " << options.distance << " M " << options.margin << " W "
+                         << options.yWeight;
+  }
+}
+
 TEST(Autocalibration, TiesWithinTheMarginAreSetsAndFarCellsStayEmpty) {
   // Orange at Cb 20, green at Cb 30, same Y and Cr: the cell halfway is equally near.
   const std::vector<ColourSample> samples{sampleAt(30, 20, 40, 0), sampleAt(30, 30, 40, 5)};
