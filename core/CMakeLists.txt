@@ -4,6 +4,7 @@ add_library(ctab_core STATIC
   src/color_detection_table.cpp
   src/file_io.cpp
   src/image.cpp
+  src/colour_row_x86.cpp
   src/image_decoding.cpp
   src/image_io.cpp
   src/segmentation_io.cpp
@@ -65,6 +66,7 @@ add_library(ctab_core STATIC
   src/experiment/rolling_shutter_experiment.cpp
   src/experiment/rolling_shutter_report.cpp
   src/live/captured_frame.cpp
+  src/live/frame_pool.cpp
   src/live/source_spec.cpp
   src/live/network_probe.cpp
   src/live/video_reader.cpp

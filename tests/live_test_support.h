@@ -58,8 +58,8 @@ class GatedReader : public FrameReader {
     rgb[0] = std::uint8_t(made_ & 255);
     rgb[1] = std::uint8_t((made_ >> 8) & 255);
     ++made_;
-    out = captureFromPixels(rgb.data(), info_.width, info_.height, info_.width * 3, 3,
-                            ChannelOrder::Rgb);
+    captureFromPixels(rgb.data(), info_.width, info_.height, info_.width * 3, 3,
+                      ChannelOrder::Rgb, out);
     return {};
   }
   const SourceInfo& info() const override { return info_; }
@@ -74,7 +74,10 @@ class GatedReader : public FrameReader {
     wake_.notify_all();
   }
   /// The number painted into a frame.
-  static int numberOf(const CapturedFrame& f) { return f.rgb[0] | (f.rgb[1] << 8); }
+  static int numberOf(const CapturedFrame& f) {
+    const auto rgb = f.rgbAt(0, 0);
+    return rgb[0] | (rgb[1] << 8);
+  }
 
  private:
   SourceInfo info_;

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include "colour_row_kernels.h"
+#include "segmentation/cpu_features.h"
+
 namespace ctab {
 
 int rowBytes(PixelFormat format, int width) {
@@ -104,8 +107,10 @@ inline std::uint8_t roundMillionths(std::uint32_t v) {
 
 }  // namespace
 
-void colourRowToYcbcr(const std::uint8_t* src, int pixels, int channels, ChannelOrder order,
-                      std::uint8_t* out) {
+namespace detail {
+
+void colourRowToYcbcrTables(const std::uint8_t* src, int pixels, int channels,
+                            ChannelOrder order, std::uint8_t* out) {
   const ConversionTables& t = conversionTables();
   const int ri = order == ChannelOrder::Rgb ? 0 : 2, bi = 2 - ri;
   for (int i = 0; i < pixels; ++i, src += channels, out += 3) {
@@ -114,6 +119,17 @@ void colourRowToYcbcr(const std::uint8_t* src, int pixels, int channels, Channel
     out[1] = roundMillionths(t.cb[0][r] + t.cb[1][g] + t.cb[2][b]);
     out[2] = roundMillionths(t.cr[0][r] + t.cr[1][g] + t.cr[2][b]);
   }
+}
+
+}  // namespace detail
+
+void colourRowToYcbcr(const std::uint8_t* src, int pixels, int channels, ChannelOrder order,
+                      std::uint8_t* out) {
+#if defined(__x86_64__)
+  if (channels == 4 && detail::supportsColourRowAvx2(detail::cpuFeatures()))
+    return detail::quadRowToYcbcrAvx2(src, pixels, order, out);
+#endif
+  detail::colourRowToYcbcrTables(src, pixels, channels, order, out);
 }
 
 void pixelAt(const ImageView& view, int x, int y, std::uint8_t out[3]) {

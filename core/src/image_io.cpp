@@ -200,16 +200,17 @@ Status writeImagePng(const std::string& path, const ImageView& image) {
   return writeBgrPng(path, bgr);
 }
 
-Status writeRgbPng(const std::string& path, const std::uint8_t* rgb, int width, int height,
-                   int compression) {
+Status writePackedPng(const std::string& path, const std::uint8_t* pixels, int width, int height,
+                      int channels, ChannelOrder order, int compression) {
+  const int ri = order == ChannelOrder::Rgb ? 0 : 2, bi = 2 - ri;
   cv::Mat bgr(height, width, CV_8UC3);
   for (int y = 0; y < height; ++y) {
     std::uint8_t* row = bgr.ptr<std::uint8_t>(y);
-    const std::uint8_t* src = rgb + static_cast<std::size_t>(y) * width * 3;
-    for (int x = 0; x < width; ++x) {
-      row[3 * x] = src[3 * x + 2];
-      row[3 * x + 1] = src[3 * x + 1];
-      row[3 * x + 2] = src[3 * x];
+    const std::uint8_t* src = pixels + static_cast<std::size_t>(y) * width * channels;
+    for (int x = 0; x < width; ++x, src += channels) {
+      row[3 * x] = src[bi];
+      row[3 * x + 1] = src[1];
+      row[3 * x + 2] = src[ri];
     }
   }
   return writeBgrPng(path, bgr, compression);

@@ -19,7 +19,7 @@ struct FeatureSet {
   std::vector<Field> needs;
 };
 
-const std::vector<Field> kAll = {&CpuFeatures::bmi1,     &CpuFeatures::bmi2,
+const std::vector<Field> kAll = {&CpuFeatures::ssse3,    &CpuFeatures::bmi1,     &CpuFeatures::bmi2,
                                  &CpuFeatures::avx2,     &CpuFeatures::avx512f,
                                  &CpuFeatures::avx512bw, &CpuFeatures::avx512vl,
                                  &CpuFeatures::avx512vbmi2};
@@ -65,11 +65,19 @@ TEST(CpuFeatures, TheBlobRecordsNeedAvx2) {
   expectNeedsExactly({"blob records", supportsBlobRecordsAvx2, {&CpuFeatures::avx2}});
 }
 
+TEST(CpuFeatures, TheColourConversionNeedsAvx2AndTheWideningSsse3) {
+  expectNeedsExactly({"colour rows", supportsColourRowAvx2, {&CpuFeatures::avx2}});
+  expectNeedsExactly({"pixel widening", supportsPixelWideningSsse3, {&CpuFeatures::ssse3}});
+}
+
 TEST(CpuFeatures, DetectionIsConsistent) {
   // The detected set is internally plausible: AVX-512 parts come with AVX2.
   const CpuFeatures& f = cpuFeatures();
   if (f.avx512f) {
     EXPECT_TRUE(f.avx2);
+  }
+  if (f.avx2) {
+    EXPECT_TRUE(f.ssse3);
   }
   EXPECT_EQ(&f, &cpuFeatures());  // detected once
 }

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <random>
 
+#include "ctab/cell_histogram.h"
 #include "ctab/image.h"
 #include "ctab/image_io.h"
 
@@ -59,6 +60,62 @@ TEST(Image, TheFastRowConversionIsRgbToYcbcrForEveryColour) {
       }
     }
   }
+}
+
+TEST(Image, TheRowConversionOfFourBytePixelsIsExactAtEveryLengthAndWritesOnlyItsRow) {
+  // The vector path stores 16 bytes at a time and leaves a row's last pixels to the
+  // tables: every length, both orders, output guarded by bytes that must stay.
+  std::mt19937 rng(11);
+  for (int pixels = 0; pixels <= 70; ++pixels)
+    for (ChannelOrder order : {ChannelOrder::Bgr, ChannelOrder::Rgb}) {
+      std::vector<std::uint8_t> quad(static_cast<std::size_t>(pixels) * 4 + 1);
+      for (auto& v : quad) v = static_cast<std::uint8_t>(rng());
+      const std::size_t bytes = static_cast<std::size_t>(pixels) * 3;
+      std::vector<std::uint8_t> out(bytes + 32, 0xA5);
+      colourRowToYcbcr(quad.data() + 1, pixels, 4, order, out.data());
+      for (int i = 0; i < pixels; ++i) {
+        const std::uint8_t* p = &quad[1 + 4 * static_cast<std::size_t>(i)];
+        const int ri = order == ChannelOrder::Rgb ? 0 : 2;
+        std::uint8_t want[3];
+        rgbToYcbcr(p[ri], p[1], p[2 - ri], want);
+        for (int k = 0; k < 3; ++k)
+          ASSERT_EQ(out[3 * static_cast<std::size_t>(i) + k], want[k])
+              << pixels << " pixels, pixel " << i << " channel " << k;
+      }
+      for (std::size_t k = bytes; k < out.size(); ++k)
+        ASSERT_EQ(out[k], 0xA5) << pixels << " pixels: byte " << k << " past the row written";
+    }
+}
+
+TEST(CellHistogram, CountsEveryPixelsCellInEachFormatAsPixelAtReadsIt) {
+  std::mt19937 rng(5);
+  for (PixelFormat format : {PixelFormat::Ycbcr444, PixelFormat::Yuyv422, PixelFormat::YuyvMacroPixel})
+    for (int width : {1, 6, 37}) {
+      const int height = 9, bytesPerPixel = format == PixelFormat::Ycbcr444 ? 3 : format == PixelFormat::Yuyv422 ? 2 : 4;
+      const int stride = (width + 1) * bytesPerPixel + 5;  // padding that must not count
+      std::vector<std::uint8_t> bytes(static_cast<std::size_t>(stride) * height);
+      for (auto& b : bytes) b = static_cast<std::uint8_t>(rng() % 24 * 11);  // cells shared
+      const ImageView view{format, bytes.data(), width, height, stride};
+      std::vector<std::uint32_t> want(kTableCells, 0);
+      for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+          std::uint8_t p[3];
+          pixelAt(view, x, y, p);
+          ++want[cellIndex(p[0], p[1], p[2])];
+        }
+      std::vector<std::uint32_t> reused(kTableCells, 7);  // a previous frame's counts
+      cellHistogram(view, reused);
+      EXPECT_EQ(reused, want) << int(format) << " width " << width;
+      EXPECT_EQ(cellHistogram(view), want);
+      // One level's counts are that level's cells of the whole table's.
+      for (int level : {0, 11, 22, 63}) {
+        std::vector<std::uint32_t> counts(5, 3);
+        levelHistogram(view, level, counts);
+        const auto first = want.begin() + std::ptrdiff_t(level) * kTableSide * kTableSide;
+        EXPECT_EQ(counts, std::vector<std::uint32_t>(first, first + kTableSide * kTableSide))
+            << int(format) << " width " << width << " level " << level;
+      }
+    }
 }
 
 TEST(Image, PixelAtReadsEachFormat) {

@@ -1,10 +1,14 @@
 // The live capture's rules (issue 23): the newest frame wins the hand-over, so memory
 // stays bounded however slow the consumer; the history keeps the last N; rates count
 // what a clock says; a file plays at its own rate, pauses and loops.
+#include <array>
 #include <atomic>
+#include <random>
+#include <set>
 #include <gtest/gtest.h>
 #include <thread>
 
+#include "ctab/live/frame_pool.h"
 #include "ctab/live/frame_ring.h"
 #include "ctab/live/latest_slot.h"
 #include "ctab/live/live_capture.h"
@@ -33,6 +37,36 @@ FramePtr frameNumbered(int n) {
   return std::make_shared<const CapturedFrame>(captureFromPixels(rgb.data(), 4, 4, 12, 3, ChannelOrder::Rgb));
 }
 
+TEST(CapturedFrame, EveryLayoutGivesTheDecodersColoursAndTheirSpecYcbcr) {
+  // Three or four channels, either order, any width, padded rows; filled into a frame
+  // that held a larger one before (its buffers used again).
+  std::mt19937 rng(8);
+  CapturedFrame into = captureFromPixels(std::vector<std::uint8_t>(64 * 9 * 4, 1).data(), 64, 9,
+                                         64 * 4, 4, ChannelOrder::Bgr);
+  for (int channels : {3, 4})
+    for (ChannelOrder order : {ChannelOrder::Bgr, ChannelOrder::Rgb})
+      for (int width : {1, 5, 6, 7, 17, 33}) {
+        const int height = 3, stride = width * channels + 3;
+        std::vector<std::uint8_t> pixels(std::size_t(stride) * height);
+        for (auto& v : pixels) v = std::uint8_t(rng());
+        captureFromPixels(pixels.data(), width, height, stride, channels, order, into);
+        ASSERT_EQ(into.bgrx.size(), std::size_t(width) * height * 4);
+        ASSERT_EQ(into.ycbcr.size(), std::size_t(width) * height * 3);
+        for (int y = 0; y < height; ++y)
+          for (int x = 0; x < width; ++x) {
+            const std::uint8_t* p = &pixels[std::size_t(y) * stride + std::size_t(x) * channels];
+            const int ri = order == ChannelOrder::Rgb ? 0 : 2;
+            const std::array<std::uint8_t, 3> rgb{p[ri], p[1], p[2 - ri]};
+            ASSERT_EQ(into.rgbAt(x, y), rgb) << channels << " channels, width " << width;
+            ASSERT_EQ(into.bgrx[(std::size_t(y) * width + x) * 4 + 3], 255);
+            std::uint8_t want[3];
+            rgbToYcbcr(rgb[0], rgb[1], rgb[2], want);
+            const std::uint8_t* got = &into.ycbcr[(std::size_t(y) * width + x) * 3];
+            ASSERT_EQ(std::vector<int>(got, got + 3), std::vector<int>(want, want + 3));
+          }
+      }
+}
+
 TEST(LatestSlot, TheNewestValueWinsAndOnlyAnEmptySlotWakes) {
   LatestSlot<int> slot;
   EXPECT_FALSE(slot.take());
@@ -50,11 +84,11 @@ TEST(FrameRing, KeepsTheLastFramesOldestFirstAndCountsTheirMemory) {
   for (int i = 0; i < 5; ++i) ring.push(frameNumbered(i));
   const auto frames = ring.snapshot();
   ASSERT_EQ(frames.size(), 3u);
-  EXPECT_EQ(frames[0]->rgb[0], 2);
-  EXPECT_EQ(frames[2]->rgb[0], 4);
+  EXPECT_EQ(frames[0]->rgbAt(0, 0)[0], 2);
+  EXPECT_EQ(frames[2]->rgbAt(0, 0)[0], 4);
   EXPECT_EQ(ring.bytes(), 3 * frames[0]->bytes());
   ring.setCapacity(1);
-  EXPECT_EQ(ring.snapshot().front()->rgb[0], 4);
+  EXPECT_EQ(ring.snapshot().front()->rgbAt(0, 0)[0], 4);
   EXPECT_EQ(ring.bytes(), frames[0]->bytes());
   ring.setCapacity(0);
   ring.push(frameNumbered(9));
@@ -134,6 +168,54 @@ TEST(LiveCapture, ASourceFasterThanTheConsumerHoldsBoundedMemory) {
   capture.takeNewest();
   for (const auto& w : watched) EXPECT_TRUE(w.expired());
   EXPECT_LE(capture.history().size(), 5u);
+}
+
+TEST(FramePool, AFrameLetGoComesBackForTheNextAndOneThatOutlivesThePoolIsFreed) {
+  auto pool = FramePool::create(2);
+  std::unique_ptr<CapturedFrame> first = pool->take();
+  first->bgrx.resize(1000);
+  const std::uint8_t* memory = first->bgrx.data();
+  FramePtr shared = pool->share(std::move(first));
+  FramePtr alsoShown = shared;  // a second holder: nothing comes back yet
+  shared.reset();
+  EXPECT_EQ(pool->spare(), 0u);
+  alsoShown.reset();
+  EXPECT_EQ(pool->spare(), 1u);
+  std::unique_ptr<CapturedFrame> again = pool->take();
+  EXPECT_EQ(again->bgrx.data(), memory);
+  EXPECT_EQ(pool->reused(), 1u);
+  // No more spares than asked for: the rest are freed.
+  std::vector<FramePtr> many;
+  for (int i = 0; i < 5; ++i) many.push_back(pool->share(pool->take()));
+  many.clear();
+  EXPECT_EQ(pool->spare(), 2u);
+  // A frame a canvas still shows after its source closed.
+  FramePtr kept = pool->share(pool->take());
+  pool.reset();
+  kept.reset();  // freed, not given back to a pool that is gone (ASan checks)
+}
+
+TEST(LiveCapture, AFastSourceFillsTheBuffersOfDroppedFramesAgain) {
+  auto reader = std::make_unique<GatedReader>(64, 48, true);
+  LiveCapture capture(std::move(reader), {}, 3);
+  capture.start();
+  std::set<const std::uint8_t*> buffers;
+  int taken = 0;
+  const auto until = std::chrono::steady_clock::now() + 5s;
+  while ((capture.captured() < 200 || taken < 50) && std::chrono::steady_clock::now() < until) {
+    if (auto frame = capture.takeNewest()) {
+      // A used buffer holds the new frame's pixels, not the old one's.
+      ASSERT_EQ(GatedReader::numberOf(**frame), int((*frame)->sequence & 0xFFFF));
+      buffers.insert((*frame)->bgrx.data());
+      ++taken;
+    }
+    std::this_thread::sleep_for(1ms);
+  }
+  capture.stop();
+  ASSERT_GE(capture.captured(), 200u);
+  // The history's 3, the slot's one, the one shown, one being filled and the spares.
+  EXPECT_LE(buffers.size(), 10u) << "of " << taken << " frames taken";
+  EXPECT_GE(capture.reusedBuffers() + 10, capture.captured());
 }
 
 TEST(LiveCapture, AFilePlaysAtItsOwnRatePausesAndLoops) {

@@ -149,8 +149,10 @@ TEST(VideoSource, FramesAreWhatOpenCvDecodesAndAKeptFrameReadsTheSame) {
       for (int x = 0; x < decoded.cols; x += 5) {
         const cv::Vec3b bgr = decoded.at<cv::Vec3b>(y, x);
         const std::size_t at = (std::size_t(y) * frame.width + x) * 3;
-        ASSERT_EQ(frame.rgb[at], bgr[2]);
-        ASSERT_EQ(frame.rgb[at + 2], bgr[0]);
+        const auto rgb = frame.rgbAt(x, y);
+        ASSERT_EQ(rgb[0], bgr[2]);
+        ASSERT_EQ(rgb[1], bgr[1]);
+        ASSERT_EQ(rgb[2], bgr[0]);
         std::uint8_t want[3];
         rgbToYcbcr(bgr[2], bgr[1], bgr[0], want);
         ASSERT_EQ(frame.ycbcr[at + 1], want[1]);

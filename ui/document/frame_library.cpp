@@ -176,9 +176,11 @@ void FrameLibrary::setLiveFrame(ctab::FramePtr captured, const QString& source) 
   // image (a canvas keeps one until it is given the next) keeps the captured frame
   // alive, so a frame the history has dropped is never painted from freed memory.
   auto* keeper = new ctab::FramePtr(live.captured);
+  // RGB32 is the captured B, G, R, 255 on a little-endian machine, drawn unconverted.
+  static_assert(Q_BYTE_ORDER == Q_LITTLE_ENDIAN, "live frames are B, G, R, 255 in memory");
   live.rgb = QImage(
-      static_cast<const uchar*>(live.captured->rgb.data()), live.captured->width,
-      live.captured->height, live.captured->width * 3, QImage::Format_RGB888,
+      static_cast<const uchar*>(live.captured->bgrx.data()), live.captured->width,
+      live.captured->height, live.captured->width * 4, QImage::Format_RGB32,
       [](void* info) { delete static_cast<ctab::FramePtr*>(info); }, keeper);
   const auto now = std::chrono::steady_clock::now();
   const bool renewThumbnail =

@@ -138,7 +138,7 @@ void SliceCanvas::paintEvent(QPaintEvent*) {
   if (histogram_) {
     for (int cb = 0; cb < kSide; ++cb)
       for (int cr = 0; cr < kSide; ++cr) {
-        const std::uint32_t n = (*histogram_)[ctab::cellIndex(ctab::CellCoord{level_, cb, cr})];
+        const std::uint32_t n = (*histogram_)[std::size_t(cb) << 6 | std::size_t(cr)];
         if (n == 0) continue;
         const QRectF r = cellRect(cb, cr);
         const double radius = cell * std::min(0.42, 0.18 + 0.04 * std::log2(1.0 + n));

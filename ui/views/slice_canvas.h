@@ -33,9 +33,11 @@ class SliceCanvas : public QWidget {
   int level() const { return level_; }
   void setLevel(int level);
   void setClassOpacity(double opacity);
-  /// Pixel counts per table cell of the current frame (nullptr: no marks); the
-  /// caller keeps them alive.
+  /// Pixel counts of the current frame per cell of the level shown, indexed
+  /// (cb << 6) | cr as ctab::levelHistogram gives them (nullptr: no marks); the caller
+  /// keeps them alive and gives new ones when the level changes.
   void setHistogram(const std::vector<std::uint32_t>* counts);
+  const std::vector<std::uint32_t>* histogram() const { return histogram_; }
   /// Cells outlined in magenta (per cell index, non-zero: outlined), e.g. where a
   /// compared table differs; null for none.
   void setHighlighted(const std::vector<std::uint8_t>* cells);

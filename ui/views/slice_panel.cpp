@@ -89,13 +89,14 @@ void SlicePanel::setLevel(int level) {
 
 void SlicePanel::setFrame(const Frame* frame) {
   frame_ = frame;
-  // One histogram per frame, for all 64 levels.
-  histogram_ = frame ? ctab::cellHistogram(frame->view()) : std::vector<std::uint32_t>{};
   updateMarks();
 }
 
 void SlicePanel::updateMarks() {
-  canvas_->setHistogram(frame_ && marks_->isChecked() ? &histogram_ : nullptr);
+  // Only the level shown, and only while marked: a live frame comes 30 times a second.
+  const bool shown = frame_ && marks_->isChecked();
+  if (shown) ctab::levelHistogram(frame_->view(), levelSlider_->value(), histogram_);
+  canvas_->setHistogram(shown ? &histogram_ : nullptr);
 }
 
 }  // namespace studio

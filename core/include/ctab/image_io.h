@@ -40,11 +40,12 @@ std::vector<std::uint8_t> toRgb(const ImageView& view);
 /// written atomically.
 Status writeImagePng(const std::string& path, const ImageView& image);
 
-/// @brief A PNG of 8-bit RGB pixels as they are (lossless: a live frame kept as its
-/// decoder gave it), written atomically. `compression` is zlib's level, 0-9: 1 keeps
-/// up with a recorded stream.
-Status writeRgbPng(const std::string& path, const std::uint8_t* rgb, int width, int height,
-                   int compression = 6);
+/// @brief A PNG of packed 8-bit colour pixels as they are (lossless: a live frame kept
+/// as its decoder gave it), `channels` bytes a pixel (3, or 4 with the fourth unused),
+/// the first three in `order`; written atomically. `compression` is zlib's level, 0-9:
+/// 1 keeps up with a recorded stream.
+Status writePackedPng(const std::string& path, const std::uint8_t* pixels, int width, int height,
+                      int channels, ChannelOrder order, int compression = 6);
 
 /// @brief Reads a one-byte-per-pixel label image: binary PGM (P5, maxval 255) or an
 /// 8-bit grey PNG.

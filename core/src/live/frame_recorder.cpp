@@ -10,7 +10,7 @@ namespace ctab {
 
 Status writeCapturedFrame(const std::string& path, const CapturedFrame& frame) {
   // zlib level 1: a 640x480 frame in a few milliseconds, so a recorder keeps up.
-  return writeRgbPng(path, frame.rgb.data(), frame.width, frame.height, 1);
+  return writePackedPng(path, frame.bgrx.data(), frame.width, frame.height, 4, ChannelOrder::Bgr, 1);
 }
 
 std::string numberedFramePath(const std::string& folder, const std::string& stem,

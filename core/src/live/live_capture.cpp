@@ -4,6 +4,7 @@
 #include <mutex>
 #include <thread>
 
+#include "ctab/live/frame_pool.h"
 #include "ctab/live/frame_recorder.h"
 #include "ctab/live/latest_slot.h"
 #include "ctab/live/rate_meter.h"
@@ -15,6 +16,7 @@ struct LiveCapture::State {
   SourceInfo info;
   Listener listener;
   FrameRing history;
+  std::shared_ptr<FramePool> pool = FramePool::create();
   LatestSlot<FramePtr> slot;
   RateMeter rate;
   std::atomic<std::uint64_t> captured{0};
@@ -50,8 +52,8 @@ struct LiveCapture::State {
         wake.wait(lock, [&] { return stopRequested || !(paused && info.paced); });
         if (stopRequested) break;
       }
-      CapturedFrame frame;
-      ReadResult r = reader->read(frame);
+      std::unique_ptr<CapturedFrame> frame = pool->take();
+      ReadResult r = reader->read(*frame);
       if (r.outcome == ReadOutcome::End) {
         bool again;
         {
@@ -69,10 +71,11 @@ struct LiveCapture::State {
         });
         break;
       }
-      frame.sequence = sequence;
+      frame->sequence = sequence;
       if (!info.paced)
-        frame.sourceMs = std::chrono::duration<double, std::milli>(frame.decodedAt - startedAt).count();
-      auto shared = std::make_shared<const CapturedFrame>(std::move(frame));
+        frame->sourceMs =
+            std::chrono::duration<double, std::milli>(frame->decodedAt - startedAt).count();
+      FramePtr shared = pool->share(std::move(frame));
       history.push(shared);
       std::shared_ptr<FrameRecorder> rec;
       {
@@ -181,6 +184,10 @@ std::uint64_t LiveCapture::captured() const {
 
 std::uint64_t LiveCapture::dropped() const {
   return state_->slot.replaced();
+}
+
+std::uint64_t LiveCapture::reusedBuffers() const {
+  return state_->pool->reused();
 }
 
 bool LiveCapture::running() const {

@@ -55,7 +55,9 @@ class OpenCvReader : public FrameReader {
       : info_(std::move(info)), capture_(std::move(capture)), pending_(std::move(first)) {}
 
   ReadResult read(CapturedFrame& out) override {
-    cv::Mat frame;
+    // The decoder writes into the last frame's memory (a fresh 3.7 MB at 1280x960 would
+    // page-fault in again each frame).
+    cv::Mat& frame = decoded_;
     if (!pending_.empty()) {
       frame = std::move(pending_);
       pending_ = cv::Mat();
@@ -82,8 +84,8 @@ class OpenCvReader : public FrameReader {
     if (frame.channels() == 1) cv::cvtColor(frame, frame, cv::COLOR_GRAY2BGR);
     if (frame.depth() != CV_8U || (frame.channels() != 3 && frame.channels() != 4))
       return {ReadOutcome::Failed, info_.spec.location + ": frames of an unsupported pixel type"};
-    out = captureFromPixels(frame.data, frame.cols, frame.rows, static_cast<int>(frame.step),
-                            frame.channels(), ChannelOrder::Bgr);
+    captureFromPixels(frame.data, frame.cols, frame.rows, static_cast<int>(frame.step),
+                      frame.channels(), ChannelOrder::Bgr, out);
     if (info_.paced) out.sourceMs = capture_.get(cv::CAP_PROP_POS_MSEC);
     return {};
   }
@@ -122,6 +124,7 @@ class OpenCvReader : public FrameReader {
   SourceInfo info_;
   cv::VideoCapture capture_;
   cv::Mat pending_;
+  cv::Mat decoded_;
   std::uint64_t frames_ = 0;
 };
 

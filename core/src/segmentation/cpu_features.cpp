@@ -7,6 +7,7 @@ const CpuFeatures& cpuFeatures() {
     CpuFeatures f;
 #if defined(__x86_64__)
     __builtin_cpu_init();
+    f.ssse3 = __builtin_cpu_supports("ssse3");
     f.bmi1 = __builtin_cpu_supports("bmi");
     f.bmi2 = __builtin_cpu_supports("bmi2");
     f.avx2 = __builtin_cpu_supports("avx2");

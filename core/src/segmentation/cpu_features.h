@@ -1,4 +1,4 @@
-// The CPU features the segmenter's fast paths need, read once at run time, and which
+// The CPU features the fast paths need (the segmenter's, the colour conversion's), read once at run time, and which
 // features each path is built for (the target attributes of its functions): one home,
 // so that a kernel is never chosen on a CPU that lacks one of its instructions. The
 // portable C path needs none.
@@ -7,7 +7,7 @@
 namespace ctab::detail {
 
 struct CpuFeatures {
-  bool bmi1 = false, bmi2 = false, avx2 = false;
+  bool ssse3 = false, bmi1 = false, bmi2 = false, avx2 = false;
   bool avx512f = false, avx512bw = false, avx512vl = false, avx512vbmi2 = false;
 };
 
@@ -28,5 +28,9 @@ constexpr bool supportsRowKernelsAvx512(const CpuFeatures& f) {
 constexpr bool supportsLabelSweepAvx2(const CpuFeatures& f) { return f.avx2 && f.bmi1 && f.bmi2; }
 /// The blob records: AVX2 loads, permutes and stores.
 constexpr bool supportsBlobRecordsAvx2(const CpuFeatures& f) { return f.avx2; }
+/// colourRowToYcbcr's four-byte pixels: AVX2 integer and float arithmetic.
+constexpr bool supportsColourRowAvx2(const CpuFeatures& f) { return f.avx2; }
+/// Live frames' three-byte pixels widened to four: SSSE3's byte shuffle.
+constexpr bool supportsPixelWideningSsse3(const CpuFeatures& f) { return f.ssse3; }
 
 }  // namespace ctab::detail

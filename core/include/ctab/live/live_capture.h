@@ -53,6 +53,9 @@ class LiveCapture {
   std::uint64_t captured() const;
   /// @brief Frames replaced in the slot before the consumer took them.
   std::uint64_t dropped() const;
+  /// @brief Frames filled into the buffers of frames let go before (frame_pool.h):
+  /// after the first few, all of them.
+  std::uint64_t reusedBuffers() const;
   bool running() const;
 
   struct State;  // shared with the thread, which may outlive a stop() that did not wait
