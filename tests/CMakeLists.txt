@@ -16,6 +16,7 @@ add_executable(ctab_core_tests
   core/test_cdt_format.cpp
   core/test_ctab_format.cpp
   core/test_c64_format.cpp
+  core/test_c64_detection.cpp
   core/test_raw_format.cpp
   core/test_foreign_formats.cpp
   core/test_foreign_policies.cpp

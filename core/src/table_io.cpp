@@ -163,14 +163,22 @@ Result<FileFormat> resolveFormat(const std::string& path, const std::string& for
 
 namespace {
 
-// A .c64 is B-Human's run-length file unless it is exactly one byte per cell and does
-// not read as runs. (Its size does not tell: B-Human's 5-byte records plus the 4-byte
-// end marker leave the same remainder mod 5 as 262,144.)
-FileFormat settleC64(const FileFormat& format, const Bytes& bytes, const std::string& path) {
-  if (format.kind != TableFormat::C64 || bytes.size() != static_cast<std::size_t>(kTableCells))
-    return format;
+// A .c64 is B-Human's runs or NaoTH's one byte a cell, and neither its name nor its
+// size tells (B-Human's 5-byte records plus the 4-byte end marker leave the same
+// remainder mod 5 as 262,144): the whole file decides. B-Human's as its writer makes
+// them; else NaoTH's when its bytes are NaoTH's values and the runs make no sense (or
+// it is exactly NaoTH's size); else B-Human's, mended as the robot mends them; else
+// neither, both readings named.
+Result<FileFormat> settleC64(const FileFormat& format, const Bytes& bytes, const std::string& path) {
+  if (format.kind != TableFormat::C64 || bytes.empty()) return format;
   if (decodeC64(bytes, path, nullptr, {}, nullptr, C64Reading::Exact).ok()) return format;
-  return FileFormat{TableFormat::Foreign, &naothFormat()};
+  const std::string notRuns = whyNotBHumanRuns(bytes), notNaoth = whyNotNaothTable(bytes);
+  const FileFormat naoth{TableFormat::Foreign, &naothFormat()};
+  if (notNaoth.empty() && (!notRuns.empty() || bytes.size() == std::size_t(kTableCells)))
+    return naoth;
+  if (notRuns.empty()) return format;
+  return fileError(path, "neither B-Human's runs (" + notRuns + ") nor a NaoTH table (" +
+                             notNaoth + ")");
 }
 
 }  // namespace
@@ -242,6 +250,11 @@ Result<TableDocument> decodeByFormat(const FileFormat& format, const std::string
     }
     case TableFormat::Foreign: {
       const ForeignFormat& f = *format.foreign;
+      if (&f == &naothFormat() && bytes.size() != std::size_t(kTableCells) &&
+          whyNotNaothTable(bytes).empty()) {
+        const Bytes whole = mendNaothSize(bytes, path, report.warnings);
+        return decodeByFormat(format, path, whole, options, report);
+      }
       auto grid = f.decode(bytes, path, f.spec);
       if (!grid) return grid.error();
       return importForeign(f.spec, grid.value(), options.import, path, report);
@@ -259,7 +272,10 @@ Result<TableDocument> loadTable(const std::string& path, const LoadOptions& opti
   if (!bytes) return bytes.error();
   auto format = resolveFormat(path, options.format);
   if (!format) return format.error();
-  if (options.format.empty()) format = settleC64(format.value(), bytes.value(), path);
+  if (options.format.empty()) {
+    format = settleC64(format.value(), bytes.value(), path);
+    if (!format) return format.error();
+  }
   if (!options.table.empty() && format->kind != TableFormat::Ctab)
     return fileError(
         path, "holds one table; a table name (" + options.table + ") picks one of a .ctab's");

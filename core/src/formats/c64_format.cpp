@@ -130,6 +130,34 @@ Result<TableDocument> decodeC64(const Bytes& bytes, const std::string& path,
   return finishC64(std::move(cells), path, classes, options, out);
 }
 
+std::string whyNotBHumanRuns(const Bytes& bytes) {
+  detail::ByteReader r(bytes.data(), bytes.size());
+  std::uint64_t cells = 0;
+  std::size_t runs = 0, empty = 0;
+  while (cells < kTableCells) {
+    if (!r.has(5))
+      return "its runs end after " + std::to_string(cells) + " of 262144 cells";
+    const std::size_t at = r.offset();
+    const std::uint32_t length = r.u32();
+    const std::uint8_t value = r.u8();
+    if (!bitsOfValue(value))
+      return "the record at byte " + std::to_string(at) + " has class value " +
+             std::to_string(value) + ", which B-Human's format does not define";
+    ++runs;
+    if (length == 0) {
+      ++empty;
+      continue;
+    }
+    if (length >= (kTableCells - cells) + kTableCells)
+      return "the run at byte " + std::to_string(at) + " of " + std::to_string(length) +
+             " cells covers the table's rest and the whole table again";
+    cells += length;
+  }
+  if (empty * 2 > runs)
+    return std::to_string(empty) + " of its " + std::to_string(runs) + " runs hold no cells";
+  return {};
+}
+
 namespace {
 // The decoded cells as a document: under the given names, or B-Human's classes.
 Result<TableDocument> finishC64(std::vector<ClassBits> cells, const std::string& path,

@@ -35,6 +35,13 @@ Result<TableDocument> decodeC64(const Bytes& bytes, const std::string& path,
                                 ConversionReport* report = nullptr,
                                 C64Reading reading = C64Reading::AsTheRobot);
 
+/// @brief Why the bytes are plainly not B-Human's runs, or empty when they may be:
+/// read as the robot reads them, a record with a value B-Human does not define, runs
+/// that end before the table does, more runs of no cells than runs of some, or a last
+/// run that covers the table's rest and the table again. The robot's mending is for
+/// B-Human's own files, not for reading anything as one run.
+std::string whyNotBHumanRuns(const Bytes& bytes);
+
 /// @brief Writes a table as B-Human's code reads it: each class by name into the
 /// enum (the mapping applies; an unmapped class in use is refused by name). Ambiguous
 /// cells, which the 2009 robot gives no meaning, are kept with a warning unless

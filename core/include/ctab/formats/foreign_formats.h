@@ -28,6 +28,16 @@ const ForeignFormat& nubotsYamlFormat();
 const ForeignFormat& runswiftFormat();
 const ForeignFormat& villaFormat();
 const ForeignFormat& naothFormat();
+
+/// How far a file's size may be off NaoTH's 262,144 bytes and still be read as NaoTH's
+/// table (one byte cut, a newline appended): the bytes tell it from B-Human's runs.
+constexpr std::size_t kNaothSizeSlack = 16;
+/// @brief Why the bytes are not a NaoTH table, or empty when they may be one: within
+/// the slack of its size, every byte of its cells one of its values (0-11).
+std::string whyNotNaothTable(const Bytes& bytes);
+/// @brief A NaoTH table a few bytes off its size made whole (missing cells empty,
+/// extra bytes dropped), saying what was cut or added in `warnings`.
+Bytes mendNaothSize(const Bytes& bytes, const std::string& path, std::vector<std::string>& warnings);
 const ForeignFormat& upennFormat();
 const ForeignFormat& nbitesFormat();
 
