@@ -153,7 +153,8 @@ Command addConvertCommand(CLI::App& app) {
       ->check(CLI::IsMember({"union", "majority"}));
   sub->add_option("--y-merge", options->yMerge,
                   "SSL-Vision export: 4 of our Y levels into one by majority (ties: a class "
-                  "beats empty levels, then --priority), priority or any (default majority)")
+                  "beats empty levels, then --priority), priority, or any (the most frequent "
+                  "class, ties by --priority) (default majority)")
       ->check(CLI::IsMember({"majority", "priority", "any"}));
   sub->add_option("--priority", options->priority,
                   "Our classes, comma-separated, highest first: which member an ambiguous set "

@@ -118,6 +118,19 @@ TEST(ForeignFormats, SslVisionExportMergesYLevelsByTheChosenPolicy) {
   ConversionReport r6, r7;
   EXPECT_EQ(sslValue(two, YMergePolicy::Majority, {"yellow"}, r6), 3);  // Yellow first
   EXPECT_EQ(sslValue(two, YMergePolicy::Majority, {}, r7), 2);          // the table's order
+  // Issue 30: any keeps the same tie rule (it gave the lowest level's class), counted.
+  for (const bool yellowFirst : {true, false}) {
+    ConversionReport any;
+    const std::vector<std::string> priority =
+        yellowFirst ? std::vector<std::string>{"yellow", "orange"} : std::vector<std::string>{};
+    EXPECT_EQ(sslValue(two, YMergePolicy::Any, priority, any), yellowFirst ? 3 : 2);
+    EXPECT_EQ(any.policyLine(), "--y-merge any decided 1 cell (1 tie)");
+  }
+  TableDocument reversed{ClassSet::fromNames({"orange", "yellow"}).value(), ColorTable(), {}};
+  for (int y : {0, 1}) (void)reversed.table.setCell(cellIndex(CellCoord{y, 5, 5}), 2);
+  for (int y : {2, 3}) (void)reversed.table.setCell(cellIndex(CellCoord{y, 5, 5}), 1);
+  ConversionReport r8;
+  EXPECT_EQ(sslValue(reversed, YMergePolicy::Any, {}, r8), 2);  // orange, though in the upper levels
 }
 
 // Issue 20: SSL-Vision's loader takes a LUT of just its 65,536 cells, and one whose

@@ -196,17 +196,21 @@ Result<ForeignGrid> exportForeign(const ForeignSpec& spec, const TableDocument& 
           const std::uint8_t empty = emptyValue;
           const int n = static_cast<int>(values.size());
           switch (options.yMerge) {
-            case YMergePolicy::Majority: {
-              // The most frequent value. A tie never loses a class to empty levels: a
-              // class beats the empty value, and of tied classes the one first in the
-              // priority list wins (issue 20: ties went to the lowest level, empty or not).
+            case YMergePolicy::Majority:
+            case YMergePolicy::Any: {
+              // The most frequent value (any: of the non-empty ones). A tie never loses
+              // a class to empty levels: a class beats the empty value, and of tied
+              // classes the one first in the priority list wins (issue 20: ties went to
+              // the lowest level, empty or not; issue 30: so they still did under any).
+              const bool skipEmpty = options.yMerge == YMergePolicy::Any;
               int bestCount = 0;
               bool tie = false;
+              value = empty;
               for (int a = 0; a < n; ++a) {
-                int count = 0;
-                for (int b = 0; b < n; ++b)
-                  count += values[std::size_t(b)] == values[std::size_t(a)];
                 const std::uint8_t v = values[std::size_t(a)];
+                if (skipEmpty && v == empty) continue;
+                int count = 0;
+                for (int b = 0; b < n; ++b) count += values[std::size_t(b)] == v;
                 if (count > bestCount) {
                   value = v, bestCount = count, tie = false;
                 } else if (count == bestCount && v != value) {
@@ -219,9 +223,6 @@ Result<ForeignGrid> exportForeign(const ForeignSpec& spec, const TableDocument& 
               ties += tie;
               break;
             }
-            case YMergePolicy::Any:
-              value = mostFrequent(values.data(), n, true, empty);
-              break;
             case YMergePolicy::Priority:
               value = empty;
               for (std::uint8_t v : values)

@@ -99,7 +99,9 @@ enum class YMergePolicy {
   /// of tied classes the one first in the priority list (then the lowest level) wins.
   Majority,
   Priority,  ///< the highest-priority class present in any of them
-  Any,       ///< the most frequent non-empty value: a class in any level survives
+  /// The most frequent non-empty value: a class in any level survives. Ties as for
+  /// Majority: the class first in the priority list.
+  Any,
 };
 
 /// @brief What becomes of an ambiguous set that a format cannot store.
