@@ -2,8 +2,11 @@
 // (SSL-Vision, NUbots, rUNSWift, UT Austin Villa, NaoTH, UPennalizers, Northern Bites),
 // with the lossy steps' policies chosen by flags and reported in one line.
 #include <memory>
+#include <set>
 
 #include "ctab/file_io.h"
+#include "ctab/formats/c64_format.h"
+#include "ctab/formats/foreign_table.h"
 #include "ctab/table_io.h"
 
 #include "command.h"
@@ -23,6 +26,8 @@ struct ConvertOptions {
   std::string priority;
   std::string ambiguous = "priority";
   std::string table;
+  /// The policy options given on the command line (not left at their defaults).
+  std::set<std::string> given;
 };
 
 // Whether a path's extension alone cannot say its format.
@@ -43,6 +48,68 @@ std::vector<std::string> splitList(const std::string& list) {
     start = comma + 1;
   }
   return out;
+}
+
+std::string classNames(const ClassSet& classes) {
+  std::string names;
+  for (const BaseClass& c : classes.all()) names += (names.empty() ? "" : ", ") + c.name;
+  return names;
+}
+
+std::string formatClassNames(const ForeignSpec& spec) {
+  std::string names;
+  for (const ForeignClass& c : spec.classes) names += (names.empty() ? "" : ", ") + c.name;
+  return names;
+}
+
+// A class name a flag gives must name a class: a typo would silently do nothing.
+// --priority names ours; --drop ours, or on import the input format's own.
+Status checkClassNames(const ConvertOptions& options, const ClassSet& classes,
+                       const FileFormat& in) {
+  const ForeignSpec* theirs = in.kind == TableFormat::Foreign ? &in.foreign->spec
+                              : in.kind == TableFormat::C64   ? &bhumanSpec()
+                                                              : nullptr;
+  for (const std::string& name : options.drop)
+    if (!classes.indexOf(name) && !(theirs && formatNamesClass(*theirs, name)))
+      return Error{"--drop " + name + ": no such class (the table's classes: " +
+                   classNames(classes) +
+                   (theirs ? "; " + theirs->title + "'s: " + formatClassNames(*theirs) : "") + ")"};
+  for (const std::string& name : splitList(options.priority))
+    if (!classes.indexOf(name))
+      return Error{"--priority " + name + ": no such class (the table's classes: " +
+                   classNames(classes) + ")"};
+  return {};
+}
+
+// Which given options the chosen formats never consult, each said in a warning.
+void warnOfOptionsWithoutEffect(const ConvertOptions& options, const FileFormat& in,
+                                const FileFormat& out) {
+  const auto foreignOrC64 = [](const FileFormat& f) {
+    return f.kind == TableFormat::Foreign || f.kind == TableFormat::C64;
+  };
+  const char* kind = out.kind == TableFormat::Ctab  ? ".ctab"
+                     : out.kind == TableFormat::Raw ? ".raw"
+                     : out.kind == TableFormat::Cdt ? ".cdt"
+                                                    : nullptr;
+  const std::string keeps = kind ? std::string(": ") + kind + " keeps every class and ambiguous set" : "";
+  const auto given = [&](const char* name) { return options.given.count(name) > 0; };
+  if (given("--priority") && !foreignOrC64(out))
+    warn("--priority has no effect on " + options.output + keeps);
+  if (given("--ambiguous") && !foreignOrC64(out))
+    warn("--ambiguous has no effect on " + options.output + keeps);
+  if (given("--drop") && !foreignOrC64(out) && !foreignOrC64(in))
+    warn("--drop has no effect: neither " + options.input + " nor " + options.output +
+         " is another team's format or B-Human's .c64");
+  const bool sslOut = out.kind == TableFormat::Foreign && out.foreign->spec.bitsY < 6;
+  if (given("--y-merge") && !sslOut)
+    warn("--y-merge has no effect on " + options.output +
+         ": only an export to a grid of fewer Y levels (SSL-Vision's) merges ours");
+  const bool fineIn = in.kind == TableFormat::Foreign &&
+                      (in.foreign->spec.bitsY > 6 || in.foreign->spec.bitsCb > 6 ||
+                       in.foreign->spec.bitsCr > 6);
+  if (given("--merge") && !fineIn)
+    warn("--merge has no effect on " + options.input +
+         ": only a finer grid than ours (128^3) is merged on import");
 }
 
 int runConvert(const ConvertOptions& options) {
@@ -74,6 +141,9 @@ int runConvert(const ConvertOptions& options) {
   load->formatRead = &inFormatRead;
   auto set = readTableSet(options.input, load.value(), &report);
   if (!set) return fail(set.error().message);
+  if (const Status named = checkClassNames(options, set->classes, inFormatRead); !named)
+    return fail(named.error().message);
+  warnOfOptionsWithoutEffect(options, inFormatRead, resolveFormat(options.output, outFormat).value());
   const bool keepSet = options.table.empty() && set->tables.size() > 1 &&
                        resolveFormat(options.output, outFormat)->kind == TableFormat::Ctab;
   if (keepSet) {
@@ -126,8 +196,8 @@ Command addConvertCommand(CLI::App& app) {
       "convert",
       "Convert a table between formats, chosen by extension: ours (.ctab, .c64, .raw, .cdt) and "
       "other teams' (.xml SSL-Vision, .lut NUbots, .yaml NUbots, .nnmc[.bz2] rUNSWift, .col UT "
-      "Austin Villa, .mtb Northern Bites; NaoTH's .c64 when it is 262,144 bytes that are "
-      "not B-Human's runs; UPennalizers' .raw with --format upenn). Prints one line of how many "
+      "Austin Villa, .mtb Northern Bites; NaoTH's .c64 when its bytes are NaoTH's "
+      "and not B-Human's runs; UPennalizers' .raw with --format upenn). Prints one line of how many "
       "cells each lossy policy decided.");
   sub->add_option("IN", options->input, "Table to read")->required();
   sub->add_option("OUT", options->output, "Table to write (replaced atomically)")->required();
@@ -165,7 +235,11 @@ Command addConvertCommand(CLI::App& app) {
   sub->add_option("--ambiguous", options->ambiguous,
                   "Ambiguous sets a format cannot hold: resolved by --priority, or none")
       ->check(CLI::IsMember({"priority", "none"}));
-  return {sub, [options]() { return runConvert(*options); }};
+  return {sub, [options, sub]() {
+            for (const char* name : {"--drop", "--priority", "--ambiguous", "--y-merge", "--merge"})
+              if (sub->count(name) > 0) options->given.insert(name);
+            return runConvert(*options);
+          }};
 }
 
 }  // namespace ctab::cli

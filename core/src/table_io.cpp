@@ -226,18 +226,9 @@ Result<TableDocument> decodeByFormat(const FileFormat& format, const std::string
       resolveClickFrames(set.value(), path);
       return tableNamed(set.value(), options.table, path);
     }
-    case TableFormat::C64: {
-      auto doc = decodeC64(bytes, path, options.classes ? &*options.classes : nullptr,
-                           options.import, &report);
-      // A .c64 by its name alone is B-Human's runs or NaoTH's 262,144 bytes: say that
-      // it is neither, rather than only what B-Human's reading found.
-      if (!doc && options.format.empty() && !bytes.empty() && bytes.size() != std::size_t(kTableCells))
-        return fileError(path, "neither a NaoTH table (262144 bytes; this file has " +
-                                   std::to_string(bytes.size()) +
-                                   ") nor B-Human's runs: " +
-                                   doc.error().message.substr(path.size() + 2));
-      return doc;
-    }
+    case TableFormat::C64:  // settleC64 has named both readings of a file that is neither
+      return decodeC64(bytes, path, options.classes ? &*options.classes : nullptr, options.import,
+                       &report);
     case TableFormat::Raw: {
       auto doc = decodeRaw(bytes, path, options.classes.value_or(ClassSet::defaults()));
       if (doc && !options.classes) noteAssumedRawNames(doc.value(), path, report);

@@ -268,8 +268,8 @@ TEST(Cli, BadInputExitsTwoNamesTheFileAndLeavesNoOutput) {
       {"short.ctab", Bytes(good.begin(), good.begin() + 40), "truncated"},
       {"crc.ctab", damaged, "CRC-32 mismatch"},
       {"newer.ctab", newer, "is newer than this program reads"},
-      {"short.c64", Bytes{1, 0, 0}, "truncated"},
-      {"value.c64", Bytes{1, 0, 0, 0, 9, 0, 0, 0, 0}, "nor B-Human's runs: unknown class value 9"},
+      {"short.c64", Bytes{1, 0, 0}, "neither B-Human's runs (its runs end after 0 of 262144 cells)"},
+      {"value.c64", Bytes{1, 0, 0, 0, 9, 0, 0, 0, 0}, "class value 9, which B-Human's format does not define"},
       {"short.raw", Bytes(100, 0), "exactly 262144"},
       {"bad.cdt", Bytes{'x', '\n'}, "not a colour detection table"},
   };

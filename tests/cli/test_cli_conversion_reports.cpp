@@ -112,9 +112,10 @@ TEST(CliReports, MessagesNameTheRealCause) {
   test::writeBytes(dir.file("odd.c64"), Bytes(262000, 16));
   const CliRun odd = test::runCtab(dir, {"info", dir.file("odd.c64")});
   EXPECT_EQ(odd.exitCode, 2);
-  EXPECT_NE(odd.err.find("neither a NaoTH table (262144 bytes; this file has 262000) nor "
-                         "B-Human's runs"),
+  EXPECT_NE(odd.err.find("neither B-Human's runs (the record at byte 0 has class value 16"),
             std::string::npos)
+      << odd.err;
+  EXPECT_NE(odd.err.find("nor a NaoTH table (it has 262000 bytes, not 262144)"), std::string::npos)
       << odd.err;
   // A class map line that takes the format's own class for another of ours.
   test::writeBytes(dir.file("map.txt"), Bytes{'b', 'l', 'u', 'e', ' ', '=', ' ', 'r', 'o', 'b', 'o',

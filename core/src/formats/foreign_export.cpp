@@ -17,7 +17,12 @@ Result<std::vector<int>> priorityRanks(const ClassSet& classes,
   int next = 0;
   for (const std::string& name : priority) {
     const auto bit = classes.indexOf(name);
-    if (!bit) return Error{"--priority: the table has no class '" + name + "'"};
+    if (!bit) {
+      std::string names;
+      for (const BaseClass& c : classes.all()) names += (names.empty() ? "" : ", ") + c.name;
+      return Error{"--priority " + name + ": the table has no such class (its classes: " + names +
+                   ")"};
+    }
     if (rank[static_cast<std::size_t>(*bit)] == kMaxClasses)
       rank[static_cast<std::size_t>(*bit)] = next++;
   }

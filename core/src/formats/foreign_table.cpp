@@ -194,4 +194,9 @@ Result<TableDocument> importForeign(const ForeignSpec& formatSpec, const Foreign
   return doc;
 }
 
+bool formatNamesClass(const ForeignSpec& spec, const std::string& name) {
+  return std::any_of(spec.classes.begin(), spec.classes.end(),
+                     [&](const ForeignClass& c) { return namesForeignClass(c, name); });
+}
+
 }  // namespace ctab

@@ -168,6 +168,10 @@ Result<std::vector<int>> priorityRanks(const ClassSet& classes,
 /// matches "field_green").
 bool sameClassName(const std::string& a, const std::string& b);
 
+/// @brief Whether `name` is one of the format's classes (or an alias of one), as
+/// --drop and a class map match them on import.
+bool formatNamesClass(const ForeignSpec& spec, const std::string& name);
+
 /// @brief For export: the index of the format's class that our class `ours` maps to,
 /// by the mapping or else by name; -1 when none, -2 when the mapping drops it.
 int foreignClassFor(const ForeignSpec& spec, const ForeignClassMap& mapping,

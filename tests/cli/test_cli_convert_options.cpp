@@ -1,0 +1,92 @@
+// Issue 30, items 1 and 3: what ctab convert says of its input and its options. A
+// class name that names no class is refused (exit 2, the name and the classes there
+// are), an option the chosen formats never consult is said to have no effect, and a
+// .c64 neither format explains is refused in one line naming both readings.
+#include <filesystem>
+#include <gtest/gtest.h>
+#include <random>
+
+#include "ctab/file_io.h"
+
+#include "cli_runner.h"
+
+namespace ctab {
+namespace {
+
+using test::CliRun;
+using test::ScratchDir;
+
+const std::string kDefault = std::string(CTAB_SOURCE_DIR) + "/resources/default.ctab";
+
+int lines(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+TEST(CliConvertOptions, AClassNameThatNamesNoClassIsRefusedInEveryOption) {
+  ScratchDir dir;
+  for (const std::vector<std::string>& flag : {std::vector<std::string>{"--drop", "skyblu"},
+                                               {"--priority", "purple"},
+                                               {"--priority", "yellow,skyblu"}}) {
+    for (const char* out : {"o.xml", "o.c64", "o.ctab"}) {
+      std::vector<std::string> args{"convert", kDefault, dir.file(out)};
+      args.insert(args.end(), flag.begin(), flag.end());
+      const CliRun r = test::runCtab(dir, args);
+      EXPECT_EQ(r.exitCode, 2) << flag[0] << " " << flag[1] << " -> " << out;
+      const std::string name = flag[1].find(',') == std::string::npos ? flag[1] : "skyblu";
+      EXPECT_NE(r.err.find(flag[0] + " " + name +
+                           ": no such class (the table's classes: "
+                           "orange, yellow, skyblue, red, blue, green, white"),
+                std::string::npos)
+          << r.err;
+      EXPECT_EQ(lines(r.err), 1) << r.err;
+      EXPECT_FALSE(std::filesystem::exists(dir.file(out)));
+    }
+  }
+  // On import a format's own class names are good names to drop.
+  ASSERT_EQ(
+      test::runCtab(dir, {"convert", "--format", "naoth", kDefault, dir.file("n.c64")}).exitCode,
+      0);
+  const CliRun drop =
+      test::runCtab(dir, {"convert", "--drop", "pink", dir.file("n.c64"), dir.file("n.ctab")});
+  EXPECT_EQ(drop.exitCode, 0) << drop.err;
+}
+
+TEST(CliConvertOptions, OptionsTheFormatsNeverConsultAreSaidToHaveNoEffect) {
+  ScratchDir dir;
+  const CliRun ctab =
+      test::runCtab(dir, {"convert", "--drop", "skyblue", "--priority", "yellow", "--ambiguous",
+                          "none", "--y-merge", "any", kDefault, dir.file("o.ctab")});
+  ASSERT_EQ(ctab.exitCode, 0) << ctab.err;
+  for (const char* flag : {"--priority", "--ambiguous", "--drop", "--y-merge"})
+    EXPECT_NE(ctab.err.find(std::string("ctab: warning: ") + flag + " has no effect"),
+              std::string::npos)
+        << flag << ": " << ctab.err;
+  // The same options on an export that uses them: no such warning.
+  const CliRun ssl =
+      test::runCtab(dir, {"convert", "--drop", "skyblue", "--priority", "yellow", "--ambiguous",
+                          "none", "--y-merge", "any", kDefault, dir.file("o.xml")});
+  ASSERT_EQ(ssl.exitCode, 0) << ssl.err;
+  EXPECT_EQ(ssl.err.find("has no effect"), std::string::npos) << ssl.err;
+  // .c64 consults --priority but has one Y level per ours.
+  const CliRun c64 =
+      test::runCtab(dir, {"convert", "--y-merge", "any", kDefault, dir.file("o.c64")});
+  EXPECT_NE(c64.err.find("--y-merge has no effect on"), std::string::npos) << c64.err;
+  EXPECT_EQ(c64.err.find("--priority has no effect"), std::string::npos);
+}
+
+TEST(CliConvertOptions, AC64NeitherFormatExplainsIsRefusedNamingBoth) {
+  ScratchDir dir;
+  std::mt19937 rng(2);
+  Bytes noise(262143);
+  for (auto& b : noise)
+    b = std::uint8_t(rng());
+  test::writeBytes(dir.file("noise.c64"), noise);
+  const CliRun r = test::runCtab(dir, {"info", dir.file("noise.c64")});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("neither B-Human's runs ("), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("nor a NaoTH table ("), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace ctab
