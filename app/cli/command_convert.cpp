@@ -163,8 +163,9 @@ int runConvert(const ConvertOptions& options) {
   save.format = outFormat;
   save.exportOptions.mapping = mapping;
   save.exportOptions.priority = splitList(options.priority);
-  save.exportOptions.ambiguous =
-      options.ambiguous == "none" ? AmbiguousPolicy::None : AmbiguousPolicy::Priority;
+  save.exportOptions.ambiguous = options.ambiguous == "none"     ? AmbiguousPolicy::None
+                                 : options.given.count("--ambiguous") ? AmbiguousPolicy::Priority
+                                                                      : AmbiguousPolicy::Unasked;
   save.exportOptions.yMerge = options.yMerge == "priority" ? YMergePolicy::Priority
                               : options.yMerge == "any"    ? YMergePolicy::Any
                                                            : YMergePolicy::Majority;
@@ -233,7 +234,10 @@ Command addConvertCommand(CLI::App& app) {
                   "The table of a .ctab set to convert (default: all of them into a .ctab, "
                   "else the first)");
   sub->add_option("--ambiguous", options->ambiguous,
-                  "Ambiguous sets a format cannot hold: resolved by --priority, or none")
+                  "Ambiguous sets a format cannot hold (or its robot cannot read, as B-Human's "
+                  ".c64): priority resolves each to its member first in --priority, else in the "
+                  "table's order; none leaves the cell empty (default: priority, but a .c64 "
+                  "keeps the sets unless --priority is given)")
       ->check(CLI::IsMember({"priority", "none"}));
   return {sub, [options, sub]() {
             for (const char* name : {"--drop", "--priority", "--ambiguous", "--y-merge", "--merge"})

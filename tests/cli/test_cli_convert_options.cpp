@@ -74,6 +74,29 @@ TEST(CliConvertOptions, OptionsTheFormatsNeverConsultAreSaidToHaveNoEffect) {
   EXPECT_EQ(c64.err.find("--priority has no effect"), std::string::npos);
 }
 
+TEST(CliConvertOptions, AmbiguousPriorityOnAC64ResolvesByTheTablesOrder) {
+  ScratchDir dir;
+  // Unasked, a .c64 keeps the sets (B-Human's robot gives them no meaning) and says so.
+  const CliRun kept =
+      test::runCtab(dir, {"convert", "--drop", "skyblue", kDefault, dir.file("k.c64")});
+  ASSERT_EQ(kept.exitCode, 0) << kept.err;
+  EXPECT_NE(kept.err.find("cells hold ambiguous sets"), std::string::npos) << kept.err;
+  // Asked for, they are resolved by the table's class order: none is left.
+  const CliRun asked = test::runCtab(dir, {"convert", "--drop", "skyblue", "--ambiguous",
+                                           "priority", kDefault, dir.file("p.c64")});
+  ASSERT_EQ(asked.exitCode, 0) << asked.err;
+  EXPECT_EQ(asked.err.find("ambiguous sets"), std::string::npos) << asked.err;
+  EXPECT_NE(asked.out.find("--priority decided"), std::string::npos) << asked.out;
+  const CliRun info = test::runCtab(dir, {"info", dir.file("p.c64")});
+  EXPECT_NE(info.out.find("ambiguous: 0\n"), std::string::npos) << info.out;
+  // As the same export with the table's order spelled out.
+  const CliRun listed =
+      test::runCtab(dir, {"convert", "--drop", "skyblue", "--priority",
+                          "orange,yellow,red,blue,green,white", kDefault, dir.file("l.c64")});
+  ASSERT_EQ(listed.exitCode, 0) << listed.err;
+  EXPECT_EQ(readFileBytes(dir.file("p.c64")).value(), readFileBytes(dir.file("l.c64")).value());
+}
+
 TEST(CliConvertOptions, AC64NeitherFormatExplainsIsRefusedNamingBoth) {
   ScratchDir dir;
   std::mt19937 rng(2);

@@ -47,7 +47,7 @@ Reference referenceExport(const ForeignSpec& spec, const TableDocument& doc,
         if (options.ambiguous == AmbiguousPolicy::None) {
           m = 0;
           ++ref.decided;
-        } else if (!options.priority.empty()) {
+        } else if (options.ambiguous == AmbiguousPolicy::Priority || !options.priority.empty()) {
           m = 1u << target(best);
           ++ref.decided;
         } else {
@@ -63,7 +63,7 @@ Reference referenceExport(const ForeignSpec& spec, const TableDocument& doc,
       }
       if (!exact) {
         ++ref.decided;
-        m = options.ambiguous == AmbiguousPolicy::Priority ? 1u << target(best) : 0;
+        m = options.ambiguous != AmbiguousPolicy::None ? 1u << target(best) : 0;
       }
     }
     // B-Human's value for a set is 0x80 plus its members' bits, robotBlue's bit being
@@ -104,13 +104,17 @@ TEST(ForeignOrder, EveryFormatDropsAndMapsBeforeItDecidesAmbiguity) {
     if (spec->classes.size() < 4) continue;
     const TableDocument doc = randomTable(*spec, rng);
     const std::string ours0 = doc.classes.at(0).name, ours2 = doc.classes.at(2).name;
-    for (int policy = 0; policy < 3; ++policy) {
+    for (int policy = 0; policy < 4; ++policy) {
       SaveOptions save;
       save.format = spec->name;
       ExportOptions& options = save.exportOptions;
       options.mapping.drop = {doc.classes.at(1).name};
       options.mapping.pairs = {{spec->classes[0].name, ours0}, {spec->classes[0].name, ours2}};
-      options.ambiguous = policy == 0 ? AmbiguousPolicy::None : AmbiguousPolicy::Priority;
+      // None; Unasked with a list; Unasked alone (a .c64 keeps its sets); Priority alone
+      // (the table's order, a .c64's sets resolved too: issue 30).
+      options.ambiguous = policy == 0   ? AmbiguousPolicy::None
+                          : policy == 3 ? AmbiguousPolicy::Priority
+                                        : AmbiguousPolicy::Unasked;
       if (policy == 1) options.priority = {doc.classes.at(3).name, ours2};
       ConversionReport report;
       save.report = &report;

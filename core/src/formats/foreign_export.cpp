@@ -128,7 +128,7 @@ Result<ForeignGrid> exportForeign(const ForeignSpec& spec, const TableDocument& 
         if (options.ambiguous == AmbiguousPolicy::None) {
           decided[static_cast<std::size_t>(v)] = true;
           m = 0;
-        } else if (!options.priority.empty()) {
+        } else if (options.ambiguous == AmbiguousPolicy::Priority || !options.priority.empty()) {
           decided[static_cast<std::size_t>(v)] = true;
           m = 1u << bestClass;
         } else {
@@ -150,7 +150,7 @@ Result<ForeignGrid> exportForeign(const ForeignSpec& spec, const TableDocument& 
         value = exact->value;
       } else {
         decided[static_cast<std::size_t>(v)] = true;
-        if (options.ambiguous == AmbiguousPolicy::Priority)
+        if (options.ambiguous != AmbiguousPolicy::None)
           for (const ForeignValue& fv : spec.values)
             if (fv.classes.size() == 1 && fv.classes[0] == bestClass) value = fv.value;
       }
@@ -164,14 +164,15 @@ Result<ForeignGrid> exportForeign(const ForeignSpec& spec, const TableDocument& 
     resolved += decided[doc.table.cell(static_cast<std::uint32_t>(i))];
     kept += keptSet[doc.table.cell(static_cast<std::uint32_t>(i))];
   }
-  report.count(options.ambiguous == AmbiguousPolicy::Priority ? "--priority" : "--ambiguous none",
+  report.count(options.ambiguous == AmbiguousPolicy::None ? "--ambiguous none" : "--priority",
                resolved);
   if (kept > 0)
     report.warnings.push_back(
         path + ": " + std::to_string(kept) +
         (kept == 1 ? " cell holds an ambiguous set" : " cells hold ambiguous sets") + ", which " +
         spec.singleClassReader +
-        " gives no meaning: resolve them with --priority or --ambiguous none");
+        " gives no meaning: resolve them with --ambiguous priority (by the table's class "
+        "order, or --priority's) or --ambiguous none");
 
   ForeignGrid grid;
   grid.cells.assign(static_cast<std::size_t>(spec.cellCount()), emptyValue);

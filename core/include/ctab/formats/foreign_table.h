@@ -106,8 +106,12 @@ enum class YMergePolicy {
 
 /// @brief What becomes of an ambiguous set that a format cannot store.
 enum class AmbiguousPolicy {
-  Priority,  ///< its member first in the priority list
+  Priority,  ///< its member first in the priority list (else the table's order)
   None,      ///< the cell is left empty
+  /// Nothing asked for: Priority, except where the file can hold the set but its robot
+  /// reads single classes (B-Human's .c64): there the set is kept, with a warning,
+  /// unless a priority list is given.
+  Unasked,
 };
 
 struct ImportOptions {
@@ -120,7 +124,7 @@ struct ExportOptions {
   /// Our class names, highest priority first; classes not listed follow in the
   /// table's order. Empty: the table's order.
   std::vector<std::string> priority;
-  AmbiguousPolicy ambiguous = AmbiguousPolicy::Priority;
+  AmbiguousPolicy ambiguous = AmbiguousPolicy::Unasked;
   YMergePolicy yMerge = YMergePolicy::Majority;
 };
 
