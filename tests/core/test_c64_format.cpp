@@ -101,10 +101,17 @@ TEST(C64Format, ValuesMeanBhumansEnumAndTheFlagIsRobotBlue) {
   putRecord(b, 1, 0x80 | 0x01);  // orange with the flag alone: {orange, robotBlue}
   putRecord(b, 1, 0x80);         // the flag alone: {robotBlue}
   putRecord(b, 1, 7);            // red
-  putRecord(b, kTableCells - 5, 0);
+  putRecord(b, 49, 0x80);        // 49 more flags alone
+  putRecord(b, kTableCells - 54, 0);
   putEnd(b);
-  auto doc = decodeC64(b, "t.c64");
+  ConversionReport report;
+  auto doc = decodeC64(b, "t.c64", nullptr, {}, &report);
   ASSERT_TRUE(doc.ok()) << doc.error().message;
+  // Issue 30: the flag alone becomes robotBlue (and so robotBlue on a round trip),
+  // which the load says, counting the cells.
+  ASSERT_EQ(report.warnings.size(), 1u);
+  EXPECT_NE(report.warnings[0].find("t.c64: 50 cells hold a bare 0x80"), std::string::npos)
+      << report.warnings[0];
   auto names = [&](std::uint32_t i) { return classNamesOf(doc->table.cell(i), doc->classes); };
   using Set = std::set<std::string>;
   EXPECT_EQ(names(0), (Set{"orange", "white"}));

@@ -67,7 +67,7 @@ Result<TableDocument> decodeC64(const Bytes& bytes, const std::string& path,
   detail::ByteReader r(bytes.data(), bytes.size());
   std::vector<ClassBits> cells;
   cells.reserve(kTableCells);
-  std::size_t emptyRuns = 0, clipped = 0;
+  std::size_t emptyRuns = 0, clipped = 0, bareFlag = 0;
   // B-Human's loader stops once the runs cover the table: what follows (normally the
   // end marker) it never reads.
   while (cells.size() < static_cast<std::size_t>(kTableCells)) {
@@ -94,6 +94,7 @@ Result<TableDocument> decodeC64(const Bytes& bytes, const std::string& path,
       continue;
     }
     std::size_t take = length;
+    const bool bare = value == kAmbiguousFlag;
     if (length > kTableCells - cells.size()) {
       if (!asTheRobot)
         return fileError(path, "run of " + std::to_string(length) + " cells at byte " +
@@ -103,7 +104,12 @@ Result<TableDocument> decodeC64(const Bytes& bytes, const std::string& path,
       clipped = length - take;
     }
     cells.insert(cells.end(), take, *bits);
+    if (bare) bareFlag += take;
   }
+  if (bareFlag > 0)
+    out.warnings.push_back(path + ": " + plural(bareFlag, "cell holds", "cells hold") +
+                           " a bare 0x80 (the ambiguous flag with no class), read as robotBlue, "
+                           "whose bit the flag is; written back, they are robotBlue (value 8)");
   if (emptyRuns > 0)
     out.warnings.push_back(path + ": " + plural(emptyRuns, "run of no cells was", "runs of no cells were") +
                            " skipped, as B-Human's loader skips them");
