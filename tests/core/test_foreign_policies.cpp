@@ -160,10 +160,33 @@ TEST(ForeignFormats, SslVisionLutsTheirLoaderTakesLoadWithAWarning) {
               std::string::npos)
         << grid->warnings[0];
   }
-  Bytes odd(1000, 0);
-  auto refused = sslVisionFormat().decode(xmlOf(odd), "t.xml", sslVisionFormat().spec);
+  // Issue 30: its base64 decoding fills what fits in its buffer, so a LUT of any size
+  // loads there: one byte short, one byte over, and so here, saying so.
+  Bytes full(131072, 0);
+  for (std::size_t i = 0; i < 65536; ++i) full[i] = std::uint8_t(1 + i % 5);
+  const struct {
+    std::size_t size;
+    const char* warning;
+  } sizes[] = {{65535, "holds 65535 bytes, 1 short of its 65536 cells; the last cell read as empty"},
+               {131073, "holds 131073 bytes, 1 byte beyond SSL-Vision's 131072; ignored"},
+               {65520, "holds 65520 bytes, 16 short of its 65536 cells; the last 16 cells"},
+               {70000, "fewer than SSL-Vision's 131072 but all its cells"}};
+  for (const auto& c : sizes) {
+    Bytes buffer = full;
+    buffer.resize(c.size, 9);
+    auto grid = sslVisionFormat().decode(xmlOf(buffer), "t.xml", sslVisionFormat().spec);
+    ASSERT_TRUE(grid.ok()) << c.size << ": " << grid.error().message;
+    for (std::size_t i = 0; i < 65536; ++i)
+      ASSERT_EQ(grid->cells[i], i < c.size ? full[i] : 0) << c.size << " bytes, cell " << i;
+    ASSERT_GE(grid->warnings.size(), 1u) << c.size;
+    EXPECT_NE(grid->warnings[0].find(c.warning), std::string::npos) << grid->warnings[0];
+  }
+  // Far short of its cells is damage: refused.
+  auto refused = sslVisionFormat().decode(xmlOf(Bytes(65519, 0)), "t.xml", sslVisionFormat().spec);
   ASSERT_FALSE(refused.ok());
-  EXPECT_NE(refused.error().message.find("holds 1000 bytes"), std::string::npos);
+  EXPECT_NE(refused.error().message.find("the LUT holds 65519 bytes, far fewer than its 65536 cells"),
+            std::string::npos)
+      << refused.error().message;
 }
 
 TEST(ForeignFormats, ClassesMapByNameByClassMapOrAreDropped) {

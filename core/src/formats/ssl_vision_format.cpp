@@ -1,6 +1,8 @@
 // SSL-Vision's YUV LUT (spec section 2): an XML file whose one `Var` (name "LUT Data",
 // type "blob") holds base64 of 131,072 bytes, of which the first 65,536 are the cells
 // of a 16x64x64 grid (Y in 4 bits, Y slowest) and the rest are zero.
+#include <algorithm>
+
 #include <pugixml.hpp>
 
 #include "ctab/formats/foreign_formats.h"
@@ -12,6 +14,7 @@ namespace {
 
 constexpr std::size_t kBufferBytes = 131072;  // twice the cells: SSL-Vision's allocation
 constexpr std::size_t kLineLength = 72;
+constexpr std::size_t kShortSlack = 16;  // bytes a LUT may lack and still be read
 
 Result<ForeignGrid> decodeSslXml(const Bytes& bytes, const std::string& path,
                                  const ForeignSpec& spec) {
@@ -32,19 +35,39 @@ Result<ForeignGrid> decodeSslXml(const Bytes& bytes, const std::string& path,
   std::string problem;
   const auto data = detail::decodeBase64(lut.text().get(), problem);
   if (!data) return fileError(path, "broken base64 in the LUT: " + problem);
-  // SSL-Vision's own loader takes the cells it needs and ignores the rest: a LUT of
-  // just the 65,536 cells, or one whose unused half holds junk, loads there, and so it
-  // does here, with a warning that says what was mended.
+  // SSL-Vision's own loader decodes into its 131,072-byte buffer, filling what fits, and
+  // reads the first 65,536 as the cells: a LUT of any size loads there (a short one with
+  // its last cells as the buffer held them, empty), and so it does here, a few bytes
+  // short at most, with a warning that says what was mended.
   const auto cells = static_cast<std::size_t>(spec.cellCount());
-  if (data->size() != kBufferBytes && data->size() != cells)
+  // Far short of its cells is damage, not a LUT a few bytes off: refused.
+  if (data->size() + kShortSlack < cells)
     return fileError(path, "the LUT holds " + std::to_string(data->size()) +
-                               " bytes; SSL-Vision's has 131072 (or its 65536 cells alone)");
-  ForeignGrid grid{Bytes(data->begin(), data->begin() + static_cast<std::ptrdiff_t>(cells))};
-  if (data->size() == cells)
+                               " bytes, far fewer than its 65536 cells (SSL-Vision would read "
+                               "the rest as empty)");
+  ForeignGrid grid{Bytes(cells, 0)};
+  std::copy_n(data->begin(), std::min(cells, data->size()), grid.cells.begin());
+  if (data->size() < cells) {
+    const std::size_t missing = cells - data->size();
+    grid.warnings.push_back(path + ": the LUT holds " + std::to_string(data->size()) +
+                            " bytes, " + std::to_string(missing) + " short of its 65536 cells; " +
+                            (missing == 1 ? "the last cell" : "the last " + std::to_string(missing) + " cells") +
+                            " read as empty, as SSL-Vision fills what fits");
+  } else if (data->size() == cells) {
     grid.warnings.push_back(path + ": the LUT holds its 65536 cells without SSL-Vision's unused "
                                    "second half; read as SSL-Vision reads it");
+  } else if (data->size() > kBufferBytes) {
+    const std::size_t extra = data->size() - kBufferBytes;
+    grid.warnings.push_back(path + ": the LUT holds " + std::to_string(data->size()) + " bytes, " +
+                            std::to_string(extra) + (extra == 1 ? " byte" : " bytes") +
+                            " beyond SSL-Vision's 131072; ignored, as SSL-Vision fills what fits");
+  } else if (data->size() < kBufferBytes) {
+    grid.warnings.push_back(path + ": the LUT holds " + std::to_string(data->size()) +
+                            " bytes, fewer than SSL-Vision's 131072 but all its cells; read as "
+                            "SSL-Vision reads it");
+  }
   std::size_t junk = 0;
-  for (std::size_t i = cells; i < data->size(); ++i) junk += (*data)[i] != 0;
+  for (std::size_t i = cells; i < std::min(data->size(), kBufferBytes); ++i) junk += (*data)[i] != 0;
   if (junk > 0)
     grid.warnings.push_back(path + ": " + std::to_string(junk) +
                             (junk == 1 ? " byte of the LUT's unused second half is"
