@@ -57,7 +57,8 @@ gtest_discover_tests(ctab_core_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(ctab_cli_tests cli/test_cli.cpp cli/test_cli_segment.cpp cli/test_cli_quality.cpp
   cli/test_cli_conversion_reports.cpp cli/test_cli_autocal.cpp
-  cli/test_cli_compensation.cpp cli/test_cli_video.cpp cli/test_cli_convert_options.cpp)
+  cli/test_cli_compensation.cpp cli/test_cli_video.cpp cli/test_cli_convert_options.cpp
+  cli/test_cli_diff.cpp)
 target_include_directories(ctab_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ctab_cli_tests PRIVATE ctab_core ctab_opencv GTest::gtest_main
                       nlohmann_json::nlohmann_json)

@@ -16,13 +16,47 @@ constexpr int kExitDiffer = 1;
 struct DiffOptions {
   std::string a, b;
   bool json = false;
+  bool byBit = false;
 };
+
+// Tables of different class sets (or the same classes in another order): compared by
+// name, the classes only one has listed.
+int runNamedDiff(const DiffOptions& options, const TableDocument& a, const TableDocument& b) {
+  const NamedComparison comparison = compareTablesByName(a, b);
+  if (options.json) {
+    nlohmann::ordered_json classes = nlohmann::ordered_json::array(),
+                           onlyA = nlohmann::ordered_json::array(),
+                           onlyB = nlohmann::ordered_json::array();
+    for (const NamedComparison::Class& c : comparison.classes) {
+      classes.push_back({{"class", c.name},
+                         {"gained", c.gained},
+                         {"lost", c.lost},
+                         {"in_a", c.inA},
+                         {"in_b", c.inB}});
+      if (!c.inB) onlyA.push_back(c.name);
+      if (!c.inA) onlyB.push_back(c.name);
+    }
+    nlohmann::ordered_json out = {{"a", options.a},
+                                  {"b", options.b},
+                                  {"compared", "by name"},
+                                  {"changed_cells", comparison.changedCells},
+                                  {"same_classes", comparison.sameNames()},
+                                  {"only_in_a", onlyA},
+                                  {"only_in_b", onlyB},
+                                  {"classes", classes}};
+    std::printf("%s\n", out.dump(2).c_str());
+  } else {
+    std::printf("%s", describeNamedComparison(comparison).c_str());
+  }
+  return comparison.changedCells == 0 && comparison.sameNames() ? kExitOk : kExitDiffer;
+}
 
 int runDiff(const DiffOptions& options) {
   auto a = readTable(options.a);
   if (!a) return fail(a.error().message);
   auto b = readTable(options.b);
   if (!b) return fail(b.error().message);
+  if (!options.byBit && a->classes != b->classes) return runNamedDiff(options, a.value(), b.value());
   const TableComparison comparison = compareTables(a->table, b->table);
   const ChangeList& changes = comparison.changes;
   const auto& gained = comparison.gained;
@@ -36,6 +70,7 @@ int runDiff(const DiffOptions& options) {
                          {"lost", lost[std::size_t(k)]}});
     nlohmann::ordered_json out = {{"a", options.a},
                                   {"b", options.b},
+                                  {"compared", "by bit"},
                                   {"changed_cells", changes.size()},
                                   {"same_classes", a->classes == b->classes},
                                   {"classes", classes}};
@@ -58,10 +93,15 @@ int runDiff(const DiffOptions& options) {
 Command addDiffCommand(CLI::App& app) {
   auto options = std::make_shared<DiffOptions>();
   CLI::App* sub = app.add_subcommand(
-      "diff", "Compare two tables cell by cell: exit 0 when equal, 1 when they differ.");
+      "diff",
+      "Compare two tables cell by cell: exit 0 when equal, 1 when they differ. Tables of "
+      "different classes (or the same in another order) are compared by class name, the "
+      "classes only one has listed.");
   sub->add_option("A", options->a, "First table")->required();
   sub->add_option("B", options->b, "Second table")->required();
   sub->add_flag("--json", options->json, "Print JSON instead of text");
+  sub->add_flag("--by-bit", options->byBit,
+                "Compare bit positions, not class names, under the larger table's names");
   return {sub, [options]() { return runDiff(*options); }};
 }
 
