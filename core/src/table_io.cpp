@@ -194,26 +194,45 @@ Status classesNameEveryBit(const TableDocument& doc, const std::string& path) {
 }
 
 // A .raw holds bits, not names: say which were assumed, and when the bits look like
-// an UPennalizers table's (its 0x08 is the field, which the defaults call red; it has
-// no 0x40 and 0x80), say how to read it as one.
+// an UPennalizers table's, say how to read it as one. Their layouts are the same; what
+// tells them apart is where the cells of a bit lie in colour space. UPenn's 0x08 is
+// the field (green: Cb and Cr low) where the defaults' 0x08 is red (Cr high), and its
+// 0x10 is white (neutral chroma) where the defaults' is blue (Cb high); UPenn uses no
+// 0x40 or 0x80. (Which class has the most cells does not tell: in 16 of UPennalizers'
+// 20 tables white outnumbers the field.)
+bool looksLikeUpenn(const ColorTable& table) {
+  std::array<double, kMaxClasses> cbSum{}, crSum{};
+  std::array<std::uint32_t, kMaxClasses> cells{};
+  ClassBits used = 0;
+  for (std::uint32_t i = 0; i < std::uint32_t(kTableCells); ++i) {
+    const ClassBits v = table.cell(i);
+    if (!v) continue;
+    used = static_cast<ClassBits>(used | v);
+    const CellCoord c = cellCoord(i);
+    for (int b = 0; b < kMaxClasses; ++b)
+      if (v >> b & 1) ++cells[std::size_t(b)], cbSum[std::size_t(b)] += c.cb, crSum[std::size_t(b)] += c.cr;
+  }
+  if (!used || (used & 0xC0) || (!cells[3] && !cells[4])) return false;
+  const auto mean = [&](const std::array<double, kMaxClasses>& sum, int b) {
+    return sum[std::size_t(b)] / cells[std::size_t(b)];
+  };
+  // Chroma cells run 0-63, 32 the neutral 128.
+  const bool fieldAt3 = !cells[3] || (mean(cbSum, 3) < 32 && mean(crSum, 3) < 28);
+  const bool whiteAt4 = !cells[4] || mean(cbSum, 4) < 40;
+  return fieldAt3 && whiteAt4;
+}
+
 void noteAssumedRawNames(const TableDocument& doc, const std::string& path,
                          ConversionReport& report) {
   std::string names;
   for (const BaseClass& c : doc.classes.all()) names += (names.empty() ? "" : ", ") + c.name;
   report.warnings.push_back(path + ": a .raw table names no classes; read with the default ones, "
                             "bit 0 first: " + names + " (give the right ones with --classes)");
-  std::array<std::uint32_t, kMaxClasses> cells{};
-  ClassBits used = 0;
-  for (std::uint32_t i = 0; i < std::uint32_t(kTableCells); ++i) {
-    const ClassBits v = doc.table.cell(i);
-    used = static_cast<ClassBits>(used | v);
-    if (v && !(v & (v - 1))) ++cells[std::size_t(__builtin_ctz(v))];
-  }
-  const auto most = std::max_element(cells.begin(), cells.end()) - cells.begin();
-  if (used && !(used & 0xC0) && most == 3)
+  if (looksLikeUpenn(doc.table))
     report.warnings.push_back(
-        path + ": its bits look like an UPennalizers table's (0x08, the most used, is UPenn's "
-               "field; the defaults call it red): read it with --format upenn if it is one");
+        path + ": its bits look like an UPennalizers table's (0x08's cells are green, UPenn's "
+               "field, where the defaults have red; 0x10's are not blue; no 0x40 or 0x80): read "
+               "it with --format upenn if it is one");
 }
 
 Result<TableDocument> decodeByFormat(const FileFormat& format, const std::string& path,

@@ -1,6 +1,7 @@
 // What ctab says while it reads and converts tables (issue 20): load warnings from
 // every reading command, once; the names a .raw is given; one line per class that
 // crosses a format boundary; messages that name the real cause.
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <sstream>
 
@@ -17,7 +18,8 @@ using test::ScratchDir;
 
 std::size_t occurrences(const std::string& text, const std::string& what) {
   std::size_t n = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
+    ++n;
   return n;
 }
 
@@ -61,30 +63,60 @@ TEST(CliReports, EveryCommandThatReadsATablePrintsItsLoadWarningsOnce) {
 
 TEST(CliReports, ARawTableSaysWhichNamesItWasGivenAndSpotsUpennBits) {
   ScratchDir dir;
-  // UPennalizers' bits: 0x08 the field (the most cells), 0x01 the ball, 0x10 white.
-  Bytes upenn(kTableCells, 0);
-  for (std::size_t i = 0; i < 5000; ++i) upenn[i] = 0x08;
-  for (std::size_t i = 5000; i < 6000; ++i) upenn[i] = 0x01;
-  for (std::size_t i = 6000; i < 6500; ++i) upenn[i] = 0x10;
-  test::writeBytes(dir.file("lut.raw"), upenn);
-  const CliRun r = test::runCtab(dir, {"convert", dir.file("lut.raw"), dir.file("out.ctab")});
-  ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_NE(r.err.find("a .raw table names no classes; read with the default ones, bit 0 first: "
-                       "orange, yellow, skyblue, red"),
-            std::string::npos)
-      << r.err;
-  EXPECT_NE(r.err.find("look like an UPennalizers table's"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("--format upenn"), std::string::npos);
+  // A real-shaped UPennalizers table: the default table as our UPenn writer makes it
+  // (0x08 the field, 0x10 white, 0x01 the ball).
+  ASSERT_EQ(test::runCtab(dir, {"convert", "--format", "upenn", source("resources/default.ctab"),
+                                dir.file("upenn.raw")})
+                .exitCode,
+            0);
+  const Bytes upenn = readFileBytes(dir.file("upenn.raw")).value();
+  const auto count = [](const Bytes& b, std::uint8_t bit) {
+    return std::count_if(b.begin(), b.end(), [&](std::uint8_t v) { return v & bit; });
+  };
+  // Issue 30: the hint held only where the field had the most cells; in 16 of
+  // UPennalizers' 20 tables white has more. Both kinds, and the field alone.
+  Bytes moreWhite = upenn, moreField = upenn, fieldOnly = upenn;
+  std::size_t kept = 0;
+  for (auto& v : moreWhite)
+    if (v == 0x08 && kept++ % 8 != 0) v = 0;
+  for (auto& v : moreField)
+    if (v == 0x10 && kept++ % 8 != 0) v = 0;
+  for (auto& v : fieldOnly)
+    if (v != 0x08) v = 0;
+  ASSERT_GT(count(moreWhite, 0x10), count(moreWhite, 0x08));
+  ASSERT_GT(count(moreField, 0x08), count(moreField, 0x10));
+  for (const auto& [name, bytes] : {std::pair<const char*, const Bytes&>{"white.raw", moreWhite},
+                                    {"field.raw", moreField},
+                                    {"fieldonly.raw", fieldOnly}}) {
+    test::writeBytes(dir.file(name), bytes);
+    const CliRun r = test::runCtab(dir, {"convert", dir.file(name), dir.file("out.ctab")});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("a .raw table names no classes; read with the default ones, bit 0 "
+                         "first: orange, yellow, skyblue, red"),
+              std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("look like an UPennalizers table's"), std::string::npos) << name << r.err;
+    EXPECT_NE(r.err.find("--format upenn"), std::string::npos);
+  }
   // Named, nothing is assumed.
-  const CliRun named = test::runCtab(dir, {"convert", dir.file("lut.raw"), dir.file("named.ctab"),
-                                           "--classes", "a,b,c,field,e"});
+  const CliRun named = test::runCtab(dir, {"convert", dir.file("white.raw"), dir.file("named.ctab"),
+                                           "--classes", "a,b,c,field,e,pink"});
   ASSERT_EQ(named.exitCode, 0) << named.err;
   EXPECT_EQ(named.err.find("names no classes"), std::string::npos) << named.err;
-  // Our own table's bits (white in use) are not taken for UPenn's.
-  ASSERT_EQ(test::runCtab(dir, {"convert", source("resources/default.ctab"), dir.file("ours.raw")}).exitCode, 0);
-  const CliRun ours = test::runCtab(dir, {"info", dir.file("ours.raw")});
-  EXPECT_NE(ours.err.find("names no classes"), std::string::npos);
-  EXPECT_EQ(ours.err.find("UPennalizers"), std::string::npos) << ours.err;
+  // Our own tables' bits are not taken for UPenn's: the default table, and one without
+  // white (bit 6), where only 0x08's red and 0x10's blue could tell.
+  ASSERT_EQ(test::runCtab(dir, {"convert", source("resources/default.ctab"), dir.file("ours.raw")})
+                .exitCode,
+            0);
+  Bytes noWhite = readFileBytes(dir.file("ours.raw")).value();
+  for (auto& v : noWhite)
+    v = std::uint8_t(v & 0x3F);
+  test::writeBytes(dir.file("nowhite.raw"), noWhite);
+  for (const char* name : {"ours.raw", "nowhite.raw"}) {
+    const CliRun ours = test::runCtab(dir, {"info", dir.file(name)});
+    EXPECT_NE(ours.err.find("names no classes"), std::string::npos);
+    EXPECT_EQ(ours.err.find("UPennalizers"), std::string::npos) << name << ours.err;
+  }
 }
 
 TEST(CliReports, EveryClassThatCrossesAFormatIsOneLine) {
@@ -102,7 +134,8 @@ TEST(CliReports, EveryClassThatCrossesAFormatIsOneLine) {
   const CliRun naoth = test::runCtab(
       dir, {"convert", dir.file("goal.c64"), dir.file("naoth.c64"), "--out-format", "naoth"});
   ASSERT_EQ(naoth.exitCode, 0) << naoth.err;
-  EXPECT_NE(naoth.err.find("ctab: class blue -> NaoTH colortable.c64's blue (6)"), std::string::npos)
+  EXPECT_NE(naoth.err.find("ctab: class blue -> NaoTH colortable.c64's blue (6)"),
+            std::string::npos)
       << naoth.err;
 }
 
@@ -120,9 +153,9 @@ TEST(CliReports, MessagesNameTheRealCause) {
   // A class map line that takes the format's own class for another of ours.
   test::writeBytes(dir.file("map.txt"), Bytes{'b', 'l', 'u', 'e', ' ', '=', ' ', 'r', 'o', 'b', 'o',
                                               't', 'B', 'l', 'u', 'e', '\n'});
-  const CliRun map = test::runCtab(dir, {"convert", source("resources/default.ctab"),
-                                         dir.file("t.nnmc"), "--class-map", dir.file("map.txt"),
-                                         "--drop", "skyblue"});
+  const CliRun map =
+      test::runCtab(dir, {"convert", source("resources/default.ctab"), dir.file("t.nnmc"),
+                          "--class-map", dir.file("map.txt"), "--drop", "skyblue"});
   EXPECT_EQ(map.exitCode, 2);
   EXPECT_NE(map.err.find("the class map's line 'blue = robotBlue' gives rUNSWift .nnmc's blue to "
                          "robotBlue"),
@@ -131,7 +164,8 @@ TEST(CliReports, MessagesNameTheRealCause) {
   // An unknown subcommand, named with the ones there are.
   const CliRun unknown = test::runCtab(dir, {"autocalibrate", "--samples", "x.json"});
   EXPECT_EQ(unknown.exitCode, 2);
-  EXPECT_NE(unknown.err.find("unknown subcommand 'autocalibrate'"), std::string::npos) << unknown.err;
+  EXPECT_NE(unknown.err.find("unknown subcommand 'autocalibrate'"), std::string::npos)
+      << unknown.err;
   EXPECT_NE(unknown.err.find("info, convert, segment"), std::string::npos) << unknown.err;
 }
 
