@@ -55,14 +55,17 @@ inline void warn(const std::string& message) {
 /// Every command reads its tables through these: what the load found and mended (a
 /// .c64's end marker, the names a .raw was given, ...) is printed on stderr, once.
 /// The report, when given, keeps the load's counts for the command's own line.
+/// `warnings`, when given, receives them too (ctab info --json lists them).
 inline Result<TableSet> readTableSet(const std::string& path, LoadOptions options,
-                                     ConversionReport* report = nullptr) {
+                                     ConversionReport* report = nullptr,
+                                     std::vector<std::string>* warnings = nullptr) {
   ConversionReport own;
   ConversionReport& r = report ? *report : own;
   options.report = &r;
   auto set = loadTableSet(path, options);
   if (set)
     for (const std::string& w : r.warnings) warn(w);
+  if (set && warnings) *warnings = r.warnings;
   r.warnings.clear();
   return set;
 }

@@ -175,6 +175,7 @@ int runConvert(const ConvertOptions& options) {
   for (const std::string& warning : saved.value())
     warn(warning);
   for (const auto& d : saveReport.decided) report.count(d.policy, d.cells, d.ties);
+  report.merged.insert(report.merged.end(), saveReport.merged.begin(), saveReport.merged.end());
   // Every class that crossed a format boundary, one line each: a silent red -> pink
   // (or B-Human's goal blue as NaoTH's robot blue) is a wrong table on the robot.
   for (const ConversionReport* r : {&report, &saveReport})
@@ -182,9 +183,16 @@ int runConvert(const ConvertOptions& options) {
   const bool foreign = resolveFormat(options.output, outFormat)->kind == TableFormat::Foreign ||
                        doc->metadata.count("imported-from");
   if (foreign || !report.decided.empty()) {
-    const std::string line = report.policyLine();
-    std::printf("%s -> %s: %s\n", options.input.c_str(), options.output.c_str(),
-                line.empty() ? "exact, no policy decided any cell" : line.c_str());
+    // Classes merged into one of the format's are a loss no policy counts: said too.
+    std::string line = report.policyLine();
+    std::string merged;
+    for (const std::string& m : report.merged) merged += (merged.empty() ? "" : "; ") + m;
+    if (line.empty())
+      line = merged.empty() ? "exact, no policy decided any cell"
+                            : "no policy decided any cell, but classes merged: " + merged;
+    else if (!merged.empty())
+      line += ", classes merged: " + merged;
+    std::printf("%s -> %s: %s\n", options.input.c_str(), options.output.c_str(), line.c_str());
   }
   return kExitOk;
 }

@@ -20,7 +20,8 @@ struct InfoOptions {
 };
 
 nlohmann::json toJson(const std::string& path, const FileFormat& format, const TableSet& set,
-                      const TableDocument& doc, const TableStats& stats) {
+                      const TableDocument& doc, const TableStats& stats,
+                      const std::vector<std::string>& warnings) {
   nlohmann::json classes = nlohmann::json::array();
   for (int c = 0; c < doc.classes.size(); ++c)
     classes.push_back({{"bit", c},
@@ -38,7 +39,7 @@ nlohmann::json toJson(const std::string& path, const FileFormat& format, const T
                       {"metadata", t.metadata}});
   return {{"file", path},           {"format", format.title()}, {"tables", tables},
           {"classes", classes},     {"none", stats.none},       {"ambiguous", stats.ambiguous},
-          {"ambiguous_sets", sets}, {"metadata", doc.metadata}};
+          {"ambiguous_sets", sets}, {"metadata", doc.metadata}, {"warnings", warnings}};
 }
 
 void printText(const std::string& path, const FileFormat& format, const TableSet& set,
@@ -96,7 +97,8 @@ Command addInfoCommand(CLI::App& app) {
             FileFormat format;
             load->format = options->format;
             load->formatRead = &format;
-            auto set = readTableSet(options->file, load.value());
+            std::vector<std::string> warnings;
+            auto set = readTableSet(options->file, load.value(), nullptr, &warnings);
             if (!set) return fail(set.error().message);
             auto doc = tableNamed(set.value(), options->table, options->file);
             if (!doc) return fail(doc.error().message);
@@ -104,7 +106,9 @@ Command addInfoCommand(CLI::App& app) {
             if (options->json)
               std::printf(
                   "%s\n",
-                  toJson(options->file, format, set.value(), doc.value(), stats).dump(2).c_str());
+                  toJson(options->file, format, set.value(), doc.value(), stats, warnings)
+                      .dump(2)
+                      .c_str());
             else
               printText(options->file, format, set.value(), options->table, doc.value(), stats);
             return kExitOk;

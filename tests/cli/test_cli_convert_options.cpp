@@ -4,9 +4,11 @@
 // .c64 neither format explains is refused in one line naming both readings.
 #include <filesystem>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <random>
 
 #include "ctab/file_io.h"
+#include "ctab/table_io.h"
 
 #include "cli_runner.h"
 
@@ -95,6 +97,39 @@ TEST(CliConvertOptions, AmbiguousPriorityOnAC64ResolvesByTheTablesOrder) {
                           "orange,yellow,red,blue,green,white", kDefault, dir.file("l.c64")});
   ASSERT_EQ(listed.exitCode, 0) << listed.err;
   EXPECT_EQ(readFileBytes(dir.file("p.c64")).value(), readFileBytes(dir.file("l.c64")).value());
+}
+
+TEST(CliConvertOptions, MergedClassesAreNotCalledExactAndInfoJsonListsLoadWarnings) {
+  ScratchDir dir;
+  // Skyblue and blue both become Villa's BLUE: no policy decided a cell, but it is not
+  // exact either.
+  TableDocument doc;
+  (void)doc.table.setCell(10, ClassBits(1u << *doc.classes.indexOf("skyblue")));
+  (void)doc.table.setCell(11, ClassBits(1u << *doc.classes.indexOf("blue")));
+  ASSERT_TRUE(saveTable(dir.file("two.ctab"), doc).ok());
+  const CliRun r = test::runCtab(dir, {"convert", dir.file("two.ctab"), dir.file("two.col")});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.out.find("exact"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("no policy decided any cell, but classes merged: skyblue, blue -> "),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.err.find("skyblue, blue both become"), std::string::npos) << r.err;
+  // A load warning is in info's JSON as well as on stderr.
+  ASSERT_EQ(test::runCtab(
+                dir, {"convert", "--format", "naoth", "--drop", "skyblue",
+                      std::string(CTAB_SOURCE_DIR) + "/resources/default.ctab", dir.file("n.c64")})
+                .exitCode,
+            0);
+  Bytes cut = readFileBytes(dir.file("n.c64")).value();
+  cut.pop_back();
+  test::writeBytes(dir.file("cut.c64"), cut);
+  const CliRun info = test::runCtab(dir, {"info", "--json", dir.file("cut.c64")});
+  ASSERT_EQ(info.exitCode, 0) << info.err;
+  const auto j = nlohmann::json::parse(info.out);
+  ASSERT_EQ(j["warnings"].size(), 1u) << info.out;
+  EXPECT_NE(j["warnings"][0].get<std::string>().find("1 byte short of NaoTH's 262144"),
+            std::string::npos);
+  EXPECT_NE(info.err.find("1 byte short of NaoTH's 262144"), std::string::npos);
 }
 
 TEST(CliConvertOptions, AC64NeitherFormatExplainsIsRefusedNamingBoth) {

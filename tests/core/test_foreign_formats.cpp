@@ -60,9 +60,15 @@ TEST(ForeignFormats, SslVisionLutMatchesTheWorkedExampleLineAndColumn) {
   EXPECT_TRUE(report.decided.empty()) << report.policyLine();
   std::string text(xml.begin(), xml.end());
   ASSERT_EQ(text.rfind("\xEF\xBB\xBF<?xml version=\"1.0\" encoding=\"utf-8\"?>\n", 0), 0u);
-  const std::string open = "<Var name=\"LUT Data\" type=\"blob\">";
+  // SSL-Vision's writer (its XML library's formatted output), byte for byte: the text
+  // on a line of its own two tabs in, the closing tag on the next one tab in (issue 30:
+  // five whitespace bytes differed).
+  const std::string open = "<VarXML>\n\t<Var name=\"LUT Data\" type=\"blob\">\n\t\t";
+  const std::string close = "\n\t</Var>\n</VarXML>\n";
+  ASSERT_NE(text.find(open), std::string::npos);
+  ASSERT_EQ(text.size() - text.rfind(close), close.size());
   const auto begin = text.find(open) + open.size();
-  const auto end = text.find("</Var>");
+  const auto end = text.rfind(close);
   std::vector<std::string> lines;
   std::string body = text.substr(begin, end - begin), line;
   for (char c : body) {

@@ -200,7 +200,7 @@ TEST(ForeignFormats, ClassesMapByNameByClassMapOrAreDropped) {
   auto grid = exportForeign(villaFormat().spec, doc, {}, "t.col", report);
   ASSERT_TRUE(grid.ok()) << grid.error().message;
   ASSERT_EQ(report.warnings.size(), 1u);
-  EXPECT_NE(report.warnings[0].find("skyblue, blue all become"), std::string::npos);
+  EXPECT_NE(report.warnings[0].find("skyblue, blue both become"), std::string::npos);
 
   // A class with no counterpart is refused by name, unless mapped or dropped.
   TableDocument black{ClassSet::fromNames({"orange", "black"}).value(), ColorTable(), {}};
@@ -213,6 +213,17 @@ TEST(ForeignFormats, ClassesMapByNameByClassMapOrAreDropped) {
   ExportOptions dropped;
   dropped.mapping.drop = {"black"};
   EXPECT_TRUE(exportForeign(villaFormat().spec, black, dropped, "t.col", r).ok());
+  // Issue 30: two such classes, and the fix offered for both.
+  TableDocument two{ClassSet::fromNames({"orange", "black", "purple"}).value(), ColorTable(), {}};
+  (void)two.table.setCell(5, 2);
+  (void)two.table.setCell(6, 4);
+  auto both = exportForeign(villaFormat().spec, two, {}, "t.col", r);
+  ASSERT_FALSE(both.ok());
+  EXPECT_NE(both.error().message.find("classes black, purple have no counterpart"), std::string::npos)
+      << both.error().message;
+  EXPECT_NE(both.error().message.find("leave them out with --drop black --drop purple"),
+            std::string::npos)
+      << both.error().message;
   auto map =
       parseClassMap("# Villa's robot white is our black here\nROBOT_WHITE = black\n", "m.txt");
   ASSERT_TRUE(map.ok()) << map.error().message;

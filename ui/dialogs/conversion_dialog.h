@@ -29,7 +29,8 @@ class ClassMapForm;
 struct ConversionPolicies {
   ctab::MergePolicy merge = ctab::MergePolicy::Union;
   ctab::YMergePolicy yMerge = ctab::YMergePolicy::Majority;
-  ctab::AmbiguousPolicy ambiguous = ctab::AmbiguousPolicy::Priority;
+  /// Unasked until the dialog's box is chosen: a .c64 then keeps its sets, warned.
+  ctab::AmbiguousPolicy ambiguous = ctab::AmbiguousPolicy::Unasked;
   /// Our class names, highest priority first (empty: the table's order).
   std::vector<std::string> priority;
   /// Export: each of our classes as one of the format's, or dropped.

@@ -32,6 +32,15 @@ Result<std::vector<int>> priorityRanks(const ClassSet& classes,
   return rank;
 }
 
+namespace {
+// "--drop a --drop b": the flags that leave the classes out, one per class.
+std::string dropFlags(const std::vector<std::string>& names) {
+  std::string flags;
+  for (const std::string& name : names) flags += (flags.empty() ? "--drop " : " --drop ") + name;
+  return flags;
+}
+}  // namespace
+
 int foreignClassFor(const ForeignSpec& spec, const ForeignClassMap& mapping,
                     const std::string& ours) {
   if (listed(mapping.drop, ours)) return -2;
@@ -81,8 +90,11 @@ Result<ForeignGrid> exportForeign(const ForeignSpec& spec, const TableDocument& 
             }
     return fileError(path, (unmapped.size() == 1 ? "class " : "classes ") + joined(unmapped) +
                                (unmapped.size() == 1 ? " has" : " have") + " no counterpart in " +
-                               spec.title + taken + ": map with --class-map (theirs = " +
-                               unmapped.front() + ") or leave out with --drop " + unmapped.front());
+                               spec.title + taken + ": map " +
+                               (unmapped.size() == 1 ? "it" : "each") +
+                               " with --class-map (a line 'theirs = " + unmapped.front() +
+                               "' per class) or leave " + (unmapped.size() == 1 ? "it" : "them") +
+                               " out with " + dropFlags(unmapped));
   }
   for (int b = 0; b < doc.classes.size(); ++b) {
     if (!(used & (1u << b))) continue;
@@ -96,9 +108,10 @@ Result<ForeignGrid> exportForeign(const ForeignSpec& spec, const TableDocument& 
     for (int b = 0; b < doc.classes.size(); ++b)
       if (target[static_cast<std::size_t>(b)] == static_cast<int>(i) && (used & (1u << b)))
         into.push_back(doc.classes.at(b).name);
+    if (into.size() > 1) report.merged.push_back(joined(into) + " -> " + spec.title + "'s " + spec.classes[i].name);
     if (into.size() > 1)
-      report.warnings.push_back(path + ": " + joined(into) + " all become " + spec.title + "'s " +
-                                spec.classes[i].name);
+      report.warnings.push_back(path + ": " + joined(into) + (into.size() == 2 ? " both" : " all") +
+                                " become " + spec.title + "'s " + spec.classes[i].name);
   }
   auto ranks = priorityRanks(doc.classes, options.priority);
   if (!ranks) return ranks.error();

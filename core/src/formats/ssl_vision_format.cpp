@@ -76,15 +76,17 @@ Result<ForeignGrid> decodeSslXml(const Bytes& bytes, const std::string& path,
   return grid;
 }
 
-// The layout SSL-Vision's own writer produces: BOM, declaration, VarXML with one Var,
-// base64 broken after every 72 characters.
+// The layout SSL-Vision's own writer produces, byte for byte: BOM, declaration, VarXML
+// with one Var, base64 broken after every 72 characters. Its XML library's formatted
+// output puts an element's text on a line of its own, one tab deeper than the element,
+// and the closing tag on the next.
 Result<Bytes> encodeSslXml(const ForeignGrid& grid, const std::string&, const ForeignSpec&) {
   std::vector<std::uint8_t> buffer(grid.cells);
   buffer.resize(kBufferBytes, 0);
   std::string text = "\xEF\xBB\xBF<?xml version=\"1.0\" encoding=\"utf-8\"?>\n<VarXML>\n";
-  text += "\t<Var name=\"LUT Data\" type=\"blob\">";
+  text += "\t<Var name=\"LUT Data\" type=\"blob\">\n\t\t";
   text += detail::encodeBase64(buffer, kLineLength);
-  text += "</Var>\n</VarXML>\n";
+  text += "\n\t</Var>\n</VarXML>\n";
   return Bytes(text.begin(), text.end());
 }
 

@@ -141,6 +141,9 @@ struct ConversionReport {
   /// One line per class that crossed the format boundary, in use: "red -> NUbots .lut's
   /// pink", "skyblue left out", on import "UPennalizers .raw's field -> green".
   std::vector<std::string> mappings;
+  /// Our classes that became one of the format's: "skyblue, blue -> UT Austin Villa
+  /// .col's BLUE". Not exact, though no policy decided a cell.
+  std::vector<std::string> merged;
 
   void count(const std::string& policy, std::size_t cells, std::size_t ties = 0);
   /// @brief "--merge union decided 1204 cells, --y-merge majority decided 90 cells (12
