@@ -81,6 +81,28 @@ Status checkClassNames(const ConvertOptions& options, const ClassSet& classes,
   return {};
 }
 
+// A class map's line must name a class of the other team's format on its left (the
+// input's on import, the output's on export) and, on export, one of ours on its right.
+Status checkClassMap(const ConvertOptions& options, const ForeignClassMap& mapping,
+                     const ClassSet& classes, const FileFormat& in, const FileFormat& out) {
+  const auto specOf = [](const FileFormat& f) -> const ForeignSpec* {
+    return f.kind == TableFormat::Foreign ? &f.foreign->spec
+           : f.kind == TableFormat::C64   ? &bhumanSpec()
+                                          : nullptr;
+  };
+  const ForeignSpec* exported = specOf(out);
+  const ForeignSpec* theirs = exported ? exported : specOf(in);
+  for (const auto& [their, our] : mapping.pairs) {
+    if (theirs && !formatNamesClass(*theirs, their))
+      return Error{options.classMap + ": '" + their + " = " + our + "': " + theirs->title +
+                   " has no class " + their + " (its classes: " + formatClassNames(*theirs) + ")"};
+    if (exported && !classes.indexOf(our))
+      return Error{options.classMap + ": '" + their + " = " + our + "': the table has no class " +
+                   our + " (its classes: " + classNames(classes) + ")"};
+  }
+  return {};
+}
+
 // Which given options the chosen formats never consult, each said in a warning.
 void warnOfOptionsWithoutEffect(const ConvertOptions& options, const FileFormat& in,
                                 const FileFormat& out) {
@@ -143,6 +165,10 @@ int runConvert(const ConvertOptions& options) {
   if (!set) return fail(set.error().message);
   if (const Status named = checkClassNames(options, set->classes, inFormatRead); !named)
     return fail(named.error().message);
+  if (const Status mapped = checkClassMap(options, mapping, set->classes, inFormatRead,
+                                          resolveFormat(options.output, outFormat).value());
+      !mapped)
+    return fail(mapped.error().message);
   warnOfOptionsWithoutEffect(options, inFormatRead, resolveFormat(options.output, outFormat).value());
   const bool keepSet = options.table.empty() && set->tables.size() > 1 &&
                        resolveFormat(options.output, outFormat)->kind == TableFormat::Ctab;

@@ -157,10 +157,21 @@ TEST(CliReports, MessagesNameTheRealCause) {
       test::runCtab(dir, {"convert", source("resources/default.ctab"), dir.file("t.nnmc"),
                           "--class-map", dir.file("map.txt"), "--drop", "skyblue"});
   EXPECT_EQ(map.exitCode, 2);
-  EXPECT_NE(map.err.find("the class map's line 'blue = robotBlue' gives rUNSWift .nnmc's blue to "
-                         "robotBlue"),
+  // Issue 30: a class name that names no class is refused, in a class map as in a flag.
+  EXPECT_NE(map.err.find("map.txt: 'blue = robotBlue': the table has no class robotBlue (its "
+                         "classes: orange, yellow, skyblue, red, blue, green, white)"),
             std::string::npos)
       << map.err;
+  test::writeBytes(dir.file("typo.txt"),
+                   Bytes{'b', 'l', 'u', 'u', ' ', '=', ' ', 'b', 'l', 'u', 'e', '\n'});
+  const CliRun typo =
+      test::runCtab(dir, {"convert", source("resources/default.ctab"), dir.file("t.nnmc"),
+                          "--class-map", dir.file("typo.txt"), "--drop", "skyblue"});
+  EXPECT_EQ(typo.exitCode, 2);
+  EXPECT_NE(
+      typo.err.find("typo.txt: 'bluu = blue': rUNSWift .nnmc has no class bluu (its classes: "),
+      std::string::npos)
+      << typo.err;
   // An unknown subcommand, named with the ones there are.
   const CliRun unknown = test::runCtab(dir, {"autocalibrate", "--samples", "x.json"});
   EXPECT_EQ(unknown.exitCode, 2);
