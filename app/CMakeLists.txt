@@ -12,6 +12,7 @@ add_library(ctab_cli STATIC
   cli/command_compensate.cpp
   cli/command_autocal.cpp
   cli/command_calibrate_sim.cpp
+  cli/command_relight.cpp
   cli/number_list.cpp
   cli/truth_input.cpp
   cli/frame_input.cpp

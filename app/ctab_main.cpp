@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
       addInfoCommand(app),   addConvertCommand(app), addSegmentCommand(app), addBenchCommand(app),
       addRenderCommand(app), addEvalCommand(app),    addLearnCommand(app), addDiffCommand(app), addExperimentCommand(app),
       addCompensateCommand(app), addAutocalCommand(app),
-      addCalibrateSimCommand(app)};
+      addCalibrateSimCommand(app), addRelightCommand(app)};
   // CLI11 says "A subcommand is required" of a mistyped one: name it and the choices.
   std::string names;
   bool known = argc < 2 || argv[1][0] == '-';

@@ -5,6 +5,7 @@ add_library(ctab_core STATIC
   src/file_io.cpp
   src/image.cpp
   src/colour_row_x86.cpp
+  src/lighting.cpp
   src/image_decoding.cpp
   src/image_io.cpp
   src/segmentation_io.cpp

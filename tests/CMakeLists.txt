@@ -24,6 +24,7 @@ add_executable(ctab_core_tests
   core/test_foreign_damage.cpp
   core/test_table_io.cpp
   core/test_image.cpp
+  core/test_lighting.cpp
   core/test_row_kernels.cpp
   core/test_cpu_features.cpp
   core/test_segmentation.cpp
@@ -58,7 +59,7 @@ gtest_discover_tests(ctab_core_tests DISCOVERY_TIMEOUT 60)
 add_executable(ctab_cli_tests cli/test_cli.cpp cli/test_cli_segment.cpp cli/test_cli_quality.cpp
   cli/test_cli_conversion_reports.cpp cli/test_cli_autocal.cpp
   cli/test_cli_compensation.cpp cli/test_cli_video.cpp cli/test_cli_convert_options.cpp
-  cli/test_cli_diff.cpp)
+  cli/test_cli_diff.cpp cli/test_cli_relight.cpp)
 target_include_directories(ctab_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ctab_cli_tests PRIVATE ctab_core ctab_opencv GTest::gtest_main
                       nlohmann_json::nlohmann_json)

@@ -32,6 +32,7 @@ Command addExperimentCommand(CLI::App& app);
 Command addCompensateCommand(CLI::App& app);
 Command addAutocalCommand(CLI::App& app);
 Command addCalibrateSimCommand(CLI::App& app);
+Command addRelightCommand(CLI::App& app);
 
 /// The LoadOptions of a --classes flag (empty: none given), or why it is not a class list.
 inline Result<LoadOptions> loadOptionsFromClassesFlag(const std::string& classesFlag) {

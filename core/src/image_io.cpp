@@ -216,6 +216,47 @@ Status writePackedPng(const std::string& path, const std::uint8_t* pixels, int w
   return writeBgrPng(path, bgr, compression);
 }
 
+Status relightImageFile(const std::string& in, const std::string& out, const Lighting& lighting) {
+  auto bytes = readFileBytes(in);
+  if (!bytes) return bytes.error();
+  if (bytes->empty()) return fileError(in, "file is empty");
+  auto decoded = decodeImage(bytes.value(), in);
+  if (!decoded) return decoded.error();
+  detail::DecodedImage& d = decoded.value();
+  if (d.channels < 3) return fileError(in, "a grey image has no colours to relight");
+  relightRgb(d.pixels.data(), d.width, d.height, d.width * d.channels, d.channels,
+             ChannelOrder::Rgb, lighting);
+  // OpenCV encodes B, G, R(, A).
+  cv::Mat bgr(d.height, d.width, d.channels == 4 ? CV_8UC4 : CV_8UC3);
+  for (int y = 0; y < d.height; ++y) {
+    const std::uint8_t* src = &d.pixels[static_cast<std::size_t>(y) * d.width * d.channels];
+    std::uint8_t* row = bgr.ptr<std::uint8_t>(y);
+    for (int x = 0; x < d.width; ++x, src += d.channels, row += d.channels) {
+      row[0] = src[2], row[1] = src[1], row[2] = src[0];
+      if (d.channels == 4) row[3] = src[3];
+    }
+  }
+  const bool png = detail::isPng(bytes.value()), jpeg = detail::isJpeg(bytes.value());
+  std::vector<std::uint8_t> encoded;
+  std::vector<int> params;
+  if (jpeg) params = {cv::IMWRITE_JPEG_QUALITY, 95};
+  try {
+    if (!cv::imencode(png ? ".png" : jpeg ? ".jpg" : ".bmp", bgr, encoded, params))
+      return fileError(out, "cannot encode the relit image");
+  } catch (const cv::Exception& e) {
+    return fileError(out, "cannot encode the relit image: " + e.msg);
+  }
+  return writeFileAtomically(out, Bytes(encoded.begin(), encoded.end()));
+}
+
+Status relightRawFile(const std::string& in, const std::string& out, PixelFormat format,
+                      int width, int height, const Lighting& lighting) {
+  auto frame = loadRawImage(in, format, width, height);
+  if (!frame) return frame.error();
+  const std::vector<std::uint8_t> relit = relightFrame(frame->view, lighting);
+  return writeFileAtomically(out, Bytes(relit.begin(), relit.end()));
+}
+
 Result<ClassImage> loadLabelImage(const std::string& path) {
   auto bytes = readFileBytes(path);
   if (!bytes) return bytes.error();

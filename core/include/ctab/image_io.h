@@ -6,6 +6,7 @@
 #include "ctab/class_set.h"
 #include "ctab/file_io.h"
 #include "ctab/image.h"
+#include "ctab/lighting.h"
 
 namespace ctab {
 
@@ -46,6 +47,16 @@ Status writeImagePng(const std::string& path, const ImageView& image);
 /// 1 keeps up with a recorded stream.
 Status writePackedPng(const std::string& path, const std::uint8_t* pixels, int width, int height,
                       int channels, ChannelOrder order, int compression = 6);
+
+/// @brief An image file (PNG, JPEG or BMP, 8-bit colour) under other light
+/// (lighting.h), written to `out` atomically in the input's own format (JPEG at
+/// quality 95). A grey image has no colours to relight: refused.
+Status relightImageFile(const std::string& in, const std::string& out, const Lighting& lighting);
+
+/// @brief A headerless camera frame of the given format and size relit, written to
+/// `out` atomically in the same format.
+Status relightRawFile(const std::string& in, const std::string& out, PixelFormat format,
+                      int width, int height, const Lighting& lighting);
 
 /// @brief Reads a one-byte-per-pixel label image: binary PGM (P5, maxval 255) or an
 /// 8-bit grey PNG.

@@ -1,0 +1,90 @@
+// Issue 31, section 1: ctab relight writes the frames under other light with the same
+// names and formats, as the core's lighting model gives them; the original light
+// leaves them as they were; bad settings are one line and exit 2.
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "ctab/file_io.h"
+#include "ctab/image_io.h"
+#include "ctab/lighting.h"
+
+#include "cli_runner.h"
+
+namespace ctab {
+namespace {
+
+using test::CliRun;
+using test::ScratchDir;
+
+const std::string kScene = std::string(CTAB_SOURCE_DIR) + "/sample_images/scene_002.png";
+
+TEST(CliRelight, APngIsRelitAsTheModelSaysAndKeepsItsNameAndFormat) {
+  ScratchDir dir;
+  const CliRun r = test::runCtab(dir, {"relight", "--exposure", "0.8", "--white-balance", "-700",
+                                       "--gradient", "0.2", "--out", dir.file("out"), kScene});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.out, "relit 1 frame (exposure 0.8, white balance -700 K, gradient 0.2) into " +
+                       dir.file("out") + "\n");
+  EXPECT_EQ(readFileBytes(dir.file("out/scene_002.png")).value()[1], 'P');  // still a PNG
+  // The same through the model, exactly: the PNG's own pixels relit.
+  cv::Mat original = cv::imread(kScene, cv::IMREAD_COLOR),
+          relit = cv::imread(dir.file("out/scene_002.png"), cv::IMREAD_COLOR);
+  ASSERT_FALSE(original.empty());
+  ASSERT_EQ(relit.size(), original.size());
+  Lighting l;
+  l.exposure = 0.8, l.whiteBalance = -700, l.gradient = 0.2;
+  cv::Mat want = original.clone();
+  relightRgb(want.data, want.cols, want.rows, int(want.step), 3, ChannelOrder::Bgr, l);
+  EXPECT_EQ(cv::countNonZero(want.reshape(1) != relit.reshape(1)), 0);
+  EXPECT_GT(cv::countNonZero(original.reshape(1) != relit.reshape(1)), original.total());
+}
+
+TEST(CliRelight, TheOriginalLightLeavesPixelsAndRawFramesAsTheyWere) {
+  ScratchDir dir;
+  ASSERT_EQ(test::runCtab(dir, {"relight", "--out", dir.file("same"), kScene}).exitCode, 0);
+  EXPECT_EQ(loadImageFile(dir.file("same/scene_002.png"))->bytes, loadImageFile(kScene)->bytes);
+  // A raw YUYV frame: relit as relightFrame gives it, unchanged at the original light.
+  Bytes raw(64 * 8 * 2);
+  for (std::size_t i = 0; i < raw.size(); ++i)
+    raw[i] = std::uint8_t(i * 37 + 11);
+  test::writeBytes(dir.file("f.yuyv"), raw);
+  ASSERT_EQ(test::runCtab(dir, {"relight", "--raw", "yuyv", "--size", "64x8", "--out",
+                                dir.file("same"), dir.file("f.yuyv")})
+                .exitCode,
+            0);
+  EXPECT_EQ(readFileBytes(dir.file("same/f.yuyv")).value(), raw);
+  ASSERT_EQ(test::runCtab(dir, {"relight", "--raw", "yuyv", "--size", "64x8", "--exposure", "1.2",
+                                "--out", dir.file("bright"), dir.file("f.yuyv")})
+                .exitCode,
+            0);
+  Lighting l;
+  l.exposure = 1.2;
+  const auto want = relightFrame({PixelFormat::Yuyv422, raw.data(), 64, 8, 128}, l);
+  EXPECT_EQ(readFileBytes(dir.file("bright/f.yuyv")).value(), Bytes(want.begin(), want.end()));
+}
+
+TEST(CliRelight, BadSettingsAreOneLineAndExitTwo) {
+  ScratchDir dir;
+  for (const std::vector<std::string>& bad : {std::vector<std::string>{"--exposure", "0"},
+                                              {"--exposure", "-1"},
+                                              {"--white-balance", "99999"},
+                                              {"--gradient", "1.5"}}) {
+    std::vector<std::string> args{"relight"};
+    args.insert(args.end(), bad.begin(), bad.end());
+    args.insert(args.end(), {"--out", dir.file("o"), kScene});
+    const CliRun r = test::runCtab(dir, args);
+    EXPECT_EQ(r.exitCode, 2) << bad[0] << " " << bad[1];
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  // Over its own frames: refused, the frame kept.
+  const Bytes before = readFileBytes(kScene).value();
+  const std::string folder = std::string(CTAB_SOURCE_DIR) + "/sample_images";
+  const CliRun self = test::runCtab(dir, {"relight", "--exposure", "0.5", "--out", folder, kScene});
+  EXPECT_EQ(self.exitCode, 2);
+  EXPECT_NE(self.err.find("the frame's own folder"), std::string::npos) << self.err;
+  EXPECT_EQ(readFileBytes(kScene).value(), before);
+}
+
+}  // namespace
+}  // namespace ctab
