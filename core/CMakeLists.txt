@@ -6,6 +6,7 @@ add_library(ctab_core STATIC
   src/image.cpp
   src/colour_row_x86.cpp
   src/lighting.cpp
+  src/lighting_sweep.cpp
   src/image_decoding.cpp
   src/image_io.cpp
   src/segmentation_io.cpp

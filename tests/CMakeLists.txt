@@ -25,6 +25,7 @@ add_executable(ctab_core_tests
   core/test_table_io.cpp
   core/test_image.cpp
   core/test_lighting.cpp
+  core/test_lighting_sweep.cpp
   core/test_row_kernels.cpp
   core/test_cpu_features.cpp
   core/test_segmentation.cpp

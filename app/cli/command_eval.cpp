@@ -4,7 +4,11 @@
 //   MODE accuracy=A mean_iou=M ball_found=F/N ball_error_px=E
 #include <memory>
 
+#include <filesystem>
+
 #include "ctab/evaluation.h"
+#include "ctab/image_io.h"
+#include "ctab/lighting_sweep.h"
 #include "ctab/table_io.h"
 
 #include "command.h"
@@ -23,7 +27,81 @@ struct EvalOptions {
   SegmentFlags flags;
   std::string ball = "orange";
   bool ballGiven = false;
+  std::string sweep;  ///< --sweep: the lighting steps
+  std::string out;    ///< --out: where the sweep's CSV and plot go
 };
+
+const SegmentationMode kModes[] = {SegmentationMode::Ambiguous, SegmentationMode::Plain,
+                                   SegmentationMode::ModeFilter};
+
+// Scores one frame in every mode into `evaluations`.
+Status scoreFrame(const ImageView& view, const ClassImage& truth, const ColorTable& table,
+                  const SegmentFlags& flags, int ballIndex, Evaluation (&evaluations)[3]) {
+  Segmentation seg;
+  ClassImage predicted;
+  for (int m = 0; m < 3; ++m) {
+    SegmenterOptions segOptions = toOptions(flags);
+    segOptions.mode = kModes[m];
+    Segmenter segmenter(segOptions);
+    if (Status s = segmenter.segment(view, table, seg); !s) return s;
+    renderRuns(seg.runs, seg.width, seg.height, predicted);
+    evaluations[m].add(predicted, truth, seg.blobs, ballIndex);
+  }
+  return {};
+}
+
+// --sweep: every frame relit at every step (as ctab relight writes it) and scored;
+// sweep.csv, sweep.png and a line per mode for its worst step.
+int runSweep(const EvalOptions& options, const LightingSweep& sweep, const FrameFormat& format,
+             const std::vector<LabelledFrame>& frames, const ColorTable& table, int ballIndex) {
+  std::vector<SweepScore> scores;
+  for (const Lighting& lighting : sweep.steps()) {
+    Evaluation evaluations[3];
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      const std::string& input = options.inputs[i];
+      std::vector<std::uint8_t> raw;
+      Result<LoadedImage> image = LoadedImage{};
+      ImageView view = frames[i].frame.view;
+      if (!lighting.original() && format.raw) {
+        raw = relightFrame(view, lighting);
+        view = {view.format, raw.data(), view.width, view.height, rowBytes(view.format, view.width)};
+      } else if (!lighting.original()) {
+        image = loadImageFile(input, lighting);
+        if (!image) return fail(image.error().message);
+        view = image->view;
+      }
+      if (Status s = scoreFrame(view, frames[i].truth, table, options.flags, ballIndex, evaluations); !s)
+        return fail(input + " (" + lighting.describe() + "): " + s.error().message);
+    }
+    for (int m = 0; m < 3; ++m)
+      scores.push_back({lighting, modeName(kModes[m]), evaluations[m].accuracy(),
+                        evaluations[m].meanIou(), evaluations[m].ball.found,
+                        evaluations[m].ball.framesWithBall});
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(options.out, ec);
+  if (ec) return fail(options.out + ": cannot create the folder: " + ec.message());
+  const std::string csv = (std::filesystem::path(options.out) / "sweep.csv").string();
+  const std::string png = (std::filesystem::path(options.out) / "sweep.png").string();
+  if (Status s = writeSweepCsv(csv, scores); !s) return fail(s.error().message);
+  if (Status s = writeSweepPlot(png, scores); !s) return fail(s.error().message);
+  // A table is judged by its worst step, beside its original light.
+  for (int m = 0; m < 3; ++m) {
+    const SweepScore* worst = nullptr;
+    const SweepScore* original = nullptr;
+    for (const SweepScore& s : scores) {
+      if (s.mode != modeName(kModes[m])) continue;
+      if (!worst || s.meanIou < worst->meanIou) worst = &s;
+      if (s.lighting.original()) original = &s;
+    }
+    std::printf("%s sweep: worst mean_iou=%.4f at %s; original mean_iou=%.4f; worst/original=%.3f\n",
+                modeName(kModes[m]), worst->meanIou, worst->lighting.describe().c_str(),
+                original->meanIou, original->meanIou > 0 ? worst->meanIou / original->meanIou : 0.0);
+  }
+  std::printf("sweep: %zu steps x %zu frames, %s and %s\n", sweep.steps().size(), frames.size(),
+              csv.c_str(), png.c_str());
+  return kExitOk;
+}
 
 void printEvaluation(const char* mode, const Evaluation& e, const ClassSet& classes) {
   std::printf("%s:\n  %-12s %9s %9s %9s\n", mode, "class", "precision", "recall", "IoU");
@@ -53,34 +131,35 @@ int runEval(const EvalOptions& options) {
   auto mapping = loadTruthMapping(options.truth, classes);
   if (!mapping) return fail(mapping.error().message);
 
-  const SegmentationMode modes[] = {SegmentationMode::Ambiguous, SegmentationMode::Plain,
-                                    SegmentationMode::ModeFilter};
+  std::optional<LightingSweep> sweep;
+  if (!options.sweep.empty()) {
+    auto parsed = parseLightingSweep(options.sweep);
+    if (!parsed) return fail(parsed.error().message);
+    if (options.out.empty()) return fail("--sweep needs --out DIR for sweep.csv and sweep.png");
+    sweep = parsed.value();
+  }
+  const int ball = ballIndex ? *ballIndex : -1;
   Evaluation evaluations[3];
-  Segmentation seg;
-  ClassImage predicted;
+  std::vector<LabelledFrame> kept;  // for the sweep's steps
   for (const std::string& input : options.inputs) {
     auto labelled = loadLabelledFrame(input, format.value(), options.truth, mapping.value());
     if (!labelled) return fail(labelled.error().message);
-    const ImageView& view = labelled->frame.view;
-    for (int m = 0; m < 3; ++m) {
-      SegmenterOptions segOptions = toOptions(options.flags);
-      segOptions.mode = modes[m];
-      Segmenter segmenter(segOptions);
-      if (Status s = segmenter.segment(view, doc->table, seg); !s)
-        return fail(input + ": " + s.error().message);
-      renderRuns(seg.runs, seg.width, seg.height, predicted);
-      evaluations[m].add(predicted, labelled->truth, seg.blobs, ballIndex ? *ballIndex : -1);
-    }
+    if (Status s = scoreFrame(labelled->frame.view, labelled->truth, doc->table, options.flags,
+                              ball, evaluations);
+        !s)
+      return fail(input + ": " + s.error().message);
+    if (sweep) kept.push_back(std::move(labelled.value()));
   }
   std::printf("%zu frames, table %s\n", options.inputs.size(), options.table.c_str());
   for (int m = 0; m < 3; ++m)
-    printEvaluation(modeName(modes[m]), evaluations[m], classes);
+    printEvaluation(modeName(kModes[m]), evaluations[m], classes);
   for (int m = 0; m < 3; ++m) {
     const Evaluation& e = evaluations[m];
     std::printf("%s accuracy=%.4f mean_iou=%.4f ball_found=%d/%d ball_error_px=%.2f\n",
-                modeName(modes[m]), e.accuracy(), e.meanIou(), e.ball.found, e.ball.framesWithBall,
+                modeName(kModes[m]), e.accuracy(), e.meanIou(), e.ball.found, e.ball.framesWithBall,
                 e.ball.meanError());
   }
+  if (sweep) return runSweep(options, *sweep, format.value(), kept, doc->table, ball);
   return kExitOk;
 }
 
@@ -101,6 +180,12 @@ Command addEvalCommand(CLI::App& app) {
   addFrameOptions(*sub, options->frames);
   CLI::Option* ball =
       sub->add_option("--ball", options->ball, "The ball's class (default orange; none: no ball)");
+  sub->add_option("--sweep", options->sweep,
+                  "Score the frames relit at every step too (docs/LIGHTING.md): "
+                  "exposure=LO:HI:STEP[,white-balance=LO:HI:STEP], e.g. "
+                  "exposure=0.6:1.4:0.1,white-balance=-1500:1500:500; writes sweep.csv and "
+                  "sweep.png into --out and a line per mode for its worst step");
+  sub->add_option("--out", options->out, "Folder for the sweep's sweep.csv and sweep.png");
   sub->add_option("INPUT", options->inputs, "Frames: PNG, JPEG, BMP, or raw with --raw")
       ->required();
   return {sub, [options, ball]() {

@@ -130,12 +130,21 @@ Result<detail::DecodedImage> decodeImage(const Bytes& bytes, const std::string& 
 }  // namespace
 
 Result<LoadedImage> loadImageFile(const std::string& path) {
+  return loadImageFile(path, Lighting{});
+}
+
+Result<LoadedImage> loadImageFile(const std::string& path, const Lighting& lighting) {
   auto bytes = readFileBytes(path);
   if (!bytes) return bytes.error();
   if (bytes->empty()) return fileError(path, "file is empty");
   auto decoded = decodeImage(bytes.value(), path);
   if (!decoded) return decoded.error();
-  const detail::DecodedImage& d = decoded.value();
+  detail::DecodedImage& d = decoded.value();
+  if (!lighting.original()) {
+    if (d.channels < 3) return fileError(path, "a grey image has no colours to relight");
+    relightRgb(d.pixels.data(), d.width, d.height, d.width * d.channels, d.channels,
+               ChannelOrder::Rgb, lighting);
+  }
   LoadedImage out;
   out.bytes.resize(static_cast<std::size_t>(d.width) * d.height * 3);
   const std::size_t pixels = static_cast<std::size_t>(d.width) * d.height;

@@ -86,5 +86,67 @@ TEST(CliRelight, BadSettingsAreOneLineAndExitTwo) {
   EXPECT_EQ(readFileBytes(kScene).value(), before);
 }
 
+// The sweep's row for a step is what ctab eval says of ctab relight's frames at that
+// step, mode by mode.
+TEST(CliRelight, TheSweepsCsvMatchesEvalOnRelitFrames) {
+  ScratchDir dir;
+  const std::string table = std::string(CTAB_SOURCE_DIR) + "/resources/default.ctab";
+  const std::string truth = std::string(CTAB_SOURCE_DIR) + "/sample_images/truth";
+  const std::vector<std::string> frames = {
+      std::string(CTAB_SOURCE_DIR) + "/sample_images/scene_001.png",
+      std::string(CTAB_SOURCE_DIR) + "/sample_images/scene_004.png"};
+  std::vector<std::string> args{"eval",
+                                "--table",
+                                table,
+                                "--truth",
+                                truth,
+                                "--sweep",
+                                "exposure=0.8:1.2:0.2,white-balance=-500:500:1000",
+                                "--out",
+                                dir.file("sweep")};
+  args.insert(args.end(), frames.begin(), frames.end());
+  const CliRun sweep = test::runCtab(dir, args);
+  ASSERT_EQ(sweep.exitCode, 0) << sweep.err;
+  EXPECT_NE(sweep.out.find("ambiguous sweep: worst mean_iou="), std::string::npos) << sweep.out;
+  const Bytes csvBytes = readFileBytes(dir.file("sweep/sweep.csv")).value();
+  const std::string csv(csvBytes.begin(), csvBytes.end());
+  EXPECT_EQ(
+      csv.rfind("exposure,white_balance,mode,accuracy,mean_iou,ball_found,frames_with_ball\n", 0),
+      0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 3 * 3 * 3);  // 0.8, 1, 1.2 x -500, 0, 500
+  EXPECT_TRUE(readFileBytes(dir.file("sweep/sweep.png")).ok());
+  for (const auto& [exposure, balance] :
+       {std::pair<const char*, const char*>{"0.8", "-500"}, {"1.2", "500"}}) {
+    const std::string out = dir.file(std::string("relit") + exposure);
+    std::vector<std::string> relight{"relight", "--exposure", exposure, "--white-balance",
+                                     balance,   "--out",      out};
+    relight.insert(relight.end(), frames.begin(), frames.end());
+    ASSERT_EQ(test::runCtab(dir, relight).exitCode, 0);
+    std::vector<std::string> eval{
+        "eval", "--table", table, "--truth", truth, out + "/scene_001.png", out + "/scene_004.png"};
+    const CliRun scored = test::runCtab(dir, eval);
+    ASSERT_EQ(scored.exitCode, 0) << scored.err;
+    for (const char* mode : {"ambiguous", "plain", "modefilter"}) {
+      // "MODE accuracy=A mean_iou=M ball_found=F/N" against "E,W,MODE,A,M,F,N".
+      const auto line = scored.out.find(std::string(mode) + " accuracy=");
+      ASSERT_NE(line, std::string::npos) << scored.out;
+      const std::string rest = scored.out.substr(line);
+      const std::string accuracy = rest.substr(rest.find("accuracy=") + 9, 6);
+      const std::string iou = rest.substr(rest.find("mean_iou=") + 9, 6);
+      const std::string row =
+          std::string(exposure) + "," + balance + "," + mode + "," + accuracy + "," + iou + ",";
+      EXPECT_NE(csv.find("\n" + row), std::string::npos) << row << " not in\n" << csv;
+    }
+  }
+  // Bad specs: one line, exit 2, nothing written.
+  for (const char* bad : {"exposure=1.4:0.6:0.1", "exposure=0.6:1.4:0", "shade=1:2:1"}) {
+    const CliRun r = test::runCtab(dir, {"eval", "--table", table, "--truth", truth, "--sweep", bad,
+                                         "--out", dir.file("bad"), frames[0]});
+    EXPECT_EQ(r.exitCode, 2) << bad;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(readFileBytes(dir.file("bad/sweep.csv")).ok());
+  }
+}
+
 }  // namespace
 }  // namespace ctab

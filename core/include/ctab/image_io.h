@@ -28,6 +28,9 @@ struct LoadedImage {
 /// @brief Reads a PNG, JPEG or BMP file (decoded by OpenCV) and converts it to YCbCr
 /// 4:4:4 with the spec's full-range BT.601 equations.
 Result<LoadedImage> loadImageFile(const std::string& path);
+/// @brief The same under other light (lighting.h): the file's own RGB relit before the
+/// conversion, as ctab relight writes it.
+Result<LoadedImage> loadImageFile(const std::string& path, const Lighting& lighting);
 
 /// @brief Reads a headerless camera frame of the given format and size; the file
 /// must hold exactly one frame.
