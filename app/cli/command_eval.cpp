@@ -59,16 +59,12 @@ int runSweep(const EvalOptions& options, const LightingSweep& sweep, const Frame
     Evaluation evaluations[3];
     for (std::size_t i = 0; i < frames.size(); ++i) {
       const std::string& input = options.inputs[i];
-      std::vector<std::uint8_t> raw;
-      Result<LoadedImage> image = LoadedImage{};
+      Result<LoadedImage> relit = LoadedImage{};
       ImageView view = frames[i].frame.view;
-      if (!lighting.original() && format.raw) {
-        raw = relightFrame(view, lighting);
-        view = {view.format, raw.data(), view.width, view.height, rowBytes(view.format, view.width)};
-      } else if (!lighting.original()) {
-        image = loadImageFile(input, lighting);
-        if (!image) return fail(image.error().message);
-        view = image->view;
+      if (!lighting.original()) {
+        relit = loadFrameRelit(input, format, frames[i].frame, lighting);
+        if (!relit) return fail(relit.error().message);
+        view = relit->view;
       }
       if (Status s = scoreFrame(view, frames[i].truth, table, options.flags, ballIndex, evaluations); !s)
         return fail(input + " (" + lighting.describe() + "): " + s.error().message);

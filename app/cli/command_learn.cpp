@@ -1,6 +1,9 @@
 // ctab learn: a table from labelled frames (after Palma-Amestoy et al.).
 #include <memory>
 
+#include <optional>
+
+#include "ctab/lighting_sweep.h"
 #include "ctab/table_io.h"
 #include "ctab/table_learning.h"
 
@@ -18,6 +21,8 @@ struct LearnCommandOptions {
   TruthOptions truth;
   FrameOptions frames;
   LearnOptions learn;
+  std::string lighting;  ///< --lighting: the range of light to make the table for
+  int lightingSteps = 5;
 };
 
 int runLearn(const LearnCommandOptions& options) {
@@ -34,16 +39,50 @@ int runLearn(const LearnCommandOptions& options) {
   }
   auto mapping = loadTruthMapping(options.truth, classes);
   if (!mapping) return fail(mapping.error().message);
+  std::optional<LightingRange> range;
+  if (!options.lighting.empty()) {
+    auto parsed = parseLightingRange(options.lighting);
+    if (!parsed) return fail(parsed.error().message);
+    if (options.lightingSteps < 2 || options.lightingSteps > 15)
+      return fail("--lighting-steps " + std::to_string(options.lightingSteps) + ": must be 2 to 15");
+    range = parsed.value();
+  }
+  std::vector<LabelledFrame> frames;
   ColourStatistics statistics;
   for (const std::string& input : options.inputs) {
     auto labelled = loadLabelledFrame(input, format.value(), options.truth, mapping.value());
     if (!labelled) return fail(labelled.error().message);
     if (Status s = statistics.add(labelled->frame.view, labelled->truth); !s)
       return fail(input + ": " + s.error().message);
+    if (range) frames.push_back(std::move(labelled.value()));
+  }
+  ColorTable learned = statistics.learn(options.learn);
+  std::size_t steps = 1;
+  if (range) {
+    // Each step's table from the frames relit to its light, united (table_learning.h).
+    LightRangeLearning united;
+    for (const Lighting& lighting : range->steps(options.lightingSteps)) {
+      if (lighting.original()) {
+        united.add(learned);
+        continue;
+      }
+      ColourStatistics step;
+      for (std::size_t i = 0; i < frames.size(); ++i) {
+        auto relit = loadFrameRelit(options.inputs[i], format.value(), frames[i].frame, lighting);
+        if (!relit) return fail(relit.error().message);
+        if (Status s = step.add(relit->view, frames[i].truth); !s)
+          return fail(options.inputs[i] + ": " + s.error().message);
+      }
+      united.add(step.learn(options.learn));
+    }
+    learned = united.table();
+    steps = std::size_t(united.steps());
   }
   TableDocument doc;
   doc.classes = classes;
-  doc.table = statistics.learn(options.learn);
+  doc.table = std::move(learned);
+  if (range)  // where the table holds; the sweep (ctab eval --sweep) says how well
+    doc.metadata["lighting"] = range->describe() + " (" + std::to_string(steps) + " steps)";
   if (const ClassBits unknown = unknownBits(doc))
     return fail(options.truth.dir + ": truth uses class bits " + classes.describe(unknown) +
                 " beyond the " + std::to_string(classes.size()) +
@@ -84,6 +123,13 @@ Command addLearnCommand(CLI::App& app) {
                   "Share with which a label joins a cell's ambiguous set (default 0.2)");
   sub->add_option("--fill", options->learn.fill,
                   "Rounds of filling unseen cells from their neighbours (default 1)");
+  sub->add_option("--lighting", options->lighting,
+                  "Make the table for a range of light (docs/LIGHTING.md): "
+                  "exposure=LO:HI[,white-balance=LO:HI]; the tables learned under each step "
+                  "are united, colours two classes take under different light becoming "
+                  "ambiguous sets");
+  sub->add_option("--lighting-steps", options->lightingSteps,
+                  "Steps an axis of --lighting's range (default 5)");
   addFrameOptions(*sub, options->frames);
   sub->add_option("INPUT", options->inputs, "Frames: PNG, JPEG, BMP, or raw with --raw")
       ->required();

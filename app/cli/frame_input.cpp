@@ -46,6 +46,18 @@ Result<LoadedImage> loadFrame(const std::string& path, const FrameFormat& format
   return loadImageFile(path);
 }
 
+Result<LoadedImage> loadFrameRelit(const std::string& path, const FrameFormat& format,
+                                   const LoadedImage& loaded, const Lighting& lighting) {
+  if (!format.raw) return loadImageFile(path, lighting);
+  LoadedImage out;
+  const std::vector<std::uint8_t> relit = relightFrame(loaded.view, lighting);
+  out.bytes.assign(relit.begin(), relit.end());
+  out.view = loaded.view;
+  out.view.data = out.bytes.data();
+  out.view.stride = rowBytes(out.view.format, out.view.width);
+  return out;
+}
+
 std::string stemOf(const std::string& path) {
   return std::filesystem::path(path).stem().string();
 }

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "ctab/image_io.h"
+#include "ctab/lighting.h"
 
 namespace ctab::cli {
 
@@ -26,6 +27,11 @@ struct FrameFormat {
 Result<FrameFormat> parseFrameFormat(const FrameOptions& options);
 
 Result<LoadedImage> loadFrame(const std::string& path, const FrameFormat& format);
+
+/// The frame at `path` under other light, as ctab relight writes it: an image file's
+/// own RGB relit, a raw frame's bytes (`loaded`, the frame as loadFrame gave it).
+Result<LoadedImage> loadFrameRelit(const std::string& path, const FrameFormat& format,
+                                   const LoadedImage& loaded, const Lighting& lighting);
 
 /// "dir/name.ext" -> "name": what output files of an input are named after.
 std::string stemOf(const std::string& path);

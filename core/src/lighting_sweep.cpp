@@ -34,7 +34,7 @@ Result<std::vector<double>> parseAxis(const std::string& name, const std::string
                                       double original) {
   const std::string part = name + "=" + range;
   const auto first = range.find(':'), second = range.find(':', first + 1);
-  double lo, hi, step;
+  double lo = 0, hi = 0, step = 0;
   if (first == std::string::npos || second == std::string::npos ||
       range.find(':', second + 1) != std::string::npos || !parseNumber(range.substr(0, first), lo) ||
       !parseNumber(range.substr(first + 1, second - first - 1), hi) ||
@@ -100,6 +100,66 @@ Result<LightingSweep> parseLightingSweep(const std::string& spec) {
     start = comma + 1;
   }
   return sweep;
+}
+
+std::vector<Lighting> LightingRange::steps(int stepsPerAxis) const {
+  const auto axis = [&](double lo, double hi) {
+    std::vector<double> values;
+    const int n = lo == hi ? 1 : std::max(2, stepsPerAxis);
+    for (int i = 0; i < n; ++i) values.push_back(n == 1 ? lo : lo + (hi - lo) * i / (n - 1));
+    return values;
+  };
+  std::vector<Lighting> out;
+  for (double e : axis(exposureLo, exposureHi))
+    for (double w : axis(whiteBalanceLo, whiteBalanceHi)) {
+      Lighting l;
+      l.exposure = e;
+      l.whiteBalance = w;
+      out.push_back(l);
+    }
+  return out;
+}
+
+std::string LightingRange::describe() const {
+  return "exposure " + number(exposureLo) + "-" + number(exposureHi) + ", white balance " +
+         number(whiteBalanceLo, "%+.0f") + " to " + number(whiteBalanceHi, "%+.0f") + " K";
+}
+
+Result<LightingRange> parseLightingRange(const std::string& spec) {
+  LightingRange range;
+  if (spec.empty()) return Error{"--lighting: empty (e.g. exposure=0.7:1.3,white-balance=-600:600)"};
+  bool seenExposure = false, seenBalance = false;
+  std::size_t start = 0;
+  while (start <= spec.size()) {
+    const auto comma = spec.find(',', start);
+    const std::string part = spec.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const auto equals = part.find('=');
+    const std::string name = part.substr(0, equals);
+    if (equals == std::string::npos || (name != "exposure" && name != "white-balance"))
+      return Error{"--lighting " + part + ": unknown axis '" + name + "' (exposure or white-balance)"};
+    bool& seen = name == "exposure" ? seenExposure : seenBalance;
+    if (seen) return Error{"--lighting: " + name + " given twice"};
+    seen = true;
+    const std::string values = part.substr(equals + 1);
+    const auto colon = values.find(':');
+    double lo = 0, hi = 0;
+    if (colon == std::string::npos || !parseNumber(values.substr(0, colon), lo) ||
+        !parseNumber(values.substr(colon + 1), hi))
+      return Error{"--lighting " + part + ": not LO:HI"};
+    if (lo > hi) return Error{"--lighting " + part + ": the range is reversed (" + number(lo) + " > " + number(hi) + ")"};
+    for (double v : {lo, hi}) {
+      Lighting l;
+      (name == "exposure" ? l.exposure : l.whiteBalance) = v;
+      if (const Status ok = validate(l); !ok) return Error{"--lighting " + part + ": " + ok.error().message};
+    }
+    if (name == "exposure")
+      range.exposureLo = lo, range.exposureHi = hi;
+    else
+      range.whiteBalanceLo = lo, range.whiteBalanceHi = hi;
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return range;
 }
 
 Status writeSweepCsv(const std::string& path, const std::vector<SweepScore>& scores) {

@@ -8,6 +8,7 @@
 #include "ctab/file_io.h"
 #include "ctab/image_io.h"
 #include "ctab/lighting.h"
+#include "ctab/table_io.h"
 
 #include "cli_runner.h"
 
@@ -145,6 +146,60 @@ TEST(CliRelight, TheSweepsCsvMatchesEvalOnRelitFrames) {
     EXPECT_EQ(r.exitCode, 2) << bad;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_FALSE(readFileBytes(dir.file("bad/sweep.csv")).ok());
+  }
+}
+
+// ctab learn --lighting: a zero range is today's table bit for bit; a real range keeps
+// more of the frames at its worst light than the table made at one light.
+TEST(CliRelight, ATableLearnedForARangeOfLightHoldsOverIt) {
+  ScratchDir dir;
+  const std::string samples = std::string(CTAB_SOURCE_DIR) + "/sample_images";
+  std::vector<std::string> frames;
+  for (int i = 1; i <= 5; ++i)
+    frames.push_back(samples + "/scene_00" + std::to_string(i) + ".png");
+  const auto learn = [&](const std::string& out, std::vector<std::string> extra) {
+    std::vector<std::string> args{"learn", "--truth", samples + "/truth", "--out", dir.file(out)};
+    args.insert(args.end(), extra.begin(), extra.end());
+    args.insert(args.end(), frames.begin(), frames.end());
+    const CliRun r = test::runCtab(dir, args);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    return loadTable(dir.file(out));
+  };
+  auto today = learn("today.ctab", {});
+  auto zero = learn("zero.ctab", {"--lighting", "exposure=1:1,white-balance=0:0"});
+  auto range = learn("range.ctab", {"--lighting", "exposure=0.6:1.4,white-balance=-1000:1000"});
+  ASSERT_TRUE(today.ok() && zero.ok() && range.ok());
+  EXPECT_TRUE(zero->table == today->table);
+  EXPECT_FALSE(range->table == today->table);
+  EXPECT_EQ(range->metadata["lighting"],
+            "exposure 0.6-1.4, white balance -1000 to +1000 K (25 steps)");
+  // The worst step of the range, in the ambiguous mode, for each table.
+  const auto worst = [&](const std::string& table) {
+    std::vector<std::string> args{"eval",
+                                  "--table",
+                                  dir.file(table),
+                                  "--truth",
+                                  samples + "/truth",
+                                  "--sweep",
+                                  "exposure=0.6:1.4:0.4,white-balance=-1000:1000:1000",
+                                  "--out",
+                                  dir.file(table + ".sweep")};
+    args.insert(args.end(), frames.begin(), frames.end());
+    const CliRun r = test::runCtab(dir, args);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    const auto at = r.out.find("ambiguous sweep: worst mean_iou=");
+    EXPECT_NE(at, std::string::npos) << r.out;
+    return std::stod(r.out.substr(at + 32, 6));
+  };
+  EXPECT_GT(worst("range.ctab"), worst("today.ctab") + 0.2);
+  // Bad ranges: one line, exit 2.
+  for (const char* bad : {"exposure=1.3:0.7", "tint=1:2"}) {
+    std::vector<std::string> args{
+        "learn",      "--truth", samples + "/truth", "--out", dir.file("bad.ctab"),
+        "--lighting", bad,       frames[0]};
+    const CliRun r = test::runCtab(dir, args);
+    EXPECT_EQ(r.exitCode, 2) << bad;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
 }
 

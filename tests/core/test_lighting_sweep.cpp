@@ -14,7 +14,8 @@ TEST(LightingSweep, StepsCoverTheRangeAndAlwaysTheOriginalLight) {
   EXPECT_EQ(sweep->whiteBalances, (std::vector<double>{-1500, -1000, -500, 0, 500, 1000, 1500}));
   EXPECT_EQ(sweep->steps().size(), 63u);
   int original = 0;
-  for (const Lighting& l : sweep->steps()) original += l.original();
+  for (const Lighting& l : sweep->steps())
+    original += l.original();
   EXPECT_EQ(original, 1);
   // One axis: the other stays at the original light; a range that leaves the original
   // light out gets it added.
@@ -45,8 +46,38 @@ TEST(LightingSweep, SpecsThatAreNotSweepsSayWhy) {
   for (const auto& [spec, why] : bad) {
     auto sweep = parseLightingSweep(spec);
     ASSERT_FALSE(sweep.ok()) << spec;
-    EXPECT_NE(sweep.error().message.find(why), std::string::npos) << spec << ": " << sweep.error().message;
+    EXPECT_NE(sweep.error().message.find(why), std::string::npos)
+        << spec << ": " << sweep.error().message;
     EXPECT_EQ(sweep.error().message.find('\n'), std::string::npos);
+  }
+}
+
+TEST(LightingRange, StepsSpanTheRangeAndBadRangesSayWhy) {
+  auto range = parseLightingRange("exposure=0.6:1.4,white-balance=-1000:1000");
+  ASSERT_TRUE(range.ok()) << range.error().message;
+  const auto steps = range->steps(5);
+  ASSERT_EQ(steps.size(), 25u);
+  EXPECT_DOUBLE_EQ(steps.front().exposure, 0.6);
+  EXPECT_DOUBLE_EQ(steps.front().whiteBalance, -1000);
+  EXPECT_DOUBLE_EQ(steps.back().exposure, 1.4);
+  EXPECT_DOUBLE_EQ(steps.back().whiteBalance, 1000);
+  EXPECT_DOUBLE_EQ(steps[12].exposure, 1.0);  // the middle: the original light
+  EXPECT_TRUE(steps[12].original());
+  EXPECT_EQ(range->describe(), "exposure 0.6-1.4, white balance -1000 to +1000 K");
+  // A zero range is the original light alone.
+  auto zero = parseLightingRange("exposure=1:1,white-balance=0:0");
+  ASSERT_TRUE(zero.ok());
+  ASSERT_EQ(zero->steps(5).size(), 1u);
+  EXPECT_TRUE(zero->steps(5)[0].original());
+  for (const auto& [spec, why] :
+       {std::pair<const char*, const char*>{"exposure=1.3:0.7", "reversed"},
+        {"exposure=0.7", "not LO:HI"},
+        {"tint=1:2", "unknown axis 'tint'"},
+        {"exposure=0:1", "must be above 0"},
+        {"", "empty"}}) {
+    auto bad = parseLightingRange(spec);
+    ASSERT_FALSE(bad.ok()) << spec;
+    EXPECT_NE(bad.error().message.find(why), std::string::npos) << bad.error().message;
   }
 }
 

@@ -27,6 +27,22 @@ struct LightingSweep {
 /// so the sweep always shows where the table was made. Errors name the spec's part.
 Result<LightingSweep> parseLightingSweep(const std::string& spec);
 
+/// A range of light a table is made for (`--lighting`): each axis from LO to HI.
+struct LightingRange {
+  double exposureLo = 1, exposureHi = 1;
+  double whiteBalanceLo = 0, whiteBalanceHi = 0;
+
+  /// @brief `steps` evenly spaced values an axis (one where LO equals HI), every
+  /// exposure with every white balance.
+  std::vector<Lighting> steps(int stepsPerAxis) const;
+  /// @brief "exposure 0.6-1.4, white balance -1000 to +1000 K" for metadata.
+  std::string describe() const;
+};
+
+/// @brief Parses `exposure=LO:HI[,white-balance=LO:HI]` (either or both; LO at most
+/// HI, both ends valid light). Errors name the spec's part.
+Result<LightingRange> parseLightingRange(const std::string& spec);
+
 /// One step's score in one segmentation mode.
 struct SweepScore {
   Lighting lighting;
