@@ -56,28 +56,25 @@ int runLearn(const LearnCommandOptions& options) {
       return fail(input + ": " + s.error().message);
     if (range) frames.push_back(std::move(labelled.value()));
   }
-  ColorTable learned = statistics.learn(options.learn);
+  // A range of light: the frames relit to every step of it join the counts, so the
+  // table is learned from the colours seen under the whole range; where two classes'
+  // colours collide under some light, both hold a share of the cell and it becomes
+  // their ambiguous set (docs/LIGHTING.md has the measurement behind this choice).
   std::size_t steps = 1;
   if (range) {
-    // Each step's table from the frames relit to its light, united (table_learning.h).
-    LightRangeLearning united;
+    steps = 0;
     for (const Lighting& lighting : range->steps(options.lightingSteps)) {
-      if (lighting.original()) {
-        united.add(learned);
-        continue;
-      }
-      ColourStatistics step;
+      ++steps;
+      if (lighting.original()) continue;  // counted above
       for (std::size_t i = 0; i < frames.size(); ++i) {
         auto relit = loadFrameRelit(options.inputs[i], format.value(), frames[i].frame, lighting);
         if (!relit) return fail(relit.error().message);
-        if (Status s = step.add(relit->view, frames[i].truth); !s)
+        if (Status s = statistics.add(relit->view, frames[i].truth); !s)
           return fail(options.inputs[i] + ": " + s.error().message);
       }
-      united.add(step.learn(options.learn));
     }
-    learned = united.table();
-    steps = std::size_t(united.steps());
   }
+  ColorTable learned = statistics.learn(options.learn);
   TableDocument doc;
   doc.classes = classes;
   doc.table = std::move(learned);
@@ -125,8 +122,8 @@ Command addLearnCommand(CLI::App& app) {
                   "Rounds of filling unseen cells from their neighbours (default 1)");
   sub->add_option("--lighting", options->lighting,
                   "Make the table for a range of light (docs/LIGHTING.md): "
-                  "exposure=LO:HI[,white-balance=LO:HI]; the tables learned under each step "
-                  "are united, colours two classes take under different light becoming "
+                  "exposure=LO:HI[,white-balance=LO:HI]; learned from the frames relit to "
+                  "every step of it, colours two classes share under some light becoming "
                   "ambiguous sets");
   sub->add_option("--lighting-steps", options->lightingSteps,
                   "Steps an axis of --lighting's range (default 5)");

@@ -86,10 +86,4 @@ ColorTable ColourStatistics::learn(const LearnOptions& options) const {
   return ColorTable(std::move(cells));
 }
 
-void LightRangeLearning::add(const ColorTable& stepTable) {
-  const ClassBits* step = stepTable.data();
-  for (std::size_t i = 0; i < cells_.size(); ++i) cells_[i] = static_cast<ClassBits>(cells_[i] | step[i]);
-  ++steps_;
-}
-
 }  // namespace ctab

@@ -81,25 +81,5 @@ TEST(TableLearning, OptionsAndSizesAreChecked) {
   EXPECT_FALSE(stats.add(img.view(), ClassImage(3, 1)).ok());
 }
 
-TEST(LightRangeLearning, StepTablesAreUnitedIntoAmbiguousSetsNeverTheMostFrequentClass) {
-  // Under one light a colour is orange, under two others red: the range's table holds
-  // both, for the image's regions to decide; one step alone is that step's table.
-  ColorTable orange, red, other;
-  (void)orange.setCell(100, 0b0001);
-  (void)red.setCell(100, 0b1000);
-  (void)other.setCell(100, 0b1000);
-  (void)other.setCell(200, 0b0100);
-  LightRangeLearning one;
-  one.add(orange);
-  EXPECT_TRUE(one.table() == orange);
-  LightRangeLearning range;
-  for (const ColorTable* t : {&orange, &red, &other})
-    range.add(*t);
-  EXPECT_EQ(range.steps(), 3);
-  EXPECT_EQ(range.table().cell(100), 0b1001);
-  EXPECT_EQ(range.table().cell(200), 0b0100);
-  EXPECT_EQ(range.table().cell(300), 0);
-}
-
 }  // namespace
 }  // namespace ctab

@@ -47,21 +47,4 @@ class ColourStatistics {
   std::uint64_t pixels_ = 0;
 };
 
-/// A table made for a range of light (issue 31): the table learned under each step
-/// of the range (from the frames relit to that light), united cell by cell. A colour
-/// that one class takes under one light and another class under another becomes the
-/// ambiguous set of both, which the segmenter resolves in the image by the region's
-/// perimeter; never simply the class seen most. One step gives that step's table.
-class LightRangeLearning {
- public:
-  LightRangeLearning() : cells_(kTableCells, 0) {}
-  void add(const ColorTable& stepTable);
-  ColorTable table() const { return ColorTable(cells_); }
-  int steps() const { return steps_; }
-
- private:
-  std::vector<ClassBits> cells_;
-  int steps_ = 0;
-};
-
 }  // namespace ctab
