@@ -34,10 +34,10 @@ int runRelight(const RelightOptions& options) {
     // Relighting a frame onto itself would lose the original light.
     if (fs::exists(target) && fs::equivalent(target, input, ec))
       return fail(input + ": --out is the frame's own folder; relit frames go elsewhere");
-    const Status written =
-        format->raw ? relightRawFile(input, target.string(), *format->raw, format->width,
-                                     format->height, options.lighting)
-                    : relightImageFile(input, target.string(), options.lighting);
+    const Status written = format->raw
+                               ? relightRawFile(input, target.string(), *format->raw, format->width,
+                                                format->height, options.lighting)
+                               : relightImageFile(input, target.string(), options.lighting);
     if (!written) return fail(written.error().message);
   }
   std::printf("relit %zu %s (%s) into %s\n", options.inputs.size(),

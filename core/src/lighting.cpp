@@ -95,7 +95,8 @@ ChannelGains whiteBalanceGains(double shiftKelvin) {
   if (shiftKelvin == 0) return {};
   const auto reference = linearSrgb(planckianXy(kReferenceKelvin));
   const auto light = linearSrgb(planckianXy(kReferenceKelvin + shiftKelvin));
-  const double r = light[0] / reference[0], g = light[1] / reference[1], b = light[2] / reference[2];
+  const double r = light[0] / reference[0], g = light[1] / reference[1],
+               b = light[2] / reference[2];
   return {r / g, 1.0, b / g};
 }
 

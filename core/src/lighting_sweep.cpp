@@ -36,11 +36,14 @@ Result<std::vector<double>> parseAxis(const std::string& name, const std::string
   const auto first = range.find(':'), second = range.find(':', first + 1);
   double lo = 0, hi = 0, step = 0;
   if (first == std::string::npos || second == std::string::npos ||
-      range.find(':', second + 1) != std::string::npos || !parseNumber(range.substr(0, first), lo) ||
+      range.find(':', second + 1) != std::string::npos ||
+      !parseNumber(range.substr(0, first), lo) ||
       !parseNumber(range.substr(first + 1, second - first - 1), hi) ||
       !parseNumber(range.substr(second + 1), step))
     return Error{"--sweep " + part + ": not LO:HI:STEP"};
-  if (lo > hi) return Error{"--sweep " + part + ": the range is reversed (" + number(lo) + " > " + number(hi) + ")"};
+  if (lo > hi)
+    return Error{"--sweep " + part + ": the range is reversed (" + number(lo) + " > " + number(hi) +
+                 ")"};
   if (!(step > 0)) return Error{"--sweep " + part + ": the step must be above 0"};
   const double count = std::floor((hi - lo) / step + 1e-9) + 1;
   if (count > kMaxAxisSteps)
@@ -57,6 +60,42 @@ Result<std::vector<double>> parseAxis(const std::string& name, const std::string
     std::sort(steps.begin(), steps.end());
   }
   return steps;
+}
+
+// Both specs are `AXIS=VALUES[,AXIS=VALUES]`, each axis exposure or white-balance at
+// most once: calls `take(axis, values, part)` for each, stopping at its first error.
+template <typename Take>
+Status forEachAxis(const std::string& spec, const std::string& flag, Take take) {
+  bool seenExposure = false, seenBalance = false;
+  std::size_t start = 0;
+  while (start <= spec.size()) {
+    const auto comma = spec.find(',', start);
+    const std::string part =
+        spec.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const auto equals = part.find('=');
+    const std::string name = part.substr(0, equals);
+    if (equals == std::string::npos || (name != "exposure" && name != "white-balance"))
+      return Error{flag + " " + part + ": unknown axis '" + name + "' (exposure or white-balance)"};
+    bool& seen = name == "exposure" ? seenExposure : seenBalance;
+    if (seen) return Error{flag + ": " + name + " given twice"};
+    seen = true;
+    if (Status s = take(name, part.substr(equals + 1), part); !s) return s;
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return {};
+}
+
+// Every value of an axis a valid light (lighting.h).
+Status checkLight(const std::string& flag, const std::string& axis, const std::string& part,
+                  const std::vector<double>& values) {
+  for (double v : values) {
+    Lighting l;
+    (axis == "exposure" ? l.exposure : l.whiteBalance) = v;
+    if (const Status ok = validate(l); !ok)
+      return Error{flag + " " + part + ": " + ok.error().message};
+  }
+  return {};
 }
 
 }  // namespace
@@ -76,29 +115,16 @@ std::vector<Lighting> LightingSweep::steps() const {
 Result<LightingSweep> parseLightingSweep(const std::string& spec) {
   LightingSweep sweep;
   if (spec.empty()) return Error{"--sweep: empty (e.g. exposure=0.6:1.4:0.1)"};
-  bool seenExposure = false, seenBalance = false;
-  std::size_t start = 0;
-  while (start <= spec.size()) {
-    const auto comma = spec.find(',', start);
-    const std::string part = spec.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    const auto equals = part.find('=');
-    const std::string name = part.substr(0, equals);
-    if (equals == std::string::npos || (name != "exposure" && name != "white-balance"))
-      return Error{"--sweep " + part + ": unknown axis '" + name + "' (exposure or white-balance)"};
-    bool& seen = name == "exposure" ? seenExposure : seenBalance;
-    if (seen) return Error{"--sweep: " + name + " given twice"};
-    seen = true;
-    auto steps = parseAxis(name, part.substr(equals + 1), name == "exposure" ? 1.0 : 0.0);
-    if (!steps) return steps.error();
-    for (double v : steps.value()) {
-      Lighting l;
-      (name == "exposure" ? l.exposure : l.whiteBalance) = v;
-      if (const Status ok = validate(l); !ok) return Error{"--sweep " + part + ": " + ok.error().message};
-    }
-    (name == "exposure" ? sweep.exposures : sweep.whiteBalances) = std::move(steps.value());
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
+  const Status parsed = forEachAxis(
+      spec, "--sweep",
+      [&](const std::string& axis, const std::string& values, const std::string& part) -> Status {
+        auto steps = parseAxis(axis, values, axis == "exposure" ? 1.0 : 0.0);
+        if (!steps) return steps.error();
+        if (Status s = checkLight("--sweep", axis, part, steps.value()); !s) return s;
+        (axis == "exposure" ? sweep.exposures : sweep.whiteBalances) = std::move(steps.value());
+        return {};
+      });
+  if (!parsed) return parsed.error();
   return sweep;
 }
 
@@ -106,7 +132,8 @@ std::vector<Lighting> LightingRange::steps(int stepsPerAxis) const {
   const auto axis = [&](double lo, double hi) {
     std::vector<double> values;
     const int n = lo == hi ? 1 : std::max(2, stepsPerAxis);
-    for (int i = 0; i < n; ++i) values.push_back(n == 1 ? lo : lo + (hi - lo) * i / (n - 1));
+    for (int i = 0; i < n; ++i)
+      values.push_back(n == 1 ? lo : lo + (hi - lo) * i / (n - 1));
     return values;
   };
   std::vector<Lighting> out;
@@ -127,46 +154,35 @@ std::string LightingRange::describe() const {
 
 Result<LightingRange> parseLightingRange(const std::string& spec) {
   LightingRange range;
-  if (spec.empty()) return Error{"--lighting: empty (e.g. exposure=0.7:1.3,white-balance=-600:600)"};
-  bool seenExposure = false, seenBalance = false;
-  std::size_t start = 0;
-  while (start <= spec.size()) {
-    const auto comma = spec.find(',', start);
-    const std::string part = spec.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    const auto equals = part.find('=');
-    const std::string name = part.substr(0, equals);
-    if (equals == std::string::npos || (name != "exposure" && name != "white-balance"))
-      return Error{"--lighting " + part + ": unknown axis '" + name + "' (exposure or white-balance)"};
-    bool& seen = name == "exposure" ? seenExposure : seenBalance;
-    if (seen) return Error{"--lighting: " + name + " given twice"};
-    seen = true;
-    const std::string values = part.substr(equals + 1);
-    const auto colon = values.find(':');
-    double lo = 0, hi = 0;
-    if (colon == std::string::npos || !parseNumber(values.substr(0, colon), lo) ||
-        !parseNumber(values.substr(colon + 1), hi))
-      return Error{"--lighting " + part + ": not LO:HI"};
-    if (lo > hi) return Error{"--lighting " + part + ": the range is reversed (" + number(lo) + " > " + number(hi) + ")"};
-    for (double v : {lo, hi}) {
-      Lighting l;
-      (name == "exposure" ? l.exposure : l.whiteBalance) = v;
-      if (const Status ok = validate(l); !ok) return Error{"--lighting " + part + ": " + ok.error().message};
-    }
-    if (name == "exposure")
-      range.exposureLo = lo, range.exposureHi = hi;
-    else
-      range.whiteBalanceLo = lo, range.whiteBalanceHi = hi;
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
+  if (spec.empty())
+    return Error{"--lighting: empty (e.g. exposure=0.7:1.3,white-balance=-600:600)"};
+  const Status parsed = forEachAxis(
+      spec, "--lighting",
+      [&](const std::string& axis, const std::string& values, const std::string& part) -> Status {
+        const auto colon = values.find(':');
+        double lo = 0, hi = 0;
+        if (colon == std::string::npos || !parseNumber(values.substr(0, colon), lo) ||
+            !parseNumber(values.substr(colon + 1), hi))
+          return Error{"--lighting " + part + ": not LO:HI"};
+        if (lo > hi)
+          return Error{"--lighting " + part + ": the range is reversed (" + number(lo) + " > " +
+                       number(hi) + ")"};
+        if (Status s = checkLight("--lighting", axis, part, {lo, hi}); !s) return s;
+        if (axis == "exposure")
+          range.exposureLo = lo, range.exposureHi = hi;
+        else
+          range.whiteBalanceLo = lo, range.whiteBalanceHi = hi;
+        return {};
+      });
+  if (!parsed) return parsed.error();
   return range;
 }
 
 Status writeSweepCsv(const std::string& path, const std::vector<SweepScore>& scores) {
   std::string text = "exposure,white_balance,mode,accuracy,mean_iou,ball_found,frames_with_ball\n";
   for (const SweepScore& s : scores)
-    text += number(s.lighting.exposure) + "," + number(s.lighting.whiteBalance) + "," + s.mode + "," +
-            number(s.accuracy, "%.4f") + "," + number(s.meanIou, "%.4f") + "," +
+    text += number(s.lighting.exposure) + "," + number(s.lighting.whiteBalance) + "," + s.mode +
+            "," + number(s.accuracy, "%.4f") + "," + number(s.meanIou, "%.4f") + "," +
             std::to_string(s.ballFound) + "," + std::to_string(s.framesWithBall) + "\n";
   return writeFileAtomically(path, Bytes(text.begin(), text.end()));
 }
@@ -186,9 +202,12 @@ void drawPanel(cv::Mat& img, cv::Rect area, const std::string& title, const std:
             bottom = area.y + area.height - 55;
   double lo = original, hi = original;
   for (const auto& [mode, points] : curves)
-    for (const auto& [x, y] : points) lo = std::min(lo, x), hi = std::max(hi, x);
+    for (const auto& [x, y] : points)
+      lo = std::min(lo, x), hi = std::max(hi, x);
   if (hi == lo) hi = lo + 1;
-  const auto px = [&](double x) { return left + int(std::lround((right - left) * (x - lo) / (hi - lo))); };
+  const auto px = [&](double x) {
+    return left + int(std::lround((right - left) * (x - lo) / (hi - lo)));
+  };
   const auto py = [&](double v) {
     return bottom - int(std::lround((bottom - top) * std::clamp(v, 0.0, 1.0)));
   };
@@ -201,29 +220,33 @@ void drawPanel(cv::Mat& img, cv::Rect area, const std::string& title, const std:
   }
   std::vector<double> ticks;
   for (const auto& [mode, points] : curves)
-    for (const auto& [x, y] : points) ticks.push_back(x);
+    for (const auto& [x, y] : points)
+      ticks.push_back(x);
   std::sort(ticks.begin(), ticks.end());
   ticks.erase(std::unique(ticks.begin(), ticks.end()), ticks.end());
   const std::size_t every = std::max<std::size_t>(1, ticks.size() / 9);
   for (std::size_t i = 0; i < ticks.size(); i += every) {
     cv::line(img, {px(ticks[i]), bottom}, {px(ticks[i]), bottom + 5}, black, 1);
     const std::string label = number(ticks[i]);
-    cv::putText(img, label, {px(ticks[i]) - 4 * int(label.size()), bottom + 20}, font, 0.4, black, 1,
-                cv::LINE_AA);
+    cv::putText(img, label, {px(ticks[i]) - 4 * int(label.size()), bottom + 20}, font, 0.4, black,
+                1, cv::LINE_AA);
   }
   // The original light: dashed.
-  for (int y = top; y < bottom; y += 8) cv::line(img, {px(original), y}, {px(original), std::min(bottom, y + 4)}, black, 1);
-  cv::putText(img, "original light", {px(original) + 4, top + 14}, font, 0.4, black, 1, cv::LINE_AA);
-  cv::rectangle(img, {left, top}, {right, bottom}, black, 1);
-  cv::putText(img, unit, {(left + right) / 2 - 4 * int(unit.size()), bottom + 42}, font, 0.5, black, 1,
+  for (int y = top; y < bottom; y += 8)
+    cv::line(img, {px(original), y}, {px(original), std::min(bottom, y + 4)}, black, 1);
+  cv::putText(img, "original light", {px(original) + 4, top + 14}, font, 0.4, black, 1,
               cv::LINE_AA);
+  cv::rectangle(img, {left, top}, {right, bottom}, black, 1);
+  cv::putText(img, unit, {(left + right) / 2 - 4 * int(unit.size()), bottom + 42}, font, 0.5, black,
+              1, cv::LINE_AA);
   int m = 0, legendY = bottom - 12 - 18 * int(curves.size() - 1);
   for (const auto& [mode, points] : curves) {
     const cv::Scalar colour = kModeColours[m++ % 4];
     for (std::size_t i = 0; i + 1 < points.size(); ++i)
       cv::line(img, {px(points[i].first), py(points[i].second)},
                {px(points[i + 1].first), py(points[i + 1].second)}, colour, 2, cv::LINE_AA);
-    for (const auto& [x, y] : points) cv::circle(img, {px(x), py(y)}, 3, colour, cv::FILLED, cv::LINE_AA);
+    for (const auto& [x, y] : points)
+      cv::circle(img, {px(x), py(y)}, 3, colour, cv::FILLED, cv::LINE_AA);
     cv::line(img, {right - 140, legendY - 4}, {right - 115, legendY - 4}, colour, 2, cv::LINE_AA);
     cv::putText(img, mode, {right - 108, legendY}, font, 0.45, black, 1, cv::LINE_AA);
     legendY += 18;
@@ -236,16 +259,21 @@ Status writeSweepPlot(const std::string& path, const std::vector<SweepScore>& sc
   // Each axis's slice through the grid: at the other axis's step nearest the original.
   double nearestBalance = 1e9, nearestExposure = 1e9;
   for (const SweepScore& s : scores) {
-    if (std::abs(s.lighting.whiteBalance) < std::abs(nearestBalance)) nearestBalance = s.lighting.whiteBalance;
-    if (std::abs(s.lighting.exposure - 1) < std::abs(nearestExposure - 1)) nearestExposure = s.lighting.exposure;
+    if (std::abs(s.lighting.whiteBalance) < std::abs(nearestBalance))
+      nearestBalance = s.lighting.whiteBalance;
+    if (std::abs(s.lighting.exposure - 1) < std::abs(nearestExposure - 1))
+      nearestExposure = s.lighting.exposure;
   }
   std::map<std::string, std::vector<std::pair<double, double>>> byExposure, byBalance;
   for (const SweepScore& s : scores) {
-    if (s.lighting.whiteBalance == nearestBalance) byExposure[s.mode].push_back({s.lighting.exposure, s.meanIou});
-    if (s.lighting.exposure == nearestExposure) byBalance[s.mode].push_back({s.lighting.whiteBalance, s.meanIou});
+    if (s.lighting.whiteBalance == nearestBalance)
+      byExposure[s.mode].push_back({s.lighting.exposure, s.meanIou});
+    if (s.lighting.exposure == nearestExposure)
+      byBalance[s.mode].push_back({s.lighting.whiteBalance, s.meanIou});
   }
   for (auto* curves : {&byExposure, &byBalance})
-    for (auto& [mode, points] : *curves) std::sort(points.begin(), points.end());
+    for (auto& [mode, points] : *curves)
+      std::sort(points.begin(), points.end());
   const bool exposureAxis = !byExposure.empty() && byExposure.begin()->second.size() > 1;
   const bool balanceAxis = !byBalance.empty() && byBalance.begin()->second.size() > 1;
   const int panels = std::max(1, int(exposureAxis) + int(balanceAxis));

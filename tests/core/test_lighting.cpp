@@ -27,7 +27,8 @@ std::array<std::uint8_t, 3> slowRelit(std::array<std::uint8_t, 3> rgb, int x, in
 
 std::array<std::uint8_t, 3> slowRgb(int y, int cb, int cr) {
   const double Y = y, u = cb - 128.0, v = cr - 128.0;
-  return {slowByte(Y + 1.402 * v), slowByte(Y - 0.344136 * u - 0.714136 * v), slowByte(Y + 1.772 * u)};
+  return {slowByte(Y + 1.402 * v), slowByte(Y - 0.344136 * u - 0.714136 * v),
+          slowByte(Y + 1.772 * u)};
 }
 
 Lighting randomLighting(std::mt19937& rng) {
@@ -46,7 +47,8 @@ TEST(Lighting, RgbFramesMatchTheModelPixelByPixel) {
     const int channels = rng() % 2 ? 3 : 4, stride = width * channels + int(rng() % 5);
     const ChannelOrder order = rng() % 2 ? ChannelOrder::Rgb : ChannelOrder::Bgr;
     std::vector<std::uint8_t> pixels(std::size_t(stride) * height);
-    for (auto& v : pixels) v = std::uint8_t(rng());
+    for (auto& v : pixels)
+      v = std::uint8_t(rng());
     const std::vector<std::uint8_t> before = pixels;
     const Lighting l = randomLighting(rng);
     relightRgb(pixels.data(), width, height, stride, channels, order, l);
@@ -54,7 +56,8 @@ TEST(Lighting, RgbFramesMatchTheModelPixelByPixel) {
     for (int y = 0; y < height; ++y)
       for (int x = 0; x < width; ++x) {
         const std::size_t at = std::size_t(y) * stride + std::size_t(x) * channels;
-        const auto want = slowRelit({before[at + ri], before[at + 1], before[at + 2 - ri]}, x, width, l);
+        const auto want =
+            slowRelit({before[at + ri], before[at + 1], before[at + 2 - ri]}, x, width, l);
         ASSERT_EQ(pixels[at + ri], want[0]) << l.describe() << " at " << x << "," << y;
         ASSERT_EQ(pixels[at + 1], want[1]);
         ASSERT_EQ(pixels[at + 2 - ri], want[2]);
@@ -71,12 +74,14 @@ TEST(Lighting, RgbFramesMatchTheModelPixelByPixel) {
 
 TEST(Lighting, YcbcrFramesOfEveryFormatMatchTheModel) {
   std::mt19937 rng(32);
-  for (PixelFormat format : {PixelFormat::Ycbcr444, PixelFormat::Yuyv422, PixelFormat::YuyvMacroPixel})
+  for (PixelFormat format :
+       {PixelFormat::Ycbcr444, PixelFormat::Yuyv422, PixelFormat::YuyvMacroPixel})
     for (int round = 0; round < 20; ++round) {
       const int width = 2 * (1 + int(rng() % 20)), height = 1 + int(rng() % 6);
       const int packed = rowBytes(format, width), stride = packed + int(rng() % 4);
       std::vector<std::uint8_t> bytes(std::size_t(stride) * height);
-      for (auto& v : bytes) v = std::uint8_t(rng());
+      for (auto& v : bytes)
+        v = std::uint8_t(rng());
       const ImageView view{format, bytes.data(), width, height, stride};
       const Lighting l = randomLighting(rng);
       const std::vector<std::uint8_t> out = relightFrame(view, l);
@@ -87,10 +92,12 @@ TEST(Lighting, YcbcrFramesOfEveryFormatMatchTheModel) {
         const std::uint8_t* got = &out[std::size_t(y) * packed];
         if (format == PixelFormat::Ycbcr444) {
           for (int x = 0; x < width; ++x) {
-            const auto rgb = slowRelit(slowRgb(in[3 * x], in[3 * x + 1], in[3 * x + 2]), x, width, l);
+            const auto rgb =
+                slowRelit(slowRgb(in[3 * x], in[3 * x + 1], in[3 * x + 2]), x, width, l);
             std::uint8_t want[3];
             rgbToYcbcr(rgb[0], rgb[1], rgb[2], want);
-            for (int k = 0; k < 3; ++k) ASSERT_EQ(got[3 * x + k], want[k]) << l.describe();
+            for (int k = 0; k < 3; ++k)
+              ASSERT_EQ(got[3 * x + k], want[k]) << l.describe();
           }
           continue;
         }
@@ -114,12 +121,15 @@ TEST(Lighting, YcbcrFramesOfEveryFormatMatchTheModel) {
 TEST(Lighting, TheOriginalLightChangesNothingInAnyFormat) {
   std::mt19937 rng(33);
   std::vector<std::uint8_t> bytes(48 * 5 * 4);
-  for (auto& v : bytes) v = std::uint8_t(rng());
-  for (PixelFormat format : {PixelFormat::Ycbcr444, PixelFormat::Yuyv422, PixelFormat::YuyvMacroPixel}) {
+  for (auto& v : bytes)
+    v = std::uint8_t(rng());
+  for (PixelFormat format :
+       {PixelFormat::Ycbcr444, PixelFormat::Yuyv422, PixelFormat::YuyvMacroPixel}) {
     const int packed = rowBytes(format, 16);
     const ImageView view{format, bytes.data(), 16, 5, packed};
     const auto out = relightFrame(view, Lighting{});
-    EXPECT_EQ(out, std::vector<std::uint8_t>(bytes.begin(), bytes.begin() + std::ptrdiff_t(packed) * 5))
+    EXPECT_EQ(out,
+              std::vector<std::uint8_t>(bytes.begin(), bytes.begin() + std::ptrdiff_t(packed) * 5))
         << formatName(format);
   }
   std::vector<std::uint8_t> rgb = bytes;

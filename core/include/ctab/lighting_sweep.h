@@ -13,8 +13,8 @@
 namespace ctab {
 
 struct LightingSweep {
-  std::vector<double> exposures{1.0};     ///< ascending
-  std::vector<double> whiteBalances{0.0}; ///< kelvin, ascending
+  std::vector<double> exposures{1.0};      ///< ascending
+  std::vector<double> whiteBalances{0.0};  ///< kelvin, ascending
 
   /// @brief Every step: each exposure with each white balance.
   std::vector<Lighting> steps() const;
