@@ -7,6 +7,7 @@
 #include "ctab/autocalibration.h"
 #include "ctab/click_samples.h"
 #include "ctab/file_io.h"
+#include "ctab/lighting_sweep.h"
 #include "ctab/table_io.h"
 
 #include "command.h"
@@ -23,15 +24,33 @@ struct AutocalCommandOptions {
   bool merge = false;
   AutocalOptions autocal;
   FrameOptions frames;
+  std::string lighting;  ///< --lighting: the range of light to make the table for
+  int lightingSteps = 5;
 };
+
+// --lighting: the samples under every step of the range (their colours relit), so
+// that the table holds over it; the metadata says the range. Unasked: the samples.
+Result<std::vector<ColourSample>> underLighting(const AutocalCommandOptions& options,
+                                                const std::vector<ColourSample>& samples,
+                                                TableDocument& doc) {
+  if (options.lighting.empty()) return samples;
+  auto range = parseLightingRange(options.lighting);
+  if (!range) return range.error();
+  if (options.lightingSteps < 2 || options.lightingSteps > 15)
+    return Error{"--lighting-steps " + std::to_string(options.lightingSteps) + ": must be 2 to 15"};
+  const auto steps = range->steps(options.lightingSteps);
+  doc.metadata["lighting"] = range->describe() + " (" + std::to_string(steps.size()) + " steps)";
+  return samplesUnderLighting(samples, steps);
+}
 
 void printQualities(const std::vector<ColourSample>& samples, const TableDocument& doc) {
   for (const TeachQuality& q : teachQualities(samples, doc.table))
-    std::printf("  %-12s teach quality %3d  (%d pixels%s)\n",
-                doc.classes.describe(ClassBits(1u << q.classBit)).c_str(), q.quality, q.samples,
-                q.collidesWith >= 0
-                    ? (", collides with " + doc.classes.describe(ClassBits(1u << q.collidesWith))).c_str()
-                    : "");
+    std::printf(
+        "  %-12s teach quality %3d  (%d pixels%s)\n",
+        doc.classes.describe(ClassBits(1u << q.classBit)).c_str(), q.quality, q.samples,
+        q.collidesWith >= 0
+            ? (", collides with " + doc.classes.describe(ClassBits(1u << q.collidesWith))).c_str()
+            : "");
 }
 
 // The editor's clicks saved in a .ctab carry their pixels' colours, so the frames need
@@ -44,17 +63,21 @@ int replayCtabClicks(const AutocalCommandOptions& options) {
   auto source = loadTable(options.samples, load);
   if (!source) return fail(source.error().message);
   if (source->clicks.empty())
-    return fail(options.samples + ": holds no calibration clicks (the editor's calibrate mode saves them)");
+    return fail(options.samples +
+                ": holds no calibration clicks (the editor's calibrate mode saves them)");
   const std::vector<ColourSample> samples = samplesOfClicks(source->clicks);
   TableDocument doc = source.value();
-  doc.table = autocalibrate(samples, options.autocal);
+  auto taught = underLighting(options, samples, doc);
+  if (!taught) return fail(taught.error().message);
+  doc.table = autocalibrate(taught.value(), options.autocal);
   if (options.merge) doc.table = mergeCalibration(doc.table, source->table);
   doc.metadata["notes"] = "autocalibrated by ctab autocal from the " +
                           std::to_string(source->clicks.size()) + " clicks of " + options.samples;
   stampCreatedIfMissing(doc.metadata);
   auto saved = saveTable(options.out, doc);
   if (!saved) return fail(saved.error().message);
-  for (const std::string& warning : saved.value()) warn(warning);
+  for (const std::string& warning : saved.value())
+    warn(warning);
   std::printf("%s: %zu clicks, %zu pixels, %u cells classified%s\n", options.out.c_str(),
               source->clicks.size(), samples.size(), kTableCells - computeStats(doc.table).none,
               options.merge ? " (merged into the table's cells)" : "");
@@ -83,18 +106,22 @@ int runAutocal(const AutocalCommandOptions& options) {
   auto clicks = parseClickSamples(std::string(text->begin(), text->end()), options.samples);
   if (!clicks) return fail(clicks.error().message);
   const FrameFormat frameFormat = format.value();
-  auto samples = samplesFromClicks(clicks.value(), classes, options.samples,
-                                   [&](const std::string& path) { return loadFrame(path, frameFormat); });
+  auto samples =
+      samplesFromClicks(clicks.value(), classes, options.samples,
+                        [&](const std::string& path) { return loadFrame(path, frameFormat); });
   if (!samples) return fail(samples.error().message);
   TableDocument doc;
   doc.classes = classes;
-  doc.table = autocalibrate(samples.value(), options.autocal);
+  auto taught = underLighting(options, samples.value(), doc);
+  if (!taught) return fail(taught.error().message);
+  doc.table = autocalibrate(taught.value(), options.autocal);
   doc.metadata["notes"] = "autocalibrated by ctab autocal from " + std::to_string(clicks->size()) +
                           " clicks (" + std::to_string(samples->size()) + " pixels)";
   stampCreatedIfMissing(doc.metadata);
   auto saved = saveTable(options.out, doc);
   if (!saved) return fail(saved.error().message);
-  for (const std::string& warning : saved.value()) warn(warning);
+  for (const std::string& warning : saved.value())
+    warn(warning);
   std::printf("%s: %zu clicks, %zu pixels, %u cells classified\n", options.out.c_str(),
               clicks->size(), samples->size(), kTableCells - computeStats(doc.table).none);
   printQualities(samples.value(), doc);
@@ -117,8 +144,9 @@ Command addAutocalCommand(CLI::App& app) {
   sub->add_option("--samples", options->samples,
                   "The clicks: a JSON list, or a .ctab with saved clicks")
       ->required();
-  sub->add_option("--table", options->table,
-                  "Of a .ctab set given as --samples: the table whose clicks to replay (default: its first)");
+  sub->add_option(
+      "--table", options->table,
+      "Of a .ctab set given as --samples: the table whose clicks to replay (default: its first)");
   sub->add_flag("--merge", options->merge,
                 "With a .ctab as --samples: keep its table's cells where the clicks leave a cell "
                 "empty (the editor's Merge Calibration Into Table)");
@@ -135,6 +163,12 @@ Command addAutocalCommand(CLI::App& app) {
   sub->add_option("--classes", options->classes,
                   "Class names, comma-separated, lowest bit first (default: the default classes; "
                   "a .ctab brings its own)");
+  sub->add_option("--lighting", options->lighting,
+                  "Make the table for a range of light (docs/LIGHTING.md): "
+                  "exposure=LO:HI[,white-balance=LO:HI]; every clicked colour is taught as "
+                  "it looks under each step of the range");
+  sub->add_option("--lighting-steps", options->lightingSteps,
+                  "Steps an axis of --lighting's range (default 5)");
   addFrameOptions(*sub, options->frames);
   return {sub, [options]() { return runAutocal(*options); }};
 }

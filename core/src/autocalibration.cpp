@@ -412,4 +412,24 @@ std::string describeTeachQualities(const std::vector<TeachQuality>& qualities,
   return text;
 }
 
+std::vector<ColourSample> samplesUnderLighting(const std::vector<ColourSample>& samples,
+                                               const std::vector<Lighting>& steps) {
+  std::vector<ColourSample> out;
+  out.reserve(samples.size() * steps.size());
+  for (const Lighting& lighting : steps) {
+    if (lighting.original()) {
+      out.insert(out.end(), samples.begin(), samples.end());
+      continue;
+    }
+    Lighting uniform = lighting;
+    uniform.gradient = 0;  // a sample has no place in the frame
+    for (const ColourSample& s : samples) {
+      const std::uint8_t pixel[3] = {s.colour.y, s.colour.cb, s.colour.cr};
+      const auto relit = relightFrame({PixelFormat::Ycbcr444, pixel, 1, 1, 3}, uniform);
+      out.push_back({Ycbcr{relit[0], relit[1], relit[2]}, s.classBit});
+    }
+  }
+  return out;
+}
+
 }  // namespace ctab

@@ -59,7 +59,8 @@ TEST(Autocalibration, MatchesNearestSampleByBruteForceOnRandomSamples) {
     const ColorTable fast = autocalibrate(samples, options);
     const ColorTable slow = slowAutocalibrate(samples, options);
     std::size_t wrong = 0;
-    for (std::uint32_t i = 0; i < std::uint32_t(kTableCells); ++i) wrong += fast.cell(i) != slow.cell(i);
+    for (std::uint32_t i = 0; i < std::uint32_t(kTableCells); ++i)
+      wrong += fast.cell(i) != slow.cell(i);
     EXPECT_EQ(wrong, 0u) << "round " << round << " D " << options.distance << " M "
                          << options.margin << " W " << options.yWeight;
   }
@@ -74,11 +75,13 @@ TEST(Autocalibration, MatchesBruteForceWithSamplesSpreadOverTheWholeCube) {
   for (int i = 0; i < 240; ++i)
     samples.push_back(sampleAt(cell(rng), cell(rng), cell(rng), i % 9 == 8 ? kNoClass : i % 8));
   for (const AutocalOptions& options :
-       {AutocalOptions{10, 0.5, 0.25}, AutocalOptions{37.3, 2.2, 0.71}, AutocalOptions{64, 6, 1.3}}) {
+       {AutocalOptions{10, 0.5, 0.25}, AutocalOptions{37.3, 2.2, 0.71},
+        AutocalOptions{64, 6, 1.3}}) {
     const ColorTable fast = autocalibrate(samples, options);
     const ColorTable slow = slowAutocalibrate(samples, options);
     std::size_t wrong = 0;
-    for (std::uint32_t i = 0; i < std::uint32_t(kTableCells); ++i) wrong += fast.cell(i) != slow.cell(i);
+    for (std::uint32_t i = 0; i < std::uint32_t(kTableCells); ++i)
+      wrong += fast.cell(i) != slow.cell(i);
     EXPECT_EQ(wrong, 0u) << "D " << options.distance << " M " << options.margin << " W "
                          << options.yWeight;
   }
@@ -156,7 +159,8 @@ TEST(Autocalibration, ChangesWithAClickAreExactlyWhatARebuildChanges) {
     }
     // A click: a few pixels' colours of one class (or none), now and then near a sample.
     const int c = rng() % 5 == 0 ? kNoClass : cls(rng) % 4;
-    const ColourSample near = samples.empty() ? sampleAt(30, 30, 30, 0) : samples[rng() % samples.size()];
+    const ColourSample near =
+        samples.empty() ? sampleAt(30, 30, 30, 0) : samples[rng() % samples.size()];
     for (int k = 0; k < 1 + int(rng() % 6); ++k) {
       ColourSample s = round % 2 ? near : sampleAt(cell(rng), cell(rng), cell(rng), 0);
       s.colour.cb = std::uint8_t(std::clamp(int(s.colour.cb) + int(rng() % 9) - 4, 0, 255));
@@ -173,7 +177,8 @@ TEST(Autocalibration, ChangesWithAClickAreExactlyWhatARebuildChanges) {
     const ColorTable rebuilt = autocalibrate(all, options);
     ChangeList expected;
     for (std::uint32_t i = 0; i < std::uint32_t(kTableCells); ++i)
-      if (rebuilt.cell(i) != kept.table().cell(i)) expected.push_back({i, kept.table().cell(i), rebuilt.cell(i)});
+      if (rebuilt.cell(i) != kept.table().cell(i))
+        expected.push_back({i, kept.table().cell(i), rebuilt.cell(i)});
     const ChangeList changes = kept.changesWith(click);
     EXPECT_EQ(changes.size(), expected.size()) << "round " << round;
     EXPECT_TRUE(changes == expected) << "round " << round << " D " << options.distance << " M "
@@ -186,6 +191,34 @@ TEST(Autocalibration, OptionsAreChecked) {
   EXPECT_FALSE(validate(AutocalOptions{0, 0, 1}).ok());
   EXPECT_FALSE(validate(AutocalOptions{5, -1, 1}).ok());
   EXPECT_FALSE(validate(AutocalOptions{5, 0, 0}).ok());
+}
+
+TEST(Autocalibration, SamplesUnderARangeOfLightAreEachColourRelitAtEveryStep) {
+  const std::vector<ColourSample> samples = {sampleAt(30, 20, 40, 1),
+                                             sampleAt(50, 32, 32, kNoClass)};
+  Lighting dark, blue;
+  dark.exposure = 0.7;
+  blue.whiteBalance = 800;
+  blue.gradient = 0.5;  // a sample has no place in the frame: ignored
+  const auto relit = samplesUnderLighting(samples, {Lighting{}, dark, blue});
+  ASSERT_EQ(relit.size(), 6u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(relit[i].colour.y, samples[i].colour.y);  // the original light: itself
+    EXPECT_EQ(relit[i].classBit, samples[i].classBit);
+    Lighting uniform = blue;
+    uniform.gradient = 0;
+    for (const auto& [at, lighting] :
+         {std::pair<std::size_t, Lighting>{2 + i, dark}, {4 + i, uniform}}) {
+      const std::uint8_t pixel[3] = {samples[i].colour.y, samples[i].colour.cb,
+                                     samples[i].colour.cr};
+      const auto want = relightFrame({PixelFormat::Ycbcr444, pixel, 1, 1, 3}, lighting);
+      EXPECT_EQ(relit[at].colour.y, want[0]);
+      EXPECT_EQ(relit[at].colour.cb, want[1]);
+      EXPECT_EQ(relit[at].colour.cr, want[2]);
+      EXPECT_EQ(relit[at].classBit, samples[i].classBit);
+    }
+  }
+  EXPECT_LT(relit[2].colour.y, samples[0].colour.y);  // darker
 }
 
 }  // namespace

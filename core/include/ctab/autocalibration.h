@@ -12,6 +12,8 @@
 // lower envelope of parabolas, axis by axis) follows every click live.
 #pragma once
 
+#include "ctab/lighting.h"
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,6 +32,12 @@ struct ColourSample {
   Ycbcr colour;
   int classBit = 0;
 };
+
+/// @brief Each sample under every step of a range of light (issue 31: a table for a
+/// range), its colour relit as a pixel is (lighting.h, no gradient); the class stays.
+/// The original light's step gives the samples themselves.
+std::vector<ColourSample> samplesUnderLighting(const std::vector<ColourSample>& samples,
+                                               const std::vector<Lighting>& steps);
 
 /// @brief D, M and W. The defaults are what the strokes-to-calibrate simulation chose
 /// over a sweep (D 4-16, M 0-2, W 0.1-1) on the sample frames, rendered test frames and
