@@ -2,9 +2,8 @@
 // pixel precision, recall and IoU; per mode: pixel accuracy, mean IoU and ball
 // detection. The last lines, one per mode, are for scripts:
 //   MODE accuracy=A mean_iou=M ball_found=F/N ball_error_px=E
-#include <memory>
-
 #include <filesystem>
+#include <memory>
 
 #include "ctab/evaluation.h"
 #include "ctab/image_io.h"
@@ -50,6 +49,23 @@ Status scoreFrame(const ImageView& view, const ClassImage& truth, const ColorTab
   return {};
 }
 
+constexpr const char* kOwnTruth = "@table";
+
+// A frame with the table's own ambiguous-mode result as its truth.
+Result<LabelledFrame> ownResult(const std::string& input, const FrameFormat& format,
+                                const ColorTable& table, const SegmentFlags& flags) {
+  auto frame = loadFrame(input, format);
+  if (!frame) return frame.error();
+  SegmenterOptions segOptions = toOptions(flags);
+  segOptions.mode = SegmentationMode::Ambiguous;
+  Segmentation seg;
+  if (Status s = Segmenter(segOptions).segment(frame->view, table, seg); !s)
+    return fileError(input, s.error().message);
+  ClassImage truth;
+  renderRuns(seg.runs, seg.width, seg.height, truth);
+  return LabelledFrame{std::move(frame.value()), std::move(truth)};
+}
+
 // --sweep: every frame relit at every step (as ctab relight writes it) and scored;
 // sweep.csv, sweep.png and a line per mode for its worst step.
 int runSweep(const EvalOptions& options, const LightingSweep& sweep, const FrameFormat& format,
@@ -66,7 +82,9 @@ int runSweep(const EvalOptions& options, const LightingSweep& sweep, const Frame
         if (!relit) return fail(relit.error().message);
         view = relit->view;
       }
-      if (Status s = scoreFrame(view, frames[i].truth, table, options.flags, ballIndex, evaluations); !s)
+      if (Status s =
+              scoreFrame(view, frames[i].truth, table, options.flags, ballIndex, evaluations);
+          !s)
         return fail(input + " (" + lighting.describe() + "): " + s.error().message);
     }
     for (int m = 0; m < 3; ++m)
@@ -90,9 +108,10 @@ int runSweep(const EvalOptions& options, const LightingSweep& sweep, const Frame
       if (!worst || s.meanIou < worst->meanIou) worst = &s;
       if (s.lighting.original()) original = &s;
     }
-    std::printf("%s sweep: worst mean_iou=%.4f at %s; original mean_iou=%.4f; worst/original=%.3f\n",
-                modeName(kModes[m]), worst->meanIou, worst->lighting.describe().c_str(),
-                original->meanIou, original->meanIou > 0 ? worst->meanIou / original->meanIou : 0.0);
+    std::printf(
+        "%s sweep: worst mean_iou=%.4f at %s; original mean_iou=%.4f; worst/original=%.3f\n",
+        modeName(kModes[m]), worst->meanIou, worst->lighting.describe().c_str(), original->meanIou,
+        original->meanIou > 0 ? worst->meanIou / original->meanIou : 0.0);
   }
   std::printf("sweep: %zu steps x %zu frames, %s and %s\n", sweep.steps().size(), frames.size(),
               csv.c_str(), png.c_str());
@@ -137,8 +156,14 @@ int runEval(const EvalOptions& options) {
   const int ball = ballIndex ? *ballIndex : -1;
   Evaluation evaluations[3];
   std::vector<LabelledFrame> kept;  // for the sweep's steps
+  // --truth @table: the table's own result at the original light is the truth, so a
+  // sweep says how far the light moves it from itself (a table without labelled frames,
+  // as B-Human's with its real frames).
+  const bool ownTruth = options.truth.dir == kOwnTruth;
   for (const std::string& input : options.inputs) {
-    auto labelled = loadLabelledFrame(input, format.value(), options.truth, mapping.value());
+    auto labelled = ownTruth
+                        ? ownResult(input, format.value(), doc->table, options.flags)
+                        : loadLabelledFrame(input, format.value(), options.truth, mapping.value());
     if (!labelled) return fail(labelled.error().message);
     if (Status s = scoreFrame(labelled->frame.view, labelled->truth, doc->table, options.flags,
                               ball, evaluations);
@@ -172,6 +197,10 @@ Command addEvalCommand(CLI::App& app) {
                   "of a .ctab set")
       ->required();
   addTruthOptions(*sub, options->truth);
+  sub->get_option("--truth")->description(
+      "Directory of ground truth: STEM.pgm (or .png) per input, class bitsets; or @table: "
+      "the table's own ambiguous-mode result at the original light (for --sweep on frames "
+      "without labels)");
   addSegmentFlags(*sub, options->flags, false);
   addFrameOptions(*sub, options->frames);
   CLI::Option* ball =

@@ -203,5 +203,23 @@ TEST(CliRelight, ATableLearnedForARangeOfLightHoldsOverIt) {
   }
 }
 
+// --truth @table: a table judged against its own result at the original light, for
+// frames without labels (B-Human's real ones): 1 there, less as the light moves.
+TEST(CliRelight, ATableIsSweptAgainstItsOwnResultWithoutLabels) {
+  ScratchDir dir;
+  const std::string table = std::string(CTAB_SOURCE_DIR) + "/resources/default.ctab";
+  const std::string frame = std::string(CTAB_SOURCE_DIR) + "/sample_images/scene_003.png";
+  const CliRun r = test::runCtab(dir, {"eval", "--table", table, "--truth", "@table", "--sweep",
+                                       "exposure=0.7:1:0.3", "--out", dir.file("own"), frame});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("ambiguous accuracy=1.0000 mean_iou=1.0000"), std::string::npos) << r.out;
+  const Bytes csvBytes = readFileBytes(dir.file("own/sweep.csv")).value();
+  const std::string csv(csvBytes.begin(), csvBytes.end());
+  EXPECT_NE(csv.find("\n1,0,ambiguous,1.0000,1.0000,"), std::string::npos) << csv;
+  const auto dark = csv.find("\n0.7,0,ambiguous,");
+  ASSERT_NE(dark, std::string::npos) << csv;
+  EXPECT_LT(std::stod(csv.substr(csv.find(',', dark + 18) + 1, 6)), 0.99) << csv;
+}
+
 }  // namespace
 }  // namespace ctab
