@@ -27,8 +27,8 @@ void countMacroPixelRow(const std::uint8_t* row, int pixels, std::uint32_t* coun
 
 }  // namespace
 
-void cellHistogram(const ImageView& image, std::vector<std::uint32_t>& counts) {
-  counts.assign(kTableCells, 0);
+std::vector<std::uint32_t> cellHistogram(const ImageView& image) {
+  std::vector<std::uint32_t> counts(kTableCells, 0);
   for (int y = 0; y < image.height; ++y) {
     const std::uint8_t* row = image.row(y);
     switch (image.format) {
@@ -43,6 +43,7 @@ void cellHistogram(const ImageView& image, std::vector<std::uint32_t>& counts) {
         break;
     }
   }
+  return counts;
 }
 
 void levelHistogram(const ImageView& image, int level, std::vector<std::uint32_t>& counts) {
@@ -67,12 +68,6 @@ void levelHistogram(const ImageView& image, int level, std::vector<std::uint32_t
         break;
     }
   }
-}
-
-std::vector<std::uint32_t> cellHistogram(const ImageView& image) {
-  std::vector<std::uint32_t> counts;
-  cellHistogram(image, counts);
-  return counts;
 }
 
 }  // namespace ctab

@@ -103,10 +103,7 @@ TEST(CellHistogram, CountsEveryPixelsCellInEachFormatAsPixelAtReadsIt) {
           pixelAt(view, x, y, p);
           ++want[cellIndex(p[0], p[1], p[2])];
         }
-      std::vector<std::uint32_t> reused(kTableCells, 7);  // a previous frame's counts
-      cellHistogram(view, reused);
-      EXPECT_EQ(reused, want) << int(format) << " width " << width;
-      EXPECT_EQ(cellHistogram(view), want);
+      EXPECT_EQ(cellHistogram(view), want) << int(format) << " width " << width;
       // One level's counts are that level's cells of the whole table's.
       for (int level : {0, 11, 22, 63}) {
         std::vector<std::uint32_t> counts(5, 3);

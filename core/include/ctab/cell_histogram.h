@@ -12,8 +12,6 @@ namespace ctab {
 
 /// @brief kTableCells counts, indexed like the table (cellIndex).
 std::vector<std::uint32_t> cellHistogram(const ImageView& image);
-/// @brief The same into `counts`, whose memory is used again (a live frame's).
-void cellHistogram(const ImageView& image, std::vector<std::uint32_t>& counts);
 
 /// @brief The counts of one Y level's cells alone: 64 x 64, indexed (cb << 6) | cr.
 /// What the colour-space view marks; a pass over the image into an array that stays in
