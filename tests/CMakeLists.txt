@@ -77,7 +77,7 @@ find_program(XVFB_RUN xvfb-run)
 if(NOT XVFB_RUN)
   message(STATUS "xvfb-run not found: the editor's tests run on the offscreen platform only")
 endif()
-foreach(name test_editor_painting test_editor_window test_editor_motion test_editor_autosave
+foreach(name test_editor_painting test_editor_window test_editor_colour_space test_editor_motion test_editor_autosave
                 test_editor_table_operations test_editor_classes test_editor_cdt
                 test_editor_tables test_editor_across_tables test_document_histories
                 test_editor_conversions test_editor_shortcuts test_editor_flows

@@ -4,6 +4,7 @@
 //   MODE accuracy=A mean_iou=M ball_found=F/N ball_error_px=E
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "ctab/evaluation.h"
 #include "ctab/image_io.h"

@@ -78,38 +78,6 @@ class TestEditorWindow : public QObject {
     if (window_) closeWindow();
   }
 
-  // The colour space rings the frame's colours of the level it shows, counted anew
-  // for each level and frame, and not at all while the marks are off.
-  void theSliceMarksTheColoursOfTheLevelShown() {
-    window_->openFrames({sourcePath("sample_images/scene_001.png"),
-                         sourcePath("sample_images/scene_002.png")});
-    settle(*window_);
-    SlicePanel* panel = window_->slicePanel();
-    for (int frame : {0, 1})
-      for (int level : {20, 31, 44}) {
-        window_->frames()->setCurrentIndex(frame);
-        panel->setLevel(level);
-        settle(*window_);
-        const ctab::ImageView view = window_->frames()->current()->view();
-        std::vector<std::uint32_t> want(64 * 64, 0);
-        for (int y = 0; y < view.height; ++y)
-          for (int x = 0; x < view.width; ++x) {
-            std::uint8_t p[3];
-            ctab::pixelAt(view, x, y, p);
-            if (p[0] >> 2 == level) ++want[std::size_t(p[1] >> 2) << 6 | std::size_t(p[2] >> 2)];
-          }
-        QVERIFY(panel->canvas()->histogram());
-        QVERIFY(*panel->canvas()->histogram() == want);
-        QVERIFY(std::count_if(want.begin(), want.end(), [](std::uint32_t n) { return n; }) > 3);
-      }
-    QCheckBox* marks = nullptr;
-    for (QCheckBox* box : panel->findChildren<QCheckBox*>())
-      if (box->text() == "Frame colours") marks = box;
-    QVERIFY(marks);
-    marks->setChecked(false);
-    QVERIFY(!panel->canvas()->histogram());
-  }
-
   void keysWorkAsSoonAsTheWindowHasFocus() {
     // No click first: the keys a user presses right after the window opens.
     window_->openFrames(
