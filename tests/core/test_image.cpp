@@ -6,6 +6,7 @@
 #include "ctab/image.h"
 #include "ctab/image_io.h"
 
+#include "colour_row_kernels.h"
 #include "test_support.h"
 
 namespace ctab {
@@ -85,6 +86,23 @@ TEST(Image, TheRowConversionOfFourBytePixelsIsExactAtEveryLengthAndWritesOnlyIts
       for (std::size_t k = bytes; k < out.size(); ++k)
         ASSERT_EQ(out[k], 0xA5) << pixels << " pixels: byte " << k << " past the row written";
     }
+}
+
+TEST(Image, ThePortableTablesAndTheDispatchedPathAgreeOnFourBytePixels) {
+  // The tables are what a CPU without AVX2 runs (a Nao's Atom, an ARM board): checked
+  // here against the path this machine dispatches to, on random rows of both orders.
+  std::mt19937 rng(12);
+  for (int round = 0; round < 40; ++round) {
+    const int pixels = 1 + int(rng() % 300);
+    std::vector<std::uint8_t> quad(std::size_t(pixels) * 4);
+    for (auto& v : quad) v = std::uint8_t(rng());
+    for (ChannelOrder order : {ChannelOrder::Bgr, ChannelOrder::Rgb}) {
+      std::vector<std::uint8_t> tables(std::size_t(pixels) * 3), dispatched(tables.size());
+      detail::colourRowToYcbcrTables(quad.data(), pixels, 4, order, tables.data());
+      colourRowToYcbcr(quad.data(), pixels, 4, order, dispatched.data());
+      ASSERT_EQ(tables, dispatched) << pixels << " pixels";
+    }
+  }
 }
 
 TEST(CellHistogram, CountsEveryPixelsCellInEachFormatAsPixelAtReadsIt) {
